@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.25)
+project(afmpc VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Disturbance-observer-based adaptive fuzzy MPC for quadrotor attitude control")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AFMPC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AFMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(AFMPC_BUILD_APPS "Build the afmpc command-line tool" ON)
+option(AFMPC_WERROR "Treat warnings in the project's own code as errors" ON)
+option(AFMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(TBB REQUIRED)
+
+# Warning flags for the project's own targets only.
+add_library(afmpc_warnings INTERFACE)
+target_compile_options(afmpc_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${AFMPC_WERROR}>:-Werror>)
+if(AFMPC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library: one target, one folder per module of DESIGN.md.
+file(GLOB_RECURSE AFMPC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(afmpc ${AFMPC_SOURCES})
+add_library(afmpc::afmpc ALIAS afmpc)
+target_include_directories(afmpc PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(afmpc PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt TBB::tbb
+                      $<BUILD_INTERFACE:afmpc_warnings>)
+target_compile_features(afmpc PUBLIC cxx_std_20)
+set_target_properties(afmpc PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/afmpc/version.hpp @ONLY)
+
+if(AFMPC_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  file(GLOB AFMPC_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/afmpc/*.cpp)
+  add_executable(afmpc_cli ${AFMPC_APP_SOURCES})
+  set_target_properties(afmpc_cli PROPERTIES OUTPUT_NAME afmpc)
+  target_link_libraries(afmpc_cli PRIVATE afmpc CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json afmpc_warnings)
+  install(TARGETS afmpc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+if(AFMPC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(AFMPC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Install and export the CMake package afmpc::afmpc.
+install(TARGETS afmpc EXPORT afmpcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/afmpc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/afmpc/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/afmpc)
+install(EXPORT afmpcTargets NAMESPACE afmpc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)
+configure_package_config_file(cmake/afmpcConfig.cmake.in ${PROJECT_BINARY_DIR}/afmpcConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/afmpcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/afmpcConfig.cmake ${PROJECT_BINARY_DIR}/afmpcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)

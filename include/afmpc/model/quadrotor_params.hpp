@@ -1,0 +1,29 @@
+#pragma once
+/// Physical parameters of the quadrotor (paper §1 and the table of §5).
+#include "afmpc/model/parameter_error.hpp"
+
+namespace afmpc {
+
+/// Rigid-body and rotor parameters, SI units. Defaults are the paper's table (§5).
+struct QuadrotorParams {
+  double mass_kg = 1.545;               ///< m [kg]
+  double arm_length_m = 0.255;          ///< l [m]
+  double thrust_coefficient = 5.84e-6;  ///< k_T [N/(rad/s)^2]
+  double drag_coefficient = 1.168e-7;   ///< k_D [N m/(rad/s)^2]
+  double inertia_xx = 0.029;            ///< J_xx [kg m^2]
+  double inertia_yy = 0.029;            ///< J_yy [kg m^2]
+  double inertia_zz = 0.055;            ///< J_zz [kg m^2]
+  double omega_min = 805.0;             ///< minimum rotor speed [rad/s]
+  double omega_max = 1100.0;            ///< maximum rotor speed [rad/s]
+  double gravity = 9.81;                ///< g [m/s^2], for the hover thrust m g of the mixer
+
+  /// The paper's table of §5 (the same as the default-constructed value; named for readers).
+  static QuadrotorParams paper() { return {}; }
+
+  /// Throws ParameterError naming the field and its allowed range when a value is invalid:
+  /// every value finite; mass, arm length, k_T, k_D, inertias and g > 0; 0 < omega_min < omega_max;
+  /// each inertia less than the sum of the other two (triangle inequality of a rigid body).
+  void validate() const;
+};
+
+}  // namespace afmpc

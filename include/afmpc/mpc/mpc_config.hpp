@@ -1,0 +1,34 @@
+#pragma once
+/// Settings shared by the MPC family (SCENARIOS.md "Controllers (shared settings)").
+#include <optional>
+
+#include "afmpc/fuzzy/fuzzy_config.hpp"
+#include "afmpc/model/types.hpp"
+#include "afmpc/mpc/horizon_config.hpp"
+#include "afmpc/observer/observer_config.hpp"
+
+namespace afmpc {
+
+/// Which prediction model the MPC uses.
+enum class PredictionModel {
+  hover,  ///< one linearisation at phi = theta = 0 (plain MPC)
+  fuzzy,  ///< the T-S blend at the current state, frozen over the horizon
+};
+
+/// The MPC family: MPC = hover + fixed; fuzzy MPC = fuzzy + fixed; AFMPC = fuzzy + adaptive;
+/// DO-AFMPC = AFMPC + observer. Weights are diagonals.
+struct MpcConfig {
+  Output output_weight = Output::Ones();       ///< Q = diag, on every predicted output (SCENARIOS: I3)
+  Input input_weight = Input::Constant(0.1);   ///< W = diag, on absolute torques (paper's U'WU)
+  Input move_weight = Input::Zero();           ///< optional weight on moves dU (0: off)
+  int control_horizon = 3;                     ///< Nc >= 1
+  double rate_limit_fraction = 0.5;            ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
+  PredictionModel model = PredictionModel::fuzzy;
+  FuzzyModelConfig fuzzy;                      ///< used for the fuzzy model, and its discretisation for hover too
+  HorizonConfig horizon;
+  std::optional<ObserverConfig> observer;      ///< present: DO-AFMPC
+  int max_qp_iterations = 0;                   ///< 0: the solver's automatic cap
+  void validate() const;                       ///< throws ParameterError
+};
+
+}  // namespace afmpc

@@ -1,0 +1,37 @@
+#pragma once
+/// Reference and disturbance signals of a scenario: sums of constant, step and sine terms.
+#include <array>
+#include <vector>
+
+#include "afmpc/model/types.hpp"
+
+namespace afmpc {
+
+/// One additive term of a scalar signal s(t).
+struct SignalTerm {
+  enum class Kind { constant, step, sine };
+  Kind kind = Kind::constant;
+  double value = 0.0;         ///< constant: s = value;  step: s = value for t >= time_s
+  double before = 0.0;        ///< step: s = before for t < time_s
+  double time_s = 0.0;        ///< step: switching time [s]
+  double amplitude = 0.0;     ///< sine: s = amplitude sin(2 pi frequency_hz t + phase_rad) + offset
+  double frequency_hz = 0.0;  ///< sine [Hz]
+  double phase_rad = 0.0;     ///< sine [rad]
+  double offset = 0.0;        ///< sine
+
+  [[nodiscard]] double evaluate(double t) const;
+};
+
+/// s(t) = sum of its terms (0 when empty).
+struct ScalarSignal {
+  std::vector<SignalTerm> terms;
+  [[nodiscard]] double evaluate(double t) const;
+};
+
+/// Three channels: (phi, theta, psi) for references [rad], (u1, u2, u3) for torques [N m].
+struct VectorSignal {
+  std::array<ScalarSignal, 3> channels;
+  [[nodiscard]] Eigen::Vector3d evaluate(double t) const;
+};
+
+}  // namespace afmpc

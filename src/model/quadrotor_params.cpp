@@ -1,0 +1,49 @@
+#include "afmpc/model/quadrotor_params.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace afmpc {
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+void require_positive(const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw ParameterError(field, "> 0 and finite", "got " + number(value));
+  }
+}
+
+}  // namespace
+
+void QuadrotorParams::validate() const {
+  require_positive("mass_kg", mass_kg);
+  require_positive("arm_length_m", arm_length_m);
+  require_positive("thrust_coefficient", thrust_coefficient);
+  require_positive("drag_coefficient", drag_coefficient);
+  require_positive("inertia_xx", inertia_xx);
+  require_positive("inertia_yy", inertia_yy);
+  require_positive("inertia_zz", inertia_zz);
+  require_positive("gravity", gravity);
+  require_positive("omega_min", omega_min);
+  if (!std::isfinite(omega_max) || omega_max <= omega_min) {
+    throw ParameterError("omega_max", "> omega_min (" + number(omega_min) + ") and finite",
+                         "got " + number(omega_max));
+  }
+  // A rigid body's principal inertias satisfy the triangle inequality.
+  const double j[3] = {inertia_xx, inertia_yy, inertia_zz};
+  const char* names[3] = {"inertia_xx", "inertia_yy", "inertia_zz"};
+  for (int i = 0; i < 3; ++i) {
+    const double others = j[(i + 1) % 3] + j[(i + 2) % 3];
+    if (j[i] > others) {
+      throw ParameterError(names[i], "<= the sum of the other two inertias (" + number(others) + ")",
+                           "got " + number(j[i]) + ", not a rigid body");
+    }
+  }
+}
+
+}  // namespace afmpc

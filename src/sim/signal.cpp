@@ -1,0 +1,30 @@
+#include "afmpc/sim/signal.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace afmpc {
+
+double SignalTerm::evaluate(double t) const {
+  switch (kind) {
+    case Kind::constant:
+      return value;
+    case Kind::step:
+      return t >= time_s ? value : before;
+    case Kind::sine:
+      return amplitude * std::sin(2.0 * std::numbers::pi * frequency_hz * t + phase_rad) + offset;
+  }
+  return 0.0;
+}
+
+double ScalarSignal::evaluate(double t) const {
+  double sum = 0.0;
+  for (const SignalTerm& term : terms) sum += term.evaluate(t);
+  return sum;
+}
+
+Eigen::Vector3d VectorSignal::evaluate(double t) const {
+  return {channels[0].evaluate(t), channels[1].evaluate(t), channels[2].evaluate(t)};
+}
+
+}  // namespace afmpc

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck QUIET)
+include(GoogleTest)
+
+# Shared test support: a global allocation counter (to prove step()/solve() allocate nothing).
+add_library(afmpc_test_support STATIC support/allocation_counter.cpp)
+target_include_directories(afmpc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(afmpc_test_support PUBLIC afmpc afmpc_warnings)
+
+# One test executable per module folder: tests/<module>/*.cpp -> afmpc_test_<module>.
+file(GLOB AFMPC_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${AFMPC_TEST_DIRS})
+  if(IS_DIRECTORY ${dir} AND NOT dir MATCHES "/support$")
+    get_filename_component(module ${dir} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      add_executable(afmpc_test_${module} ${sources})
+      target_link_libraries(afmpc_test_${module} PRIVATE afmpc_test_support GTest::gtest_main
+                            yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+      target_compile_definitions(afmpc_test_${module} PRIVATE
+        AFMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFMPC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+        AFMPC_CLI_PATH="$<$<TARGET_EXISTS:afmpc_cli>:$<TARGET_FILE:afmpc_cli>>")
+      if(rapidcheck_FOUND)
+        target_link_libraries(afmpc_test_${module} PRIVATE rapidcheck)
+      endif()
+      gtest_discover_tests(afmpc_test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+    endif()
+  endif()
+endforeach()
