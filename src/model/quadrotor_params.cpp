@@ -6,15 +6,9 @@
 namespace afmpc {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 void require_positive(const char* field, double value) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw ParameterError(field, "> 0 and finite", "got " + number(value));
+    throw ParameterError(field, "> 0 and finite", "got " + format_number(value));
   }
 }
 
@@ -31,8 +25,8 @@ void QuadrotorParams::validate() const {
   require_positive("gravity", gravity);
   require_positive("omega_min", omega_min);
   if (!std::isfinite(omega_max) || omega_max <= omega_min) {
-    throw ParameterError("omega_max", "> omega_min (" + number(omega_min) + ") and finite",
-                         "got " + number(omega_max));
+    throw ParameterError("omega_max", "> omega_min (" + format_number(omega_min) + ") and finite",
+                         "got " + format_number(omega_max));
   }
   // A rigid body's principal inertias satisfy the triangle inequality.
   const double j[3] = {inertia_xx, inertia_yy, inertia_zz};
@@ -40,8 +34,8 @@ void QuadrotorParams::validate() const {
   for (int i = 0; i < 3; ++i) {
     const double others = j[(i + 1) % 3] + j[(i + 2) % 3];
     if (j[i] > others) {
-      throw ParameterError(names[i], "<= the sum of the other two inertias (" + number(others) + ")",
-                           "got " + number(j[i]) + ", not a rigid body");
+      throw ParameterError(names[i], "<= the sum of the other two inertias (" + format_number(others) + ")",
+                           "got " + format_number(j[i]) + ", not a rigid body");
     }
   }
 }

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Main job: install what is missing, build (Release) and reproduce the paper's experiments.
+# Usage: scripts/reproduce.sh [OUT_DIR]   (default: results/)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-"$root/results"}
+"$root/scripts/install-deps.sh"
+cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DAFMPC_BUILD_TESTS=OFF -DAFMPC_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$root/build/release" --target afmpc_cli
+"$root/build/release/apps/afmpc/afmpc" reproduce --out "$out"

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Test suite: install what is missing, build (Release, warnings as errors), run every test,
+# then install the package and build the downstream consumer example against it.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build="$root/build/test"
+"$root/scripts/install-deps.sh"
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFMPC_WERROR=ON \
+  -DCMAKE_INSTALL_PREFIX="$build/install" >/dev/null
+cmake --build "$build"
+ctest --test-dir "$build" --output-on-failure -j2
+
+# The exported CMake package works for a separate project.
+cmake --install "$build" >/dev/null
+cmake -S "$root/examples/consumer" -B "$build/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$build/install" >/dev/null
+cmake --build "$build/consumer"
+"$build/consumer/afmpc_consumer"

@@ -1,0 +1,637 @@
+#include "afmpc/io/scenario_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "yaml_field.hpp"
+
+namespace afmpc::io {
+namespace {
+
+using detail::Field;
+using detail::Source;
+
+// ---- small typed readers -------------------------------------------------------------------
+
+/// A 3-vector written as one number (every channel) or a list of 3 numbers.
+Eigen::Vector3d read_vector3(const Field& f) {
+  if (f.is_scalar()) return Eigen::Vector3d::Constant(f.as_number());
+  if (f.sequence_size() != 3) f.fail("expected 3 numbers or one number, got a list of " + std::to_string(f.sequence_size()));
+  return {f.element(0).as_number(), f.element(1).as_number(), f.element(2).as_number()};
+}
+
+std::vector<double> read_number_list(const Field& f) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < f.sequence_size(); ++i) out.push_back(f.element(i).as_number());
+  return out;
+}
+
+void read_params(const Field& f, QuadrotorParams& p) {
+  if (!f.defined()) return;
+  f.expect_map({"mass_kg", "arm_length_m", "thrust_coefficient", "drag_coefficient", "inertia_xx", "inertia_yy",
+                "inertia_zz", "omega_min", "omega_max", "gravity"});
+  f.read_number("mass_kg", p.mass_kg);
+  f.read_number("arm_length_m", p.arm_length_m);
+  f.read_number("thrust_coefficient", p.thrust_coefficient);
+  f.read_number("drag_coefficient", p.drag_coefficient);
+  f.read_number("inertia_xx", p.inertia_xx);
+  f.read_number("inertia_yy", p.inertia_yy);
+  f.read_number("inertia_zz", p.inertia_zz);
+  f.read_number("omega_min", p.omega_min);
+  f.read_number("omega_max", p.omega_max);
+  f.read_number("gravity", p.gravity);
+}
+
+SignalTerm read_term(const Field& f) {
+  SignalTerm term;
+  if (f.is_scalar()) {
+    term.kind = SignalTerm::Kind::constant;
+    term.value = f.as_number();
+    return term;
+  }
+  f.expect_map({"constant", "step", "sine"});
+  if (f.keys().size() != 1) f.fail("a signal term has exactly one of the keys constant, step, sine");
+  if (const Field c = f.child("constant"); c.defined()) {
+    term.kind = SignalTerm::Kind::constant;
+    term.value = c.as_number();
+  } else if (const Field s = f.child("step"); s.defined()) {
+    term.kind = SignalTerm::Kind::step;
+    s.expect_map({"time_s", "value", "before"});
+    if (!s.child("value").defined()) s.child("value").fail("missing required key");
+    s.read_number("time_s", term.time_s);
+    s.read_number("value", term.value);
+    s.read_number("before", term.before);
+  } else {
+    const Field w = f.child("sine");
+    term.kind = SignalTerm::Kind::sine;
+    w.expect_map({"amplitude", "frequency_hz", "phase_rad", "offset"});
+    for (const char* key : {"amplitude", "frequency_hz"}) {
+      if (!w.child(key).defined()) w.child(key).fail("missing required key");
+    }
+    w.read_number("amplitude", term.amplitude);
+    w.read_number("frequency_hz", term.frequency_hz);
+    w.read_number("phase_rad", term.phase_rad);
+    w.read_number("offset", term.offset);
+  }
+  return term;
+}
+
+ScalarSignal read_signal(const Field& f) {
+  ScalarSignal signal;
+  if (!f.defined()) return signal;
+  if (f.is_sequence()) {
+    for (std::size_t i = 0; i < f.sequence_size(); ++i) signal.terms.push_back(read_term(f.element(i)));
+  } else {
+    signal.terms.push_back(read_term(f));
+  }
+  return signal;
+}
+
+VectorSignal read_vector_signal(const Field& f, const char* const channels[3]) {
+  VectorSignal signal;
+  if (!f.defined()) return signal;
+  f.expect_map({channels[0], channels[1], channels[2], "all"});
+  const Field all = f.child("all");
+  for (int c = 0; c < 3; ++c) {
+    const Field ch = f.child(channels[c]);
+    if (all.defined() && ch.defined()) ch.fail("cannot be combined with 'all'");
+    signal.channels[c] = read_signal(all.defined() ? all : ch);
+  }
+  return signal;
+}
+
+// ---- controllers --------------------------------------------------------------------------
+
+void read_pid(const Field& f, PidConfig& pid) {
+  if (!f.defined()) return;
+  f.expect_map({"closed_loop_pole", "anti_windup"});
+  f.read_number("closed_loop_pole", pid.closed_loop_pole);
+  f.read_bool("anti_windup", pid.anti_windup);
+}
+
+void read_fuzzy(const Field& f, FuzzyModelConfig& fuzzy) {
+  if (!f.defined()) return;
+  f.expect_map({"phi_points_rad", "theta_points_rad", "sigma_rad", "discretisation"});
+  if (const Field c = f.child("phi_points_rad"); c.defined()) fuzzy.phi_points_rad = read_number_list(c);
+  if (const Field c = f.child("theta_points_rad"); c.defined()) fuzzy.theta_points_rad = read_number_list(c);
+  f.read_number("sigma_rad", fuzzy.sigma_rad);
+  if (const Field c = f.child("discretisation"); c.defined()) {
+    fuzzy.discretisation = c.as_choice({"zoh", "euler"}) == "zoh" ? Discretisation::zoh : Discretisation::euler;
+  }
+}
+
+const char* rule_name(HorizonRule rule) {
+  switch (rule) {
+    case HorizonRule::fixed:
+      return "fixed";
+    case HorizonRule::adaptive:
+      return "adaptive";
+    case HorizonRule::adaptive_unbounded:
+      return "adaptive_unbounded";
+  }
+  return "?";
+}
+
+void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
+  if (!f.defined()) return;
+  f.expect_map({"rule", "initial", "minimum", "maximum", "threshold_rad", "alpha", "allocation_cap"});
+  if (const Field c = f.child("rule"); c.defined()) {
+    if (!rule_allowed) c.fail("the horizon rule is set by the controller type; set it in a controller entry");
+    const std::string rule = c.as_choice({"fixed", "adaptive", "adaptive_unbounded"});
+    h.rule = rule == "fixed" ? HorizonRule::fixed
+             : rule == "adaptive" ? HorizonRule::adaptive
+                                  : HorizonRule::adaptive_unbounded;
+  }
+  constexpr int kLargest = 100000;
+  f.read_int("initial", h.initial, 1, kLargest);
+  f.read_int("minimum", h.minimum, 1, kLargest);
+  f.read_int("maximum", h.maximum, 1, kLargest);
+  f.read_number("threshold_rad", h.threshold_rad);
+  f.read_int("alpha", h.alpha, 1, kLargest);
+  f.read_int("allocation_cap", h.allocation_cap, 1, kLargest);
+}
+
+void read_observer(const Field& f, ObserverConfig& o) {
+  if (!f.defined()) return;
+  f.expect_map({"lambda", "compensation"});
+  if (const Field c = f.child("lambda"); c.defined()) o.lambda = read_vector3(c);
+  if (const Field c = f.child("compensation"); c.defined()) {
+    o.compensation = c.as_choice({"paper", "integrated"}) == "paper" ? Compensation::paper : Compensation::integrated;
+  }
+}
+
+/// Reads the MPC block through its layers (entry overrides first, then the shared block).
+void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
+  f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "rate_limit_fraction", "model",
+                "fuzzy", "horizon", "observer", "max_qp_iterations"});
+  if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
+  if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
+  if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
+  f.read_int("control_horizon", m.control_horizon, 1, 1000);
+  f.read_number("rate_limit_fraction", m.rate_limit_fraction);
+  f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
+  if (const Field c = f.child("model"); c.defined()) {
+    m.model = c.as_choice({"hover", "fuzzy"}) == "hover" ? PredictionModel::hover : PredictionModel::fuzzy;
+  }
+  read_fuzzy(f.child("fuzzy"), m.fuzzy);
+  // The rule may come only from an entry layer: the shared block's layer path starts "mpc.".
+  const Field horizon = f.child("horizon");
+  const bool rule_from_entry = !horizon.child("rule").defined() || horizon.child("rule").path().rfind("controllers", 0) == 0;
+  read_horizon(horizon, m.horizon, is_entry_layered && rule_from_entry);
+  const Field observer = f.child("observer");
+  if (kind == ControllerKind::do_afmpc) {
+    read_observer(observer, *m.observer);
+  } else if (observer.defined() && observer.path().rfind("controllers", 0) == 0) {
+    observer.fail("observer settings apply only to controllers of type do-afmpc");
+  }
+}
+
+ControllerKind kind_from_name(const Field& f) {
+  const std::string name = f.as_choice({"pid", "mpc", "fuzzy-mpc", "afmpc", "do-afmpc"});
+  if (name == "pid") return ControllerKind::pid;
+  if (name == "mpc") return ControllerKind::mpc;
+  if (name == "fuzzy-mpc") return ControllerKind::fuzzy_mpc;
+  if (name == "afmpc") return ControllerKind::afmpc;
+  return ControllerKind::do_afmpc;
+}
+
+/// The preset of a kind (SCENARIOS.md "Controllers"): model, horizon rule and observer.
+MpcConfig preset(ControllerKind kind) {
+  MpcConfig m;
+  m.model = kind == ControllerKind::mpc ? PredictionModel::hover : PredictionModel::fuzzy;
+  m.horizon.rule = (kind == ControllerKind::afmpc || kind == ControllerKind::do_afmpc) ? HorizonRule::adaptive
+                                                                                       : HorizonRule::fixed;
+  if (kind == ControllerKind::do_afmpc) m.observer = ObserverConfig{};
+  return m;
+}
+
+struct ParsedScenario {
+  Scenario scenario;
+  std::vector<Field> controller_fields;  // layered view per controller (entry, shared blocks)
+};
+
+ControllerSpec read_controller(const Field& entry, const Field& shared_pid, const Field& shared_mpc,
+                               std::vector<Field>& layered_out) {
+  ControllerSpec spec;
+  Field entry_pid(entry), entry_mpc(entry);
+  if (entry.is_scalar()) {
+    spec.kind = kind_from_name(entry);
+    spec.label = controller_kind_name(spec.kind);
+    entry_pid = entry.child("__none__");
+    entry_mpc = entry.child("__none__");
+  } else {
+    entry.expect_map({"type", "label", "pid", "mpc"});
+    const Field type = entry.child("type");
+    if (!type.defined()) type.fail("missing required key (one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc)");
+    spec.kind = kind_from_name(type);
+    const Field label = entry.child("label");
+    spec.label = label.defined() ? label.as_string() : controller_kind_name(spec.kind);
+    entry_pid = entry.child("pid");
+    entry_mpc = entry.child("mpc");
+  }
+  if (spec.kind == ControllerKind::pid) {
+    if (entry_mpc.defined()) entry_mpc.fail("mpc settings do not apply to a pid controller");
+    read_pid(shared_pid, spec.pid);
+    read_pid(entry_pid, spec.pid);
+    layered_out.push_back(Field::over(entry_pid, shared_pid));
+  } else {
+    if (entry_pid.defined()) entry_pid.fail("pid settings do not apply to an MPC controller");
+    spec.mpc = preset(spec.kind);
+    // The shared block first, then the entry's overrides on top.
+    if (shared_mpc.defined()) read_mpc(shared_mpc, spec.mpc, spec.kind, false);
+    if (entry_mpc.defined()) read_mpc(entry_mpc, spec.mpc, spec.kind, true);
+    layered_out.push_back(Field::over(entry_mpc, shared_mpc));
+  }
+  return spec;
+}
+
+// ---- overrides -----------------------------------------------------------------------------
+
+/// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::string current;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const char c = key[i];
+    if (c == '.') {
+      if (!current.empty()) parts.push_back(current);
+      current.clear();
+    } else if (c == '[') {
+      if (!current.empty()) parts.push_back(current);
+      current = "[";
+    } else if (c == ']') {
+      parts.push_back(current + "]");
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (!current.empty()) parts.push_back(current);
+  return parts;
+}
+
+void apply_override(YAML::Node root, const Override& o) {
+  const std::vector<std::string> parts = split_key(o.key);
+  if (parts.empty()) throw ConfigError("--set " + o.key + ": empty key");
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--set " + o.key + ": the value is not valid YAML: " + e.msg);
+  }
+  if (!value.IsDefined() || value.IsNull()) throw ConfigError("--set " + o.key + ": empty value");
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node current = chain.back();
+    const std::string& part = parts[i];
+    if (part.front() == '[') {
+      const std::size_t index = std::stoul(part.substr(1, part.size() - 2));
+      if (!current.IsSequence() || index >= current.size()) {
+        throw ConfigError("--set " + o.key + ": no element " + part + " in the file");
+      }
+      chain.push_back(current[index]);
+    } else {
+      if (!current.IsMap() && !current.IsNull() && current.IsDefined()) {
+        throw ConfigError("--set " + o.key + ": '" + part + "' is not inside a map");
+      }
+      YAML::Node next = current[part];
+      if (!next.IsDefined() || next.IsNull()) current[part] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(current[part]);
+    }
+  }
+  const std::string& last = parts.back();
+  if (last.front() == '[') {
+    const std::size_t index = std::stoul(last.substr(1, last.size() - 2));
+    YAML::Node current = chain.back();
+    if (!current.IsSequence() || index >= current.size()) {
+      throw ConfigError("--set " + o.key + ": no element " + last + " in the file");
+    }
+    current[index] = value;
+  } else {
+    chain.back()[last] = value;
+  }
+}
+
+/// Dotted key path normalised like Field paths ("controllers[1].mpc").
+std::string normalise_key(const std::string& key) {
+  std::string out;
+  for (const std::string& part : split_key(key)) {
+    if (part.front() == '[') {
+      out += part;
+    } else {
+      out += (out.empty() ? "" : ".") + part;
+    }
+  }
+  return out;
+}
+
+// ---- validation errors mapped back to the file -------------------------------------------
+
+/// Finds the deepest defined field along a dotted path starting at `start` and raises the
+/// ParameterError there, naming the key as written.
+[[noreturn]] void raise_at(const Field& start, const std::vector<std::string>& parts, std::size_t first,
+                           const ParameterError& error, const std::string& suffix) {
+  Field deepest = start;
+  std::string written = start.path();
+  bool complete = true;
+  for (std::size_t i = first; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (part.front() == '[') {
+      const std::size_t index = std::stoul(part.substr(1, part.size() - 2));
+      if (deepest.is_sequence() && index < deepest.sequence_size()) {
+        deepest = deepest.element(index);
+        written = deepest.path();
+        continue;
+      }
+      if (!deepest.is_sequence() && index == 0) continue;  // a single signal term written without a list
+    } else {
+      const Field next = deepest.child(part);
+      if (next.defined()) {
+        deepest = next;
+        written = next.path();
+        continue;
+      }
+    }
+    complete = false;
+    for (std::size_t j = i; j < parts.size(); ++j) {
+      written += parts[j].front() == '[' ? parts[j] : (written.empty() ? "" : ".") + parts[j];
+    }
+    break;
+  }
+  const std::string problem = error.detail() + " (allowed: " + error.allowed() + ")" +
+                              (complete ? "" : " [default value]") + suffix;
+  throw ConfigError(deepest.location() + ": " + written + ": " + problem);
+}
+
+ParsedScenario parse_root(const Field& root) {
+  ParsedScenario parsed;
+  Scenario& s = parsed.scenario;
+  root.expect_map({"name", "description", "sample_time_s", "duration_s", "integration_step_s", "seed", "nominal",
+                   "plant", "initial_state", "reference", "disturbance", "controllers", "pid", "mpc"});
+  const Field name = root.child("name");
+  if (!name.defined()) name.fail("missing required key");
+  s.name = name.as_string();
+  if (const Field d = root.child("description"); d.defined()) s.description = d.as_string();
+  const Field duration = root.child("duration_s");
+  if (!duration.defined()) duration.fail("missing required key");
+  s.duration_s = duration.as_number();
+  root.read_number("sample_time_s", s.sample_time_s);
+  root.read_number("integration_step_s", s.integration_step_s);
+  if (const Field c = root.child("seed"); c.defined()) s.seed = c.as_uint64();
+  read_params(root.child("nominal"), s.nominal);
+  s.plant = s.nominal;  // the true plant defaults to the nominal parameters
+  read_params(root.child("plant"), s.plant);
+  if (const Field c = root.child("initial_state"); c.defined()) {
+    if (c.sequence_size() != kStateDim) {
+      c.fail("expected 6 numbers [phi, p, theta, q, psi, r], got " + std::to_string(c.sequence_size()));
+    }
+    for (int i = 0; i < kStateDim; ++i) s.initial_state(i) = c.element(static_cast<std::size_t>(i)).as_number();
+  }
+  static const char* const angle_channels[3] = {"phi", "theta", "psi"};
+  static const char* const torque_channels[3] = {"u1", "u2", "u3"};
+  s.reference = read_vector_signal(root.child("reference"), angle_channels);
+  s.disturbance = read_vector_signal(root.child("disturbance"), torque_channels);
+
+  const Field shared_pid = root.child("pid");
+  const Field shared_mpc = root.child("mpc");
+  // Check the shared blocks completely even when no controller of the scenario uses them.
+  if (shared_pid.defined()) {
+    PidConfig unused;
+    read_pid(shared_pid, unused);
+  }
+  if (shared_mpc.defined()) {
+    MpcConfig unused = preset(ControllerKind::do_afmpc);
+    read_mpc(shared_mpc, unused, ControllerKind::do_afmpc, false);
+  }
+  const Field controllers = root.child("controllers");
+  if (!controllers.defined()) controllers.fail("missing required key (a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc)");
+  for (std::size_t i = 0; i < controllers.sequence_size(); ++i) {
+    s.controllers.push_back(read_controller(controllers.element(i), shared_pid, shared_mpc, parsed.controller_fields));
+  }
+  return parsed;
+}
+
+void validate_with_locations(const ParsedScenario& parsed, const Field& root) {
+  try {
+    parsed.scenario.validate();
+  } catch (const ParameterError& e) {
+    const std::vector<std::string> parts = split_key(e.field());
+    // controllers[i].{pid,mpc}.rest: look the rest up in that controller's layered settings.
+    if (parts.size() >= 3 && parts[0] == "controllers" && parts[1].front() == '[') {
+      const std::size_t index = std::stoul(parts[1].substr(1, parts[1].size() - 2));
+      const std::string suffix = " (controller '" + parsed.scenario.controllers[index].label + "')";
+      if (parts[2] == "label") raise_at(root, parts, 0, e, "");
+      raise_at(parsed.controller_fields[index], parts, 3, e, suffix);
+    }
+    // plant.* falls back to nominal.* when the plant block does not set the value.
+    if (!parts.empty() && parts[0] == "plant" && !root.child("plant").defined()) {
+      raise_at(root, parts, 0, e, " (the plant copies the nominal parameters)");
+    }
+    raise_at(root, parts, 0, e, "");
+  }
+}
+
+}  // namespace
+
+Override parse_override(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set " + text + ": expected KEY=VALUE, e.g. --set mpc.horizon.initial=12");
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
+                        const std::vector<Override>& overrides) {
+  Source source{source_name, {}};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) detail::fail_file(source, "the file is empty; expected a scenario map");
+  if (!root.IsMap()) detail::fail_file(source, "expected a map of scenario keys at the top level");
+  for (const Override& o : overrides) {
+    apply_override(root, o);
+    source.overridden_keys.insert(normalise_key(o.key));
+  }
+  const Field root_field(source, root, "");
+  ParsedScenario parsed = parse_root(root_field);
+  validate_with_locations(parsed, root_field);
+  return std::move(parsed.scenario);
+}
+
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) throw ConfigError(file.string() + ": no such file");
+  if (std::filesystem::is_directory(status)) throw ConfigError(file.string() + ": is a directory, expected a scenario file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
+  return parse_scenario(text.str(), file.string(), overrides);
+}
+
+// ---- writer -------------------------------------------------------------------------------
+
+namespace {
+
+void emit_number(YAML::Emitter& out, double v) { out << YAML::Value << format_number(v); }
+
+void emit_vector3(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < 3; ++i) out << format_number(v(i));
+  out << YAML::EndSeq;
+}
+
+void emit_params(YAML::Emitter& out, const char* key, const QuadrotorParams& p) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  const std::pair<const char*, double> fields[] = {
+      {"mass_kg", p.mass_kg},           {"arm_length_m", p.arm_length_m}, {"thrust_coefficient", p.thrust_coefficient},
+      {"drag_coefficient", p.drag_coefficient}, {"inertia_xx", p.inertia_xx}, {"inertia_yy", p.inertia_yy},
+      {"inertia_zz", p.inertia_zz},     {"omega_min", p.omega_min},       {"omega_max", p.omega_max},
+      {"gravity", p.gravity}};
+  for (const auto& [name, value] : fields) {
+    out << YAML::Key << name;
+    emit_number(out, value);
+  }
+  out << YAML::EndMap;
+}
+
+void emit_signal(YAML::Emitter& out, const char* key, const ScalarSignal& s) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+  for (const SignalTerm& t : s.terms) {
+    out << YAML::Flow << YAML::BeginMap;
+    switch (t.kind) {
+      case SignalTerm::Kind::constant:
+        out << YAML::Key << "constant";
+        emit_number(out, t.value);
+        break;
+      case SignalTerm::Kind::step:
+        out << YAML::Key << "step" << YAML::Value << YAML::BeginMap << YAML::Key << "time_s";
+        emit_number(out, t.time_s);
+        out << YAML::Key << "value";
+        emit_number(out, t.value);
+        out << YAML::Key << "before";
+        emit_number(out, t.before);
+        out << YAML::EndMap;
+        break;
+      case SignalTerm::Kind::sine:
+        out << YAML::Key << "sine" << YAML::Value << YAML::BeginMap << YAML::Key << "amplitude";
+        emit_number(out, t.amplitude);
+        out << YAML::Key << "frequency_hz";
+        emit_number(out, t.frequency_hz);
+        out << YAML::Key << "phase_rad";
+        emit_number(out, t.phase_rad);
+        out << YAML::Key << "offset";
+        emit_number(out, t.offset);
+        out << YAML::EndMap;
+        break;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void emit_vector_signal(YAML::Emitter& out, const char* key, const VectorSignal& s, const char* const names[3]) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  for (int c = 0; c < 3; ++c) emit_signal(out, names[c], s.channels[c]);
+  out << YAML::EndMap;
+}
+
+void emit_list(YAML::Emitter& out, const char* key, const std::vector<double>& values) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double v : values) out << format_number(v);
+  out << YAML::EndSeq;
+}
+
+void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
+  out << YAML::Key << "mpc" << YAML::Value << YAML::BeginMap;
+  emit_vector3(out, "output_weight", m.output_weight);
+  emit_vector3(out, "input_weight", m.input_weight);
+  emit_vector3(out, "move_weight", m.move_weight);
+  out << YAML::Key << "control_horizon" << YAML::Value << m.control_horizon;
+  out << YAML::Key << "rate_limit_fraction";
+  emit_number(out, m.rate_limit_fraction);
+  out << YAML::Key << "model" << YAML::Value << (m.model == PredictionModel::hover ? "hover" : "fuzzy");
+  out << YAML::Key << "max_qp_iterations" << YAML::Value << m.max_qp_iterations;
+  out << YAML::Key << "fuzzy" << YAML::Value << YAML::BeginMap;
+  emit_list(out, "phi_points_rad", m.fuzzy.phi_points_rad);
+  emit_list(out, "theta_points_rad", m.fuzzy.theta_points_rad);
+  out << YAML::Key << "sigma_rad";
+  emit_number(out, m.fuzzy.sigma_rad);
+  out << YAML::Key << "discretisation" << YAML::Value
+      << (m.fuzzy.discretisation == Discretisation::zoh ? "zoh" : "euler");
+  out << YAML::EndMap;
+  out << YAML::Key << "horizon" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rule" << YAML::Value << rule_name(m.horizon.rule);
+  out << YAML::Key << "initial" << YAML::Value << m.horizon.initial;
+  out << YAML::Key << "minimum" << YAML::Value << m.horizon.minimum;
+  out << YAML::Key << "maximum" << YAML::Value << m.horizon.maximum;
+  out << YAML::Key << "threshold_rad";
+  emit_number(out, m.horizon.threshold_rad);
+  out << YAML::Key << "alpha" << YAML::Value << m.horizon.alpha;
+  out << YAML::Key << "allocation_cap" << YAML::Value << m.horizon.allocation_cap;
+  out << YAML::EndMap;
+  if (m.observer) {
+    out << YAML::Key << "observer" << YAML::Value << YAML::BeginMap;
+    emit_vector3(out, "lambda", m.observer->lambda);
+    out << YAML::Key << "compensation" << YAML::Value
+        << (m.observer->compensation == Compensation::paper ? "paper" : "integrated");
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string scenario_to_yaml(const Scenario& s) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
+  out << YAML::Key << "description" << YAML::Value << YAML::DoubleQuoted << s.description;
+  out << YAML::Key << "sample_time_s";
+  emit_number(out, s.sample_time_s);
+  out << YAML::Key << "duration_s";
+  emit_number(out, s.duration_s);
+  out << YAML::Key << "integration_step_s";
+  emit_number(out, s.integration_step_s);
+  out << YAML::Key << "seed" << YAML::Value << s.seed;
+  emit_params(out, "nominal", s.nominal);
+  emit_params(out, "plant", s.plant);
+  out << YAML::Key << "initial_state" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < kStateDim; ++i) out << format_number(s.initial_state(i));
+  out << YAML::EndSeq;
+  static const char* const angle_channels[3] = {"phi", "theta", "psi"};
+  static const char* const torque_channels[3] = {"u1", "u2", "u3"};
+  emit_vector_signal(out, "reference", s.reference, angle_channels);
+  emit_vector_signal(out, "disturbance", s.disturbance, torque_channels);
+  out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
+  for (const ControllerSpec& c : s.controllers) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "type" << YAML::Value << controller_kind_name(c.kind);
+    out << YAML::Key << "label" << YAML::Value << YAML::DoubleQuoted << c.label;
+    if (c.kind == ControllerKind::pid) {
+      out << YAML::Key << "pid" << YAML::Value << YAML::BeginMap << YAML::Key << "closed_loop_pole";
+      emit_number(out, c.pid.closed_loop_pole);
+      out << YAML::Key << "anti_windup" << YAML::Value << (c.pid.anti_windup ? "true" : "false") << YAML::EndMap;
+    } else {
+      emit_mpc(out, c.mpc);
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace afmpc::io
