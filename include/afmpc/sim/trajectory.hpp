@@ -1,0 +1,36 @@
+#pragma once
+/// The record of one closed-loop run: one row per sample k = 0 .. N (SCENARIOS.md "Timing").
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "afmpc/control/command.hpp"
+#include "afmpc/model/types.hpp"
+
+namespace afmpc {
+
+/// Row k of a run, at t_k = k ts.
+struct TrajectorySample {
+  double t_s = 0.0;                   ///< t_k = k ts [s]
+  State x = State::Zero();            ///< x(t_k), the exact state the controller measured [rad, rad/s]
+  Output reference = Output::Zero();  ///< r(t_k) [rad]
+  Input command = Input::Zero();      ///< u_cmd: the controller's Command::torque [N m]
+  Input applied = Input::Zero();      ///< sat(u_cmd) to the TRUE bounds [N m], held over [t_k, t_{k+1});
+                                      ///< at k = N it is what would be applied (the run ends at t_N)
+  Input disturbance = Input::Zero();  ///< d(t_k) [N m] (the plant evaluates d at its RK4 stage times)
+  StepDiagnostics diagnostics;        ///< the controller's diagnostics of this step
+  double step_wall_time_s = 0.0;      ///< wall time of the step() call, measured by the runner [s]
+};
+
+/// A run: samples k = 0 .. N inclusive with t_N = duration (N = duration / ts).
+struct Trajectory {
+  std::string controller_name;
+  double sample_time_s = 0.0;  ///< ts [s]
+  std::vector<TrajectorySample> samples;
+
+  [[nodiscard]] std::size_t size() const noexcept { return samples.size(); }
+  [[nodiscard]] bool empty() const noexcept { return samples.empty(); }
+  [[nodiscard]] const TrajectorySample& operator[](std::size_t k) const { return samples[k]; }
+};
+
+}  // namespace afmpc

@@ -1,0 +1,129 @@
+#include "afmpc/analysis/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "afmpc/model/parameter_error.hpp"
+
+namespace afmpc {
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+void require_samples(const Trajectory& trajectory) {
+  if (trajectory.empty())
+    throw ParameterError("trajectory.samples", "non-empty", "the trajectory has no samples");
+}
+
+Output tracking_error(const TrajectorySample& s) { return s.reference - output_of(s.x); }
+
+}  // namespace
+
+Output rmse(const Trajectory& trajectory) {
+  require_samples(trajectory);
+  Output sum = Output::Zero();
+  for (const TrajectorySample& s : trajectory.samples) sum += tracking_error(s).cwiseAbs2();
+  return (sum / static_cast<double>(trajectory.size())).cwiseSqrt();
+}
+
+void SettlingOptions::validate() const {
+  if (channel < 0 || channel >= kOutputDim) {
+    throw ParameterError("channel", "0, 1 or 2 (phi, theta, psi)", "got " + std::to_string(channel));
+  }
+  if (!std::isfinite(tolerance_rad) || tolerance_rad < 0.0) {
+    throw ParameterError("tolerance_rad", ">= 0 and finite", "got " + number(tolerance_rad));
+  }
+}
+
+SettlingTime settling_time(const Trajectory& trajectory, const SettlingOptions& options) {
+  require_samples(trajectory);
+  options.validate();
+  // Walk back from the end while the samples are inside the band.
+  std::size_t first_inside = trajectory.size();
+  for (std::size_t k = trajectory.size(); k-- > 0;) {
+    const double e = tracking_error(trajectory[k])(options.channel);
+    if (!(std::abs(e) <= options.tolerance_rad)) break;
+    first_inside = k;
+  }
+  SettlingTime result;
+  if (first_inside == trajectory.size()) {
+    result.settled = false;
+    result.time_s = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    result.settled = true;
+    result.time_s = first_inside == 0 ? 0.0 : trajectory[first_inside].t_s;
+  }
+  return result;
+}
+
+double control_effort(const Trajectory& trajectory) {
+  require_samples(trajectory);
+  double sum = 0.0;
+  for (std::size_t k = 0; k + 1 < trajectory.size(); ++k) sum += trajectory[k].applied.squaredNorm();
+  return sum * trajectory.sample_time_s;
+}
+
+SaturationFraction saturation_fraction(const Trajectory& trajectory, const InputBounds& bounds,
+                                       double relative_tolerance) {
+  require_samples(trajectory);
+  if (!std::isfinite(relative_tolerance) || relative_tolerance < 0.0 || relative_tolerance >= 1.0) {
+    throw ParameterError("relative_tolerance", "[0, 1)", "got " + number(relative_tolerance));
+  }
+  Input counts = Input::Zero();
+  double any = 0.0;
+  for (const TrajectorySample& s : trajectory.samples) {
+    bool at_bound = false;
+    for (int i = 0; i < kInputDim; ++i) {
+      if (std::abs(s.command(i)) >= bounds.upper(i) * (1.0 - relative_tolerance)) {
+        counts(i) += 1.0;
+        at_bound = true;
+      }
+    }
+    if (at_bound) any += 1.0;
+  }
+  const double n = static_cast<double>(trajectory.size());
+  SaturationFraction result;
+  result.per_channel = counts / n;
+  result.any = any / n;
+  return result;
+}
+
+TimingStats step_time_stats(const Trajectory& trajectory) {
+  require_samples(trajectory);
+  std::vector<double> times;
+  times.reserve(trajectory.size());
+  for (const TrajectorySample& s : trajectory.samples) times.push_back(s.step_wall_time_s);
+  std::sort(times.begin(), times.end());
+  const std::size_t n = times.size();
+  TimingStats stats;
+  stats.count = n;
+  double sum = 0.0;
+  for (double t : times) sum += t;
+  stats.mean_s = sum / static_cast<double>(n);
+  stats.median_s = n % 2 == 1 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+  const std::size_t rank = (99 * n + 99) / 100;  // ceil(0.99 n) in integers, 1 <= rank <= n
+  stats.p99_s = times[rank - 1];
+  stats.max_s = times.back();
+  return stats;
+}
+
+RunMetrics compute_metrics(const Trajectory& trajectory, const InputBounds& bounds,
+                           const SettlingOptions& settling) {
+  RunMetrics m;
+  m.rmse = rmse(trajectory);
+  m.settling = settling_time(trajectory, settling);
+  m.control_effort = control_effort(trajectory);
+  m.saturation = saturation_fraction(trajectory, bounds);
+  m.step_time = step_time_stats(trajectory);
+  return m;
+}
+
+}  // namespace afmpc

@@ -1,0 +1,87 @@
+#include "afmpc/pid/pid_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "afmpc/model/parameter_error.hpp"
+
+namespace afmpc {
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+}  // namespace
+
+PidGains design_pid_gains(double inertia, double sample_time_s, double pole) {
+  if (!std::isfinite(inertia) || inertia <= 0.0) {
+    throw ParameterError("inertia", "> 0 and finite", "got " + number(inertia));
+  }
+  if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
+    throw ParameterError("sample_time_s", "> 0 and finite", "got " + number(sample_time_s));
+  }
+  PidConfig{pole, true}.validate();
+  const double p = pole, ts = sample_time_s, j = inertia;
+  const double one_minus = 1.0 - p;
+  // Normalised gains alpha = kp b1, beta = kd b2, gamma = ki ts b1 with b1 = ts^2/(2J), b2 = ts/J.
+  const double alpha = one_minus * one_minus * (p + 5.0) / 4.0;
+  const double beta = one_minus * (p * p + 4.0 * p + 7.0) / 4.0;
+  const double gamma = one_minus * one_minus * one_minus / 2.0;
+  const double b1 = ts * ts / (2.0 * j);
+  const double b2 = ts / j;
+  return PidGains{alpha / b1, gamma / (ts * b1), beta / b2};
+}
+
+PidController::PidController(const QuadrotorParams& nominal, double sample_time_s, const PidConfig& config)
+    : sample_time_s_(sample_time_s), anti_windup_(config.anti_windup) {
+  nominal.validate();
+  if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
+    throw ParameterError("sample_time_s", "> 0 and finite", "got " + number(sample_time_s));
+  }
+  config.validate();
+  const double inertia[3] = {nominal.inertia_xx, nominal.inertia_yy, nominal.inertia_zz};
+  for (std::size_t i = 0; i < 3; ++i) {
+    gains_[i] = design_pid_gains(inertia[i], sample_time_s, config.closed_loop_pole);
+  }
+  bounds_ = input_bounds(nominal);
+}
+
+void PidController::reset() noexcept {
+  integrator_.setZero();
+  last_command_.setZero();
+}
+
+Command PidController::step(const State& x, const ReferencePreview& reference) noexcept {
+  Command command;
+  if (!x.allFinite() || reference.empty() || !reference.current().allFinite()) {
+    command.torque = last_command_;
+    command.diagnostics.flags = StepFlag::non_finite_measurement;
+    return command;
+  }
+  const Output error = reference.current() - output_of(x);
+  const Input rates(x(state_index::kP), x(state_index::kQ), x(state_index::kR));
+  bool saturated = false;
+  for (int i = 0; i < 3; ++i) {
+    const PidGains& g = gains_[static_cast<std::size_t>(i)];
+    const double raw = g.kp * error(i) + g.ki * integrator_(i) - g.kd * rates(i);
+    const double upper = bounds_.upper(i);
+    // A NaN can only arise from inf - inf for absurdly large finite states; command 0 then.
+    const double u = std::isnan(raw) ? 0.0 : std::clamp(raw, -upper, upper);
+    const bool high = raw > upper, low = raw < -upper;
+    saturated = saturated || high || low;
+    const bool winding_up = (high && error(i) > 0.0) || (low && error(i) < 0.0);
+    if (!(anti_windup_ && winding_up)) integrator_(i) += sample_time_s_ * error(i);
+    command.torque(i) = u;
+  }
+  if (saturated) command.diagnostics.flags = StepFlag::command_saturated;
+  command.diagnostics.tracking_error = error.norm();
+  last_command_ = command.torque;
+  return command;
+}
+
+}  // namespace afmpc

@@ -1,0 +1,121 @@
+#include "afmpc/sim/closed_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "afmpc/sim/plant.hpp"
+
+namespace afmpc {
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+void require_positive(const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw ParameterError(field, "> 0 and finite", "got " + number(value));
+  }
+}
+
+void require_finite_signal(const std::string& name, const VectorSignal& signal) {
+  for (std::size_t i = 0; i < signal.channels.size(); ++i) {
+    const auto& terms = signal.channels[i].terms;
+    for (std::size_t j = 0; j < terms.size(); ++j) {
+      const SignalTerm& term = terms[j];
+      const std::pair<const char*, double> fields[] = {{"value", term.value},
+                                                       {"before", term.before},
+                                                       {"time_s", term.time_s},
+                                                       {"amplitude", term.amplitude},
+                                                       {"frequency_hz", term.frequency_hz},
+                                                       {"phase_rad", term.phase_rad},
+                                                       {"offset", term.offset}};
+      for (const auto& [field, value] : fields) {
+        if (!std::isfinite(value)) {
+          throw ParameterError(
+              name + ".channels[" + std::to_string(i) + "].terms[" + std::to_string(j) + "]." + field,
+              "finite", "got " + number(value));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void ClosedLoopSetup::validate() const {
+  try {
+    true_params.validate();
+  } catch (const ParameterError& e) {
+    throw e.nested_in("true_params");
+  }
+  require_positive("integration_step_s", integration_step_s);
+  require_positive("sample_time_s", sample_time_s);
+  if (integer_multiple(sample_time_s, integration_step_s) == 0) {
+    throw ParameterError("sample_time_s",
+                         "an integer multiple of integration_step_s (" + number(integration_step_s) + ")",
+                         "got " + number(sample_time_s));
+  }
+  require_positive("duration_s", duration_s);
+  if (integer_multiple(duration_s, sample_time_s) == 0) {
+    throw ParameterError("duration_s", "an integer multiple of sample_time_s (" + number(sample_time_s) + ")",
+                         "got " + number(duration_s));
+  }
+  if (!initial_state.allFinite()) {
+    throw ParameterError("initial_state", "finite", "a component is NaN or infinite");
+  }
+  require_finite_signal("reference", reference);
+  require_finite_signal("disturbance", disturbance);
+}
+
+long ClosedLoopSetup::sample_count() const {
+  validate();
+  return integer_multiple(duration_s, sample_time_s);
+}
+
+Trajectory run_closed_loop(const ClosedLoopSetup& setup, Controller& controller) {
+  const long n = setup.sample_count();
+  const double ts = setup.sample_time_s;
+  const Plant plant(setup.true_params, PlantConfig{setup.integration_step_s}, setup.disturbance);
+
+  Trajectory trajectory;
+  trajectory.controller_name = std::string(controller.name());
+  trajectory.sample_time_s = ts;
+  trajectory.samples.resize(static_cast<std::size_t>(n) + 1);
+
+  std::vector<Output> preview(static_cast<std::size_t>(std::max(1, controller.preview_length())));
+  const ReferencePreview preview_view{std::span<const Output>(preview)};
+
+  controller.reset();
+  State x = setup.initial_state;
+  for (long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * ts;
+    for (std::size_t j = 0; j < preview.size(); ++j) {
+      preview[j] = setup.reference.evaluate(t + static_cast<double>(j) * ts);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const Command command = controller.step(x, preview_view);
+    const auto stop = std::chrono::steady_clock::now();
+
+    TrajectorySample& row = trajectory.samples[static_cast<std::size_t>(k)];
+    row.t_s = t;
+    row.x = x;
+    row.reference = preview.front();
+    row.command = command.torque;
+    row.applied = plant.applied(command.torque);
+    row.disturbance = plant.disturbance(t);
+    row.diagnostics = command.diagnostics;
+    row.step_wall_time_s = std::chrono::duration<double>(stop - start).count();
+
+    if (k < n) x = plant.advance(x, row.applied, t, ts);
+  }
+  return trajectory;
+}
+
+}  // namespace afmpc
