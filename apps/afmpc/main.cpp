@@ -1,11 +1,36 @@
+// afmpc command-line tool: thin subcommands over the library.
 #include <CLI/CLI.hpp>
-#include <cstdio>
+#include <exception>
+#include <iostream>
 
+#include "afmpc/io/config_error.hpp"
+#include "afmpc/model/parameter_error.hpp"
 #include "afmpc/version.hpp"
+#include "exit_codes.hpp"
+#include "run_command.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"afmpc: quadrotor attitude control (DO-AFMPC)"};
-  app.set_version_flag("--version", afmpc::kVersion);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  using namespace afmpc::cli;
+  CLI::App app{"afmpc: disturbance-observer-based adaptive fuzzy MPC for quadrotor attitude control"};
+  app.set_version_flag("--version", std::string("afmpc ") + afmpc::kVersion);
+  app.require_subcommand(1);
+  add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a subcommand finished with this code
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  } catch (const afmpc::io::ConfigError& e) {
+    std::cerr << "afmpc: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const afmpc::ParameterError& e) {
+    std::cerr << "afmpc: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "afmpc: internal error: " << e.what() << "\n";
+    return kInternalError;
+  }
+  return kOk;
 }

@@ -1,0 +1,8 @@
+#pragma once
+// Exit codes of the afmpc CLI.
+namespace afmpc::cli {
+inline constexpr int kOk = 0;
+inline constexpr int kInternalError = 1;
+inline constexpr int kBadInput = 2;
+inline constexpr int kNotCertified = 3;
+}  // namespace afmpc::cli

@@ -1,0 +1,48 @@
+#pragma once
+/// Writers for the results of closed-loop runs: trajectory CSV, metrics JSON, atomic files.
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "afmpc/analysis/metrics.hpp"
+#include "afmpc/sim/scenario.hpp"
+#include "afmpc/sim/trajectory.hpp"
+
+namespace afmpc::io {
+
+/// One controller's run of a scenario and its metrics.
+struct RunRecord {
+  const ControllerSpec* spec = nullptr;
+  Trajectory trajectory;
+  RunMetrics metrics;
+};
+
+/// The CSV columns, in order (docs/results-format.md): t_s, the state, the reference, u_cmd,
+/// u_applied, d, Np, Nc, qp_status, qp_iterations, flags, d_hat (empty when not valid), u_c,
+/// tracking_error, then mu_1 .. mu_R for the rules the run reports.
+std::string trajectory_csv_header(int rule_count);
+
+/// Writes the header and one row per sample; numbers in shortest round-trip form.
+void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory);
+
+/// JSON object of one run's metrics and solver statistics.
+std::string run_metrics_json(const RunRecord& run, int indent = 2);
+
+/// JSON of all runs of a scenario: {"scenario", "version", "seed", "runs": [...]}. Holds only
+/// deterministic quantities: the same scenario gives byte-identical JSON (wall times are in
+/// timing_json).
+std::string scenario_metrics_json(const Scenario& scenario, const std::vector<RunRecord>& runs);
+
+/// JSON of the step() wall-time statistics per controller [us].
+std::string timing_json(const Scenario& scenario, const std::vector<RunRecord>& runs);
+
+
+/// Writes `content` to `path` through a temporary file in the same folder and a rename, so a
+/// reader never sees a truncated file. Throws std::runtime_error naming the path on failure.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+/// Text name of a SolveStatus ("optimal", "iteration_limit", ...).
+const char* solve_status_name(SolveStatus status);
+
+}  // namespace afmpc::io

@@ -1,0 +1,185 @@
+#include "afmpc/io/run_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "afmpc/version.hpp"
+
+namespace afmpc::io {
+namespace {
+
+int run_rule_count(const Trajectory& trajectory) {
+  int rules = 0;
+  for (const TrajectorySample& s : trajectory.samples) rules = std::max(rules, s.diagnostics.rule_count);
+  return rules;
+}
+
+}  // namespace
+
+const char* solve_status_name(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::not_run:
+      return "not_run";
+    case SolveStatus::optimal:
+      return "optimal";
+    case SolveStatus::iteration_limit:
+      return "iteration_limit";
+    case SolveStatus::infeasible:
+      return "infeasible";
+    case SolveStatus::not_positive_definite:
+      return "not_positive_definite";
+  }
+  return "?";
+}
+
+std::string trajectory_csv_header(int rule_count) {
+  std::string h =
+      "t_s,phi,p,theta,q,psi,r,r_phi,r_theta,r_psi,u1_cmd,u2_cmd,u3_cmd,u1,u2,u3,d1,d2,d3,Np,Nc,qp_status,"
+      "qp_iterations,flags,d_hat1,d_hat2,d_hat3,u_c1,u_c2,u_c3,tracking_error";
+  for (int i = 1; i <= rule_count; ++i) h += fmt::format(",mu_{}", i);
+  return h;
+}
+
+void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {
+  const int rules = run_rule_count(trajectory);
+  out << trajectory_csv_header(rules) << '\n';
+  fmt::memory_buffer row;
+  for (const TrajectorySample& s : trajectory.samples) {
+    row.clear();
+    auto it = std::back_inserter(row);
+    const StepDiagnostics& d = s.diagnostics;
+    fmt::format_to(it, "{}", s.t_s);
+    for (int i = 0; i < kStateDim; ++i) fmt::format_to(it, ",{}", s.x(i));
+    for (int i = 0; i < 3; ++i) fmt::format_to(it, ",{}", s.reference(i));
+    for (int i = 0; i < 3; ++i) fmt::format_to(it, ",{}", s.command(i));
+    for (int i = 0; i < 3; ++i) fmt::format_to(it, ",{}", s.applied(i));
+    for (int i = 0; i < 3; ++i) fmt::format_to(it, ",{}", s.disturbance(i));
+    fmt::format_to(it, ",{},{},{},{},{}", d.horizon, d.control_horizon, solve_status_name(d.solve_status),
+                   d.qp_iterations, static_cast<std::uint32_t>(d.flags));
+    for (int i = 0; i < 3; ++i) {
+      if (d.disturbance_estimate_valid) {
+        fmt::format_to(it, ",{}", d.disturbance_estimate(i));
+      } else {
+        fmt::format_to(it, ",");
+      }
+    }
+    for (int i = 0; i < 3; ++i) fmt::format_to(it, ",{}", d.optimiser_command(i));
+    if (std::isfinite(d.tracking_error)) {
+      fmt::format_to(it, ",{}", d.tracking_error);
+    } else {
+      fmt::format_to(it, ",");
+    }
+    for (int i = 0; i < rules; ++i) {
+      if (i < d.rule_count) {
+        fmt::format_to(it, ",{}", d.memberships[static_cast<std::size_t>(i)]);
+      } else {
+        fmt::format_to(it, ",");
+      }
+    }
+    row.push_back('\n');
+    out.write(row.data(), static_cast<std::streamsize>(row.size()));
+  }
+}
+
+namespace {
+
+nlohmann::json run_json(const RunRecord& run) {
+  const RunMetrics& m = run.metrics;
+  nlohmann::json j;
+  j["label"] = run.spec->label;
+  j["type"] = controller_kind_name(run.spec->kind);
+  j["rmse_rad"] = {{"phi", m.rmse(0)}, {"theta", m.rmse(1)}, {"psi", m.rmse(2)}};
+  j["settling_time_s"] = m.settling.settled ? nlohmann::json(m.settling.time_s) : nlohmann::json(nullptr);
+  j["settled"] = m.settling.settled;
+  j["control_effort_N2m2s"] = m.control_effort;
+  j["saturation_fraction"] = {{"u1", m.saturation.per_channel(0)},
+                              {"u2", m.saturation.per_channel(1)},
+                              {"u3", m.saturation.per_channel(2)},
+                              {"any", m.saturation.any}};
+  // Solver and horizon statistics from the diagnostics.
+  std::map<std::string, int> statuses;
+  long iterations = 0;
+  int max_iterations = 0, solves = 0, min_np = 0, max_np = 0, faults = 0;
+  double np_sum = 0.0;
+  for (const TrajectorySample& s : run.trajectory.samples) {
+    const StepDiagnostics& d = s.diagnostics;
+    statuses[solve_status_name(d.solve_status)] += 1;
+    if (d.solve_status != SolveStatus::not_run) {
+      ++solves;
+      iterations += d.qp_iterations;
+      max_iterations = std::max(max_iterations, d.qp_iterations);
+    }
+    if (d.horizon > 0) {
+      min_np = min_np == 0 ? d.horizon : std::min(min_np, d.horizon);
+      max_np = std::max(max_np, d.horizon);
+      np_sum += d.horizon;
+    }
+    if (has_flag(d.flags, StepFlag::non_finite_measurement) || has_flag(d.flags, StepFlag::qp_not_optimal)) ++faults;
+  }
+  j["solve_status_counts"] = statuses;
+  j["qp_iterations"] = {{"mean", solves > 0 ? static_cast<double>(iterations) / solves : 0.0},
+                        {"max", max_iterations}};
+  if (max_np > 0) {
+    j["horizon"] = {{"min", min_np}, {"max", max_np}, {"mean", np_sum / static_cast<double>(run.trajectory.size())}};
+  }
+  j["fault_steps"] = faults;
+  j["samples"] = run.trajectory.size();
+  return j;
+}
+
+}  // namespace
+
+std::string timing_json(const Scenario& scenario, const std::vector<RunRecord>& runs) {
+  nlohmann::json j;
+  j["scenario"] = scenario.name;
+  j["note"] = "wall time of each controller step() measured by the runner; differs between runs";
+  for (const RunRecord& run : runs) {
+    const TimingStats& t = run.metrics.step_time;
+    j["step_time_us"][run.spec->label] = {
+        {"mean", t.mean_s * 1e6}, {"median", t.median_s * 1e6}, {"p99", t.p99_s * 1e6}, {"max", t.max_s * 1e6}};
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string run_metrics_json(const RunRecord& run, int indent) { return run_json(run).dump(indent); }
+
+std::string scenario_metrics_json(const Scenario& scenario, const std::vector<RunRecord>& runs) {
+  nlohmann::json j;
+  j["scenario"] = scenario.name;
+  j["version"] = kVersion;
+  j["seed"] = scenario.seed;
+  j["runs"] = nlohmann::json::array();
+  for (const RunRecord& run : runs) j["runs"].push_back(run_json(run));
+  return j.dump(2) + "\n";
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path temporary = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path.string() + ": cannot be written: " + std::strerror(errno));
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(temporary);
+      throw std::runtime_error(path.string() + ": write failed: " + std::strerror(errno));
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(path.string() + ": cannot be renamed into place: " + ec.message());
+  }
+}
+
+}  // namespace afmpc::io

@@ -1,0 +1,37 @@
+#include "afmpc/report/scenario_runner.hpp"
+
+#include "afmpc/model/input_bounds.hpp"
+#include "afmpc/sim/controller_factory.hpp"
+
+namespace afmpc {
+
+std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vector<std::string>& labels) {
+  std::vector<const ControllerSpec*> selected;
+  for (const std::string& label : labels) {
+    const ControllerSpec* spec = scenario.find_controller(label);
+    if (spec == nullptr) {
+      std::string known;
+      for (const ControllerSpec& c : scenario.controllers) known += (known.empty() ? "" : ", ") + c.label;
+      throw ParameterError("controller", "one of " + known, "'" + label + "' is not a controller of " + scenario.name);
+    }
+    selected.push_back(spec);
+  }
+  if (labels.empty()) {
+    for (const ControllerSpec& c : scenario.controllers) selected.push_back(&c);
+  }
+  const ClosedLoopSetup setup = closed_loop_setup(scenario);
+  const InputBounds bounds = input_bounds(scenario.nominal);
+  std::vector<io::RunRecord> runs;
+  for (const ControllerSpec* spec : selected) {
+    auto controller = make_controller(*spec, scenario);
+    io::RunRecord run;
+    run.spec = spec;
+    run.trajectory = run_closed_loop(setup, *controller);
+    run.trajectory.controller_name = spec->label;
+    run.metrics = compute_metrics(run.trajectory, bounds);
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+}  // namespace afmpc
