@@ -7,6 +7,7 @@
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/version.hpp"
 #include "exit_codes.hpp"
+#include "reproduce_command.hpp"
 #include "run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("afmpc ") + afmpc::kVersion);
   app.require_subcommand(1);
   add_run_command(app);
+  add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -1,0 +1,46 @@
+#include "reproduce_command.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+#include "afmpc/report/reproduction.hpp"
+#include "exit_codes.hpp"
+
+namespace afmpc::cli {
+namespace {
+
+struct ReproduceOptions {
+  std::string out = "results";
+  std::string scenarios = AFMPC_SCENARIO_DIR;
+};
+
+int reproduce(const ReproduceOptions& o) {
+  ReproductionOptions options;
+  options.scenario_dir = o.scenarios;
+  options.out_dir = o.out;
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (terminal) {
+    options.progress = [](std::string_view what) { std::cerr << "\r\33[2Kafmpc reproduce: running " << what << std::flush; };
+  }
+  const auto experiments = run_experiments(options);
+  if (terminal) std::cerr << "\r\33[2K";
+  write_reproduction(options, experiments);
+  std::cout << "report: " << (options.out_dir / "report.md").string() << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void add_reproduce_command(CLI::App& app) {
+  auto options = std::make_shared<ReproduceOptions>();
+  CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's experiments E1-E4 and write the report");
+  cmd->add_option("--out", options->out, "Output folder")->capture_default_str();
+  cmd->add_option("--scenarios", options->scenarios, "Folder of experiment scenarios e*.yaml")
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
+  cmd->callback([options]() { throw CLI::RuntimeError(reproduce(*options)); });
+}
+
+}  // namespace afmpc::cli

@@ -1,0 +1,39 @@
+#pragma once
+/// The paper reproduction: runs the experiment scenarios and writes the report (paper §5).
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "afmpc/io/run_output.hpp"
+#include "afmpc/sim/scenario.hpp"
+
+namespace afmpc {
+
+/// One experiment: its scenario file, the scenario and every controller's run.
+struct ExperimentResult {
+  std::string id;  ///< "E1" .. "E4": the scenario name up to its first '-'
+  std::filesystem::path file;
+  Scenario scenario;
+  std::vector<io::RunRecord> runs;
+};
+
+struct ReproductionOptions {
+  std::filesystem::path scenario_dir;  ///< holds e*.yaml, one file per experiment
+  std::filesystem::path out_dir;       ///< report.md, summary.json, <experiment>/<controller>.csv
+  std::function<void(std::string_view)> progress;  ///< called before each run (may be empty)
+};
+
+/// Loads every `e*.yaml` of the scenario folder (sorted by name) and runs all its controllers.
+/// Throws io::ConfigError for a bad file, before any run starts.
+std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options);
+
+/// The report in Markdown: one table per paper table with the paper's figure, ours and the
+/// ratio ours/paper; the paper's claims checked against our numbers; solve times; settings.
+std::string reproduction_report(const std::vector<ExperimentResult>& experiments);
+
+/// Writes report.md, summary.json and each run's CSV to options.out_dir (atomically per file).
+void write_reproduction(const ReproductionOptions& options, const std::vector<ExperimentResult>& experiments);
+
+}  // namespace afmpc

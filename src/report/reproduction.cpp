@@ -1,0 +1,180 @@
+#include "afmpc/report/reproduction.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "afmpc/io/scenario_file.hpp"
+#include "afmpc/report/paper_results.hpp"
+#include "afmpc/report/scenario_runner.hpp"
+#include "afmpc/version.hpp"
+
+namespace afmpc {
+namespace {
+
+std::string experiment_id(const Scenario& s) { return s.name.substr(0, s.name.find('-')); }
+
+const io::RunRecord* find_run(const ExperimentResult& e, std::string_view label) {
+  for (const io::RunRecord& r : e.runs) {
+    if (r.spec->label == label) return &r;
+  }
+  return nullptr;
+}
+
+std::string rmse_table(const ExperimentResult& e) {
+  std::string out =
+      "| controller | phi RMSE (ours) | paper | ratio | theta RMSE (ours) | paper | ratio | psi RMSE (ours) | paper | "
+      "ratio |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const io::RunRecord& run : e.runs) {
+    const auto paper = paper_rmse(e.id, run.spec->label);
+    out += "| " + run.spec->label;
+    for (int c = 0; c < 3; ++c) {
+      const double ours = run.metrics.rmse(c);
+      if (paper) {
+        out += fmt::format(" | {:.4f} | {:.4f} | {:.2f}", ours, paper->rmse[static_cast<std::size_t>(c)],
+                           ours / paper->rmse[static_cast<std::size_t>(c)]);
+      } else {
+        out += fmt::format(" | {:.4f} | – | –", ours);
+      }
+    }
+    out += " |\n";
+  }
+  return out;
+}
+
+std::string settling_table(const ExperimentResult& e) {
+  std::string out = "| controller | Np | roll settling time [s] (ours) | paper | ratio | phi RMSE |\n|---|---|---|---|---|---|\n";
+  for (const io::RunRecord& run : e.runs) {
+    const bool fixed = run.spec->kind != ControllerKind::pid && run.spec->mpc.horizon.rule == HorizonRule::fixed;
+    const int np = run.spec->mpc.horizon.initial;
+    std::string paper = "–", ratio = "–";
+    const SettlingTime& st = run.metrics.settling;
+    if (fixed) {
+      for (const PaperSettlingRow& row : kPaperE1) {
+        if (row.horizon == np) {
+          paper = fmt::format("≈ {:.1f}", row.settling_time_s);
+          if (st.settled) ratio = fmt::format("{:.2f}", st.time_s / row.settling_time_s);
+        }
+      }
+    }
+    out += fmt::format("| {} | {} | {} | {} | {} | {:.4f} |\n", run.spec->label, fixed ? std::to_string(np) : "adaptive",
+                       st.settled ? fmt::format("{:.1f}", st.time_s) : "never", paper, ratio, run.metrics.rmse(0));
+  }
+  return out;
+}
+
+/// "DO-AFMPC has the lowest RMSE in every channel" and the paper's percentages, checked.
+std::string claims(const ExperimentResult& e) {
+  std::string out;
+  const io::RunRecord* best = find_run(e, "do-afmpc");
+  if (best != nullptr) {
+    bool lowest = true;
+    for (const io::RunRecord& r : e.runs) {
+      for (int c = 0; c < 3; ++c) {
+        if (&r != best && r.metrics.rmse(c) < best->metrics.rmse(c)) lowest = false;
+      }
+    }
+    out += fmt::format("- \"DO-AFMPC has the lowest RMSE in every channel\": **{}**.\n",
+                       lowest ? "confirmed" : "not confirmed");
+  }
+  const io::RunRecord* af = find_run(e, "afmpc");
+  const io::RunRecord* mpc = find_run(e, "mpc");
+  if (e.id == "E3" && best && af && mpc) {
+    const double vs_af = 1.0 - best->metrics.rmse(0) / af->metrics.rmse(0);
+    const double vs_mpc = 1.0 - best->metrics.rmse(0) / mpc->metrics.rmse(0);
+    out += fmt::format(
+        "- \"roll RMSE 36 % below AFMPC\": ours {:.0f} % → **{}**; \"54 % below MPC\": ours {:.0f} % → **{}** "
+        "(confirmed when ours is at least the paper's figure).\n",
+        100 * vs_af, vs_af >= 0.36 ? "confirmed" : "not confirmed", 100 * vs_mpc,
+        vs_mpc >= 0.54 ? "confirmed" : "not confirmed");
+  }
+  if (e.id == "E1") {
+    std::vector<std::pair<int, double>> fixed;
+    for (const io::RunRecord& r : e.runs) {
+      if (r.spec->kind != ControllerKind::pid && r.spec->mpc.horizon.rule == HorizonRule::fixed &&
+          r.metrics.settling.settled) {
+        fixed.emplace_back(r.spec->mpc.horizon.initial, r.metrics.settling.time_s);
+      }
+    }
+    std::sort(fixed.begin(), fixed.end());
+    bool falling = fixed.size() >= 2;
+    for (std::size_t i = 1; i < fixed.size(); ++i) falling = falling && fixed[i].second < fixed[i - 1].second;
+    out += fmt::format("- \"settling time falls as Np grows\": **{}**.\n", falling ? "confirmed" : "not confirmed");
+  }
+  return out;
+}
+
+std::string timing_table(const ExperimentResult& e) {
+  std::string out = "| controller | median step [us] | p99 [us] | max [us] |\n|---|---|---|---|\n";
+  for (const io::RunRecord& r : e.runs) {
+    const TimingStats& t = r.metrics.step_time;
+    out += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} |\n", r.spec->label, t.median_s * 1e6, t.p99_s * 1e6,
+                       t.max_s * 1e6);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(options.scenario_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.size() > 5 && name[0] == 'e' && entry.path().extension() == ".yaml") {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<ExperimentResult> experiments;
+  for (const auto& file : files) {  // load all first: a bad file fails before any run
+    ExperimentResult e;
+    e.file = file;
+    e.scenario = io::load_scenario(file);
+    e.id = experiment_id(e.scenario);
+    experiments.push_back(std::move(e));
+  }
+  for (ExperimentResult& e : experiments) {
+    for (const ControllerSpec& spec : e.scenario.controllers) {
+      if (options.progress) options.progress(e.id + " " + spec.label);
+      auto runs = run_scenario(e.scenario, {spec.label});
+      e.runs.push_back(std::move(runs.front()));
+    }
+  }
+  return experiments;
+}
+
+std::string reproduction_report(const std::vector<ExperimentResult>& experiments) {
+  std::string out = "# Reproduction of DO-AFMPC (paper §5)\n\n";
+  out += fmt::format("Produced by `afmpc reproduce` (afmpc {}). Experiments as defined in SCENARIOS.md; ratio = ours / paper.\n\n",
+                     kVersion);
+  for (const ExperimentResult& e : experiments) {
+    out += fmt::format("## {} — {}\n\n{}\n\nScenario file: `{}`, seed {}.\n\n", e.id, e.scenario.name,
+                       e.scenario.description, e.file.filename().string(), e.scenario.seed);
+    out += e.id == "E1" ? settling_table(e) : rmse_table(e);
+    out += fmt::format("\n{}\n### Step time\n\n{}\n", claims(e), timing_table(e));
+  }
+  return out;
+}
+
+void write_reproduction(const ReproductionOptions& options, const std::vector<ExperimentResult>& experiments) {
+  std::filesystem::create_directories(options.out_dir);
+  nlohmann::json summary;
+  summary["version"] = kVersion;
+  for (const ExperimentResult& e : experiments) {
+    const auto dir = options.out_dir / e.id;
+    std::filesystem::create_directories(dir);
+    for (const io::RunRecord& run : e.runs) {
+      std::ostringstream csv;
+      io::write_trajectory_csv(csv, run.trajectory);
+      io::write_file_atomically(dir / (run.spec->label + ".csv"), csv.str());
+    }
+    io::write_file_atomically(dir / "scenario.resolved.yaml", io::scenario_to_yaml(e.scenario));
+    summary["experiments"][e.id] = nlohmann::json::parse(io::scenario_metrics_json(e.scenario, e.runs));
+  }
+  io::write_file_atomically(options.out_dir / "summary.json", summary.dump(2) + "\n");
+  io::write_file_atomically(options.out_dir / "report.md", reproduction_report(experiments));
+}
+
+}  // namespace afmpc
