@@ -1,6 +1,7 @@
 #include "afmpc/model/quadrotor_params.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace afmpc {
