@@ -1,0 +1,366 @@
+// Analytic, degenerate, failure-status, shared-instance and allocation tests of the QP solver.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+#include <filesystem>
+
+#include "afmpc/io/qp_format.hpp"
+#include "afmpc/qp/solver.hpp"
+#include "random_qp.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace afmpc::qp {
+namespace {
+
+constexpr double kKktTolerance = 1e-9;
+
+Eigen::VectorXd x_of(const Solver& s) { return s.result().x; }
+
+/// min 1/2 ||x||^2 - c'x with the given bounds/rows (H = I), n = 2.
+Problem identity_qp(int m, double c0, double c1) {
+  Problem p = Problem::sized(2, m);
+  p.hessian.setIdentity();
+  p.gradient << -c0, -c1;
+  return p;
+}
+
+TEST(QpSolver, UnconstrainedEqualsCholeskySolution) {
+  test::Rng rng(1);
+  for (int n : {1, 5, 9, 30}) {
+    Problem p = Problem::sized(n, 0);
+    p.hessian = test::random_spd(rng, n, 0.2);
+    for (int i = 0; i < n; ++i) p.gradient[i] = rng.uniform(-3, 3);
+    Solver s(n, 0);
+    ASSERT_EQ(s.solve(p), Status::optimal);
+    const Eigen::VectorXd expected = p.hessian.llt().solve(-p.gradient);
+    EXPECT_LT((x_of(s) - expected).cwiseAbs().maxCoeff(), 1e-12 * (1 + expected.cwiseAbs().maxCoeff()));
+    EXPECT_EQ(s.result().iterations, 0);
+    EXPECT_EQ(s.result().active_set_size, 0);
+  }
+}
+
+TEST(QpSolver, TwoSidedRowAndBoundSignConvention) {
+  // min 1/2||x||^2 - 3 x0 - 3 x1, x0 <= 1 (bound), -1 <= x0 + x1 <= 2 (row)
+  // The upper row side is active: x = (1, 1), x - c + lam_a (1, 1) = 0 gives lam_a = 2, and the
+  // bound x0 <= 1 holds with equality at a zero multiplier.
+  Problem p = identity_qp(1, 3, 3);
+  p.variable_upper[0] = 1.0;
+  p.constraint_matrix << 1, 1;
+  p.constraint_lower << -1;
+  p.constraint_upper << 2;
+  Solver s(2, 1);
+  ASSERT_EQ(s.solve(p), Status::optimal);
+  EXPECT_NEAR(s.result().x[0], 1.0, 1e-14);
+  EXPECT_NEAR(s.result().x[1], 1.0, 1e-14);
+  EXPECT_NEAR(s.result().multipliers_constraint[0], 2.0, 1e-14);  // upper side active: lambda > 0
+  EXPECT_EQ(s.result().activity_constraint[0], Activity::upper);
+  // Mirror: lower side active gives a negative multiplier.
+  p.gradient << 3, 3;
+  p.constraint_upper << 2;
+  p.constraint_lower << -2;
+  ASSERT_EQ(s.solve(p), Status::optimal);
+  EXPECT_NEAR(s.result().multipliers_constraint[0], -2.0, 1e-14);
+  EXPECT_EQ(s.result().activity_constraint[0], Activity::lower);
+  EXPECT_LT(kkt_residuals(p, s.result()).worst(), kKktTolerance);
+}
+
+TEST(QpSolver, DuplicatedConstraintsAreHandled) {
+  // GIVEN the same active row three times and its bound-equivalent (x0 >= 2 as a bound, too)
+  Problem p = identity_qp(3, 0, 0);
+  p.constraint_matrix << 1, 0, 1, 0, 1, 0;
+  p.constraint_lower << 2, 2, 2;
+  p.variable_lower[0] = 2;
+  Solver s(2, 3);
+  ASSERT_EQ(s.solve(p), Status::optimal);
+  EXPECT_NEAR(s.result().x[0], 2.0, 1e-14);
+  EXPECT_NEAR(s.result().x[1], 0.0, 1e-14);
+  EXPECT_LT(kkt_residuals(p, s.result()).worst(), kKktTolerance);
+}
+
+TEST(QpSolver, RedundantEqualitiesAreHandled) {
+  // x0 + x1 = 1, x0 - x1 = 0, 2 x0 = 1 (the third is the sum of the first two), x1 fixed by bound
+  Problem p = identity_qp(3, 5, -2);
+  p.constraint_matrix << 1, 1, 1, -1, 2, 0;
+  p.constraint_lower << 1, 0, 1;
+  p.constraint_upper << 1, 0, 1;
+  p.variable_lower[1] = p.variable_upper[1] = 0.5;
+  Solver s(2, 3);
+  for (const Start start : {Start::cold, Start::warm}) {
+    ASSERT_EQ(s.solve(p, start), Status::optimal);
+    EXPECT_NEAR(s.result().x[0], 0.5, 1e-14);
+    EXPECT_NEAR(s.result().x[1], 0.5, 1e-14);
+    EXPECT_LT(kkt_residuals(p, s.result()).worst(), kKktTolerance);
+  }
+}
+
+TEST(QpSolver, ConstraintActiveAtZeroMultiplier) {
+  // The unconstrained minimiser (1, 1) lies exactly on x0 <= 1 and on x0 + x1 >= 2.
+  Problem p = identity_qp(1, 1, 1);
+  p.variable_upper[0] = 1.0;
+  p.constraint_matrix << 1, 1;
+  p.constraint_lower << 2;
+  Solver s(2, 1);
+  ASSERT_EQ(s.solve(p), Status::optimal);
+  EXPECT_NEAR(s.result().x[0], 1.0, 1e-15);
+  EXPECT_NEAR(s.result().x[1], 1.0, 1e-15);
+  EXPECT_LT(kkt_residuals(p, s.result()).worst(), kKktTolerance);
+}
+
+TEST(QpSolver, InfiniteAndHugeBoundsAreIgnored) {
+  Problem p = identity_qp(2, 4, -4);
+  p.variable_lower << -kInfinity, -1e20;
+  p.variable_upper << 1e20, kInfinity;
+  p.constraint_matrix << 1, 0, 0, 1;
+  p.constraint_lower << -1e21, -kInfinity;
+  p.constraint_upper << 1e30, kInfinity;
+  Solver s(2, 2);
+  ASSERT_EQ(s.solve(p), Status::optimal);
+  EXPECT_EQ(s.result().x[0], 4.0);
+  EXPECT_EQ(s.result().x[1], -4.0);
+  EXPECT_EQ(s.result().active_set_size, 0);
+}
+
+TEST(QpSolver, IllConditionedHessianCond1e10) {
+  // GIVEN H = Q diag(1 .. 1e10) Q' (cond 1e10), n = 9, with active bounds and rows
+  test::Rng rng(5);
+  const int n = 9;
+  Eigen::MatrixXd M(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) M(i, j) = rng.uniform(-1, 1);
+  const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(M).householderQ();
+  Eigen::VectorXd eig(n);
+  for (int i = 0; i < n; ++i) eig[i] = std::pow(10.0, 10.0 * i / (n - 1));
+  Solver s(n, 2 * n);
+  for (int trial = 0; trial < 20; ++trial) {
+    auto qp = test::random_qp(rng, n, 2 * n);
+    qp.problem.hessian = Q * eig.asDiagonal() * Q.transpose();
+    qp.problem.hessian = 0.5 * (qp.problem.hessian + qp.problem.hessian.transpose()).eval();
+    // (x* of the generator is no longer the optimum with the new H; the KKT residuals judge.)
+    ASSERT_EQ(s.solve(qp.problem), Status::optimal) << trial;
+    const auto k = kkt_residuals(qp.problem, s.result());
+    EXPECT_LT(k.worst(), kKktTolerance)
+        << trial << " stat " << k.stationarity << " prim " << k.primal_feasibility;
+  }
+}
+
+TEST(QpSolver, InfeasibleProblemsAreReported) {
+  Solver s(3, 4);
+  // (a) bounds contradict a row: x0 + x1 >= 3 with x <= 1
+  Problem a = identity_qp(1, 0, 0);
+  a.constraint_matrix << 1, 1;
+  a.constraint_lower << 3;
+  a.variable_upper << 1, 1;
+  EXPECT_EQ(s.solve(a), Status::primal_infeasible);
+  EXPECT_FALSE(s.result().primal_feasible);
+  // (b) conflicting equalities x0 + x1 = 1 and x0 + x1 = 2
+  Problem b = identity_qp(2, 0, 0);
+  b.constraint_matrix << 1, 1, 1, 1;
+  b.constraint_lower << 1, 2;
+  b.constraint_upper << 1, 2;
+  EXPECT_EQ(s.solve(b), Status::primal_infeasible);
+  // (c) equality conflicting with equal bounds: x0 = x1 = 0 and x0 + x1 = 1
+  Problem c = identity_qp(1, 0, 0);
+  c.variable_lower << 0, 0;
+  c.variable_upper << 0, 0;
+  c.constraint_matrix << 1, 1;
+  c.constraint_lower << 1;
+  c.constraint_upper << 1;
+  EXPECT_EQ(s.solve(c), Status::primal_infeasible);
+  // (d) two rows with the same normal and disjoint ranges: a'x >= 1 and a'x <= -1
+  Problem d = identity_qp(2, 0, 0);
+  d.constraint_matrix << 1, -2, 1, -2;
+  d.constraint_lower << 1, -kInfinity;
+  d.constraint_upper << kInfinity, -1;
+  EXPECT_EQ(s.solve(d), Status::primal_infeasible);
+  // (e) lb > ub given directly, and lA > uA
+  Problem e = identity_qp(0, 0, 0);
+  e.variable_lower << 1, 0;
+  e.variable_upper << 0, 0;
+  EXPECT_EQ(s.solve(e), Status::primal_infeasible);
+  Problem f = identity_qp(1, 0, 0);
+  f.constraint_lower << 1;
+  f.constraint_upper << 0;
+  f.constraint_matrix << 1, 0;
+  EXPECT_EQ(s.solve(f), Status::primal_infeasible);
+  // (f) three variables, a triangle of rows that cannot hold together
+  Problem g = Problem::sized(3, 3);
+  g.hessian.setIdentity();
+  g.constraint_matrix << 1, 1, 0, 0, 1, 1, 1, 0, 1;
+  g.constraint_lower << 2, 2, -kInfinity;
+  g.constraint_upper << kInfinity, kInfinity, 1;
+  g.variable_upper << 0.5, 1, 0.5;  // x0 + x1 <= 1.5 < 2
+  EXPECT_EQ(s.solve(g), Status::primal_infeasible);
+  // Warm solve after an infeasible one is still correct.
+  Problem ok = identity_qp(1, 1, 1);
+  ok.constraint_matrix << 1, 1;
+  EXPECT_EQ(s.solve(ok, Start::warm), Status::optimal);
+}
+
+TEST(QpSolver, RandomInfeasibleProblemsAreNeverReportedOptimal) {
+  // GIVEN a feasible random QP plus one row a'x >= a'x* + 1 whose a is a copy of an equality row
+  // (x* satisfies a'x = a'x*): contradiction THEN primal_infeasible.
+  Solver s(20, 81);
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    test::Rng rng(test::trial_seed(99, static_cast<std::uint64_t>(trial)));
+    const int n = rng.integer(2, 20);
+    const int m = rng.integer(1, 4 * n);
+    auto qp = test::random_qp(rng, n, m);
+    Problem& p = qp.problem;
+    Problem q = Problem::sized(n, m + 1);
+    q.hessian = p.hessian;
+    q.gradient = p.gradient;
+    q.constraint_matrix.topRows(m) = p.constraint_matrix;
+    q.constraint_lower.head(m) = p.constraint_lower;
+    q.constraint_upper.head(m) = p.constraint_upper;
+    q.variable_lower = p.variable_lower;
+    q.variable_upper = p.variable_upper;
+    // The new row equals row 0 and asks for a side beyond row 0's opposite bound.
+    q.constraint_matrix.row(m) = p.constraint_matrix.row(0);
+    if (std::isfinite(p.constraint_upper[0])) {
+      q.constraint_lower[m] = p.constraint_upper[0] + 0.5;
+    } else if (std::isfinite(p.constraint_lower[0])) {
+      q.constraint_upper[m] = p.constraint_lower[0] - 0.5;
+    } else {
+      continue;
+    }
+    EXPECT_EQ(s.solve(q), Status::primal_infeasible) << "trial " << trial;
+    EXPECT_FALSE(s.result().primal_feasible);
+    ++checked;
+  }
+  EXPECT_GT(checked, 200);
+}
+
+TEST(QpSolver, NotPositiveDefiniteHessianIsReported) {
+  Solver s(3, 0);
+  Problem p = Problem::sized(3, 0);
+  p.hessian << 1, 2, 0, 2, 1, 0, 0, 0, 1;  // eigenvalues 3, -1, 1
+  EXPECT_EQ(s.solve(p), Status::not_positive_definite);
+  p.hessian.setZero();  // semidefinite
+  EXPECT_EQ(s.solve(p), Status::not_positive_definite);
+  p.hessian = -Eigen::MatrixXd::Identity(3, 3);
+  EXPECT_EQ(s.solve(p), Status::not_positive_definite);
+  // Hessian::unchanged after a failure refactorises rather than reusing a stale factor.
+  p.hessian.setIdentity();
+  EXPECT_EQ(s.solve(p, Start::warm, Hessian::unchanged), Status::optimal);
+}
+
+TEST(QpSolver, IterationCapReportsLastIterateAndItsFeasibility) {
+  // GIVEN a QP needing several iterations and a cap of 1
+  test::Rng rng(11);
+  const auto qp = test::random_qp(rng, 10, 30);
+  Solver full(10, 30);
+  ASSERT_EQ(full.solve(qp.problem), Status::optimal);
+  ASSERT_GT(full.result().iterations, 2);
+  for (int cap = 1; cap < full.result().iterations; ++cap) {
+    Settings settings;
+    settings.max_iterations = cap;
+    Solver s(10, 30, settings);
+    ASSERT_EQ(s.solve(qp.problem), Status::iteration_limit) << cap;
+    EXPECT_EQ(s.result().iterations, cap);
+    // The feasibility flag agrees with an independent check of the returned x.
+    const auto k = kkt_residuals(qp.problem, s.result());
+    EXPECT_EQ(s.result().primal_feasible, k.primal_feasibility <= settings.feasibility_tolerance) << cap;
+    EXPECT_EQ(s.result().x.size(), 10);
+  }
+  // A problem that needs no iteration is optimal (and feasible) even with a cap of 1.
+  Settings one;
+  one.max_iterations = 1;
+  Solver s(10, 30, one);
+  Problem easy = qp.problem;
+  easy.constraint_lower.setConstant(-kInfinity);
+  easy.constraint_upper.setConstant(kInfinity);
+  easy.variable_lower.setConstant(-kInfinity);
+  easy.variable_upper.setConstant(kInfinity);
+  EXPECT_EQ(s.solve(easy), Status::optimal);  // no iteration needed
+  EXPECT_TRUE(s.result().primal_feasible);
+}
+
+TEST(QpSolver, OversizedProblemIsInvalidNotAThrow) {
+  Solver s(2, 1);
+  Problem p = Problem::sized(3, 0);
+  p.hessian.setIdentity();
+  EXPECT_EQ(s.solve(p), Status::invalid_problem);
+  Problem q = Problem::sized(2, 2);
+  q.hessian.setIdentity();
+  EXPECT_EQ(s.solve(q), Status::invalid_problem);
+  EXPECT_THROW(Solver(0, 0), std::invalid_argument);
+  EXPECT_THROW(Solver(kMaxVariables + 1, 0), std::invalid_argument);
+  EXPECT_THROW(Solver(3, -1), std::invalid_argument);
+}
+
+TEST(QpSolver, SolveAllocatesNothing) {
+  // GIVEN a solver sized for n = 30, m = 120 and problems of several sizes (built beforehand)
+  test::Rng rng(3);
+  std::vector<Problem> problems;
+  for (int k = 0; k < 20; ++k) {
+    const int n = rng.integer(1, 30);
+    problems.push_back(test::random_qp(rng, n, rng.integer(0, 4 * n)).problem);
+  }
+  Problem infeasible = identity_qp(2, 0, 0);
+  infeasible.constraint_matrix << 1, 1, 1, 1;
+  infeasible.constraint_lower << 1, 2;
+  infeasible.constraint_upper << 1, 2;
+  Problem indefinite = Problem::sized(3, 0);
+  indefinite.hessian = -Eigen::MatrixXd::Identity(3, 3);
+  Solver s(30, 120);
+  Settings capped;
+  capped.max_iterations = 1;
+  Solver c(30, 120, capped);
+  // WHEN solving cold, warm, infeasible, indefinite and capped problems THEN no allocation.
+  test::AllocationCounter counter;
+  int optimal = 0;
+  for (const auto& p : problems) {
+    optimal += s.solve(p) == Status::optimal;
+    optimal += s.solve(p, Start::warm, Hessian::unchanged) == Status::optimal;
+    c.solve(p);
+  }
+  const Status si = s.solve(infeasible);
+  const Status sn = s.solve(indefinite);
+  const Status sc = c.solve(problems[0]);
+  const auto allocations = counter.allocations();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(optimal, 40);
+  EXPECT_EQ(si, Status::primal_infeasible);
+  EXPECT_EQ(sn, Status::not_positive_definite);
+  (void)sc;
+}
+
+std::vector<std::filesystem::path> instance_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(AFMPC_SHARED_DIR) / "qp-instances")) {
+    if (e.path().extension() == ".qps") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(QpSolverInstances, EverySharedInstanceSolvesOptimalColdAndWarm) {
+  const auto files = instance_files();
+  ASSERT_GE(files.size(), 5u);
+  for (const auto& file : files) {
+    const auto problems = io::read_qp_file(file);
+    ASSERT_FALSE(problems.empty());
+    Solver cold(problems[0].num_variables(), problems[0].num_constraints());
+    Solver warm(problems[0].num_variables(), problems[0].num_constraints());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      const auto& p = problems[k];
+      ASSERT_EQ(cold.solve(p), Status::optimal) << file << " #" << k + 1;
+      const bool same_h = k > 0 && p.hessian == problems[k - 1].hessian;
+      ASSERT_EQ(warm.solve(p, Start::warm, same_h ? Hessian::unchanged : Hessian::changed), Status::optimal)
+          << file << " #" << k + 1;
+      const double kc = kkt_residuals(p, cold.result()).worst();
+      const double kw = kkt_residuals(p, warm.result()).worst();
+      ASSERT_LT(kc, kKktTolerance) << file << " #" << k + 1;
+      ASSERT_LT(kw, kKktTolerance) << file << " #" << k + 1;
+      worst = std::max({worst, kc, kw});
+    }
+    std::printf("%s: %zu QPs, worst KKT %.3g\n", file.filename().c_str(), problems.size(), worst);
+  }
+}
+
+}  // namespace
+}  // namespace afmpc::qp
