@@ -1,0 +1,70 @@
+#pragma once
+/// The Takagi-Sugeno fuzzy attitude model of paper §3: local affine models at operating points
+/// of (phi, theta), blended with normalised Gaussian memberships.
+#include <span>
+#include <vector>
+
+#include "afmpc/fuzzy/discrete_affine_model.hpp"
+#include "afmpc/fuzzy/fuzzy_config.hpp"
+#include "afmpc/model/quadrotor_params.hpp"
+#include "afmpc/model/types.hpp"
+
+namespace afmpc {
+
+/// Largest number of rules a FuzzyModelConfig admits (7 x 7 grid).
+inline constexpr int kMaxFuzzyRules = 49;
+
+/// One rule's premise: the operating point (phi_i, theta_i) [rad].
+struct OperatingPoint {
+  double phi_rad = 0.0;
+  double theta_rad = 0.0;
+};
+
+/// T-S model x_{k+1} = sum_i mu_i(z_k) (A_i x_k + B_i u_k + R_i), z = (phi, theta) (paper §3).
+///
+/// Rule i linearises the nonlinear dynamics of paper §1 at x0 = [phi_i, 0, theta_i, 0, 0, 0],
+/// u0 = 0 (AffineModel, with R̄_i = f(x0, u0) - A x0 - B u0) and discretises it with the
+/// configured method. Rules are ordered phi-major: i = i_phi * n_theta + i_theta.
+///
+/// Memberships (normalised products of 1-D Gaussians):
+///   w_i(z) = exp(-((phi - phi_i)^2 + (theta - theta_i)^2) / (2 sigma^2)),  mu_i = w_i / sum_j w_j,
+/// evaluated as exp(e_i - max_j e_j) so that a state far outside the grid gives the nearest rule(s)
+/// weight instead of 0/0. A single-rule model (the hover model of plain MPC) has mu_1 = 1.
+///
+/// Construction validates and precomputes every local discrete model (allocates); the hot calls
+/// memberships() and blend() are const, noexcept and allocation-free.
+class FuzzyModel {
+ public:
+  /// Throws ParameterError: params.validate(), config.validate() (fields unprefixed, as in the
+  /// config) and "ts" unless ts > 0 and finite.
+  FuzzyModel(const QuadrotorParams& nominal, double ts_s, const FuzzyModelConfig& config);
+
+  /// The single-rule hover model (phi = theta = 0) of plain MPC, through the same type.
+  static FuzzyModel hover(const QuadrotorParams& nominal, double ts_s, Discretisation method);
+
+  [[nodiscard]] int rule_count() const noexcept { return static_cast<int>(points_.size()); }
+  [[nodiscard]] const OperatingPoint& operating_point(int rule) const { return points_.at(rule); }
+  [[nodiscard]] const DiscreteAffineModel& local_model(int rule) const { return models_.at(rule); }
+  [[nodiscard]] double sample_time_s() const noexcept { return ts_s_; }
+  [[nodiscard]] double sigma_rad() const noexcept { return sigma_rad_; }
+  [[nodiscard]] Discretisation discretisation() const noexcept { return method_; }
+
+  /// mu_i(phi, theta) for i = 0 .. rule_count()-1, written to out[0 .. min(out.size(), rules)-1].
+  /// Returns false (and writes NaN) when phi or theta is not finite or so large that every
+  /// squared distance overflows; true otherwise, then every mu_i >= 0, sum mu_i = 1 (to rounding).
+  bool memberships(double phi_rad, double theta_rad, std::span<double> out) const noexcept;
+
+  /// The blended model at the premise of x: out = sum_i mu_i (A_i, B_i, R_i); the memberships are
+  /// also written to memberships_out (its first min(size, rule_count()) entries; may be empty).
+  /// Returns false when the premise is not usable (see memberships()); out is then NaN-filled.
+  bool blend(const State& x, DiscreteAffineModel& out, std::span<double> memberships_out = {}) const noexcept;
+
+ private:
+  std::vector<OperatingPoint> points_;
+  std::vector<DiscreteAffineModel> models_;
+  double ts_s_ = 0.0;
+  double sigma_rad_ = 1.0;
+  Discretisation method_ = Discretisation::zoh;
+};
+
+}  // namespace afmpc

@@ -1,0 +1,93 @@
+#include "afmpc/fuzzy/fuzzy_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "afmpc/model/dynamics.hpp"
+
+namespace afmpc {
+
+FuzzyModel::FuzzyModel(const QuadrotorParams& nominal, double ts_s, const FuzzyModelConfig& config) {
+  nominal.validate();
+  config.validate();
+  ts_s_ = ts_s;
+  sigma_rad_ = config.sigma_rad;
+  method_ = config.discretisation;
+  points_.reserve(config.phi_points_rad.size() * config.theta_points_rad.size());
+  models_.reserve(points_.capacity());
+  for (const double phi : config.phi_points_rad) {
+    for (const double theta : config.theta_points_rad) {
+      State x0 = State::Zero();
+      x0(state_index::kPhi) = phi;
+      x0(state_index::kTheta) = theta;
+      points_.push_back({phi, theta});
+      models_.push_back(discretise(linearise(nominal, x0, Input::Zero()), ts_s, config.discretisation));
+    }
+  }
+}
+
+FuzzyModel FuzzyModel::hover(const QuadrotorParams& nominal, double ts_s, Discretisation method) {
+  FuzzyModelConfig config;
+  config.phi_points_rad = {0.0};
+  config.theta_points_rad = {0.0};
+  config.discretisation = method;
+  return FuzzyModel(nominal, ts_s, config);
+}
+
+bool FuzzyModel::memberships(double phi_rad, double theta_rad, std::span<double> out) const noexcept {
+  const int rules = rule_count();
+  const std::size_t written = std::min(out.size(), static_cast<std::size_t>(rules));
+  std::array<double, kMaxFuzzyRules> exponent{};
+  double largest = -std::numeric_limits<double>::infinity();
+  const double scale = 1.0 / (2.0 * sigma_rad_ * sigma_rad_);
+  for (int i = 0; i < rules; ++i) {
+    const double dp = phi_rad - points_[i].phi_rad;
+    const double dt = theta_rad - points_[i].theta_rad;
+    exponent[i] = -(dp * dp + dt * dt) * scale;
+    largest = std::max(largest, exponent[i]);
+  }
+  // NaN premises make every comparison false (largest stays -inf); overflowing ones give -inf.
+  if (!std::isfinite(largest) || !std::isfinite(phi_rad) || !std::isfinite(theta_rad)) {
+    std::fill_n(out.begin(), written, std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
+  // exp(e_i - max) is in (0, 1] and equals 1 for the largest, so the sum is >= 1: no 0/0.
+  double sum = 0.0;
+  for (int i = 0; i < rules; ++i) {
+    exponent[i] = std::exp(exponent[i] - largest);
+    sum += exponent[i];
+  }
+  for (std::size_t i = 0; i < written; ++i) out[i] = exponent[i] / sum;
+  return true;
+}
+
+bool FuzzyModel::blend(const State& x, DiscreteAffineModel& out,
+                       std::span<double> memberships_out) const noexcept {
+  std::array<double, kMaxFuzzyRules> mu{};
+  const int rules = rule_count();
+  const bool ok = memberships(x(state_index::kPhi), x(state_index::kTheta),
+                              std::span<double>(mu.data(), static_cast<std::size_t>(rules)));
+  const std::size_t written = std::min(memberships_out.size(), static_cast<std::size_t>(rules));
+  std::copy_n(mu.begin(), written, memberships_out.begin());
+  if (!ok) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.a.setConstant(nan);
+    out.b.setConstant(nan);
+    out.r.setConstant(nan);
+    return false;
+  }
+  out.a.setZero();
+  out.b.setZero();
+  out.r.setZero();
+  for (int i = 0; i < rules; ++i) {
+    if (mu[i] == 0.0) continue;  // underflowed rules contribute exactly nothing
+    out.a += mu[i] * models_[i].a;
+    out.b += mu[i] * models_[i].b;
+    out.r += mu[i] * models_[i].r;
+  }
+  return true;
+}
+
+}  // namespace afmpc
