@@ -1,0 +1,74 @@
+#pragma once
+/// Prediction-horizon policies (paper §3.2): fixed, the adaptive rule kept within bounds, and the
+/// paper's literal unbounded rule limited only by an allocation cap.
+#include <memory>
+
+#include "afmpc/mpc/horizon_config.hpp"
+
+namespace afmpc {
+
+/// Chooses the prediction horizon Np of each step from the tracking error
+/// e(k) = ||y_k - r(t_k)||_2 [rad] (paper §3.2). Timing (SCENARIOS.md): update() is called first
+/// in step k and the Np it returns is the one the QP of step k uses.
+class HorizonPolicy {
+ public:
+  virtual ~HorizonPolicy() = default;
+
+  /// Applies the rule to e(k) and returns the new Np (in [1, capacity()]). A non-finite e(k)
+  /// carries no information: Np is left unchanged (and cap_reached() becomes false).
+  virtual int update(double tracking_error_rad) noexcept = 0;
+  /// Back to the initial Np.
+  virtual void reset() noexcept = 0;
+  /// The Np of the last update() (the initial Np before any).
+  [[nodiscard]] virtual int current() const noexcept = 0;
+  /// The largest Np this policy can return (size workspace for it).
+  [[nodiscard]] virtual int capacity() const noexcept = 0;
+  /// True when the last update() wanted a larger Np than capacity() and was clipped to it
+  /// (only the unbounded rule can; a configured maximum is a bound, not a cap).
+  [[nodiscard]] virtual bool cap_reached() const noexcept { return false; }
+};
+
+/// Np = initial for ever.
+class FixedHorizon final : public HorizonPolicy {
+ public:
+  explicit FixedHorizon(int horizon);  ///< throws ParameterError("initial", ">= 1") when < 1
+  int update(double) noexcept override { return horizon_; }
+  void reset() noexcept override {}
+  [[nodiscard]] int current() const noexcept override { return horizon_; }
+  [[nodiscard]] int capacity() const noexcept override { return horizon_; }
+
+ private:
+  int horizon_;
+};
+
+/// The paper's rule with Np kept in [minimum, maximum]:
+///   e(k) >  threshold: Np <- max(Np - alpha, minimum)   (react faster)
+///   e(k) <= threshold: Np <- min(Np + alpha, maximum)   (predict further)
+/// With report_cap, `maximum` is an allocation cap rather than a configured bound and hitting it
+/// is reported by cap_reached() (the literal, unbounded variant: minimum 1, maximum = cap).
+class AdaptiveHorizon final : public HorizonPolicy {
+ public:
+  /// Throws ParameterError (fields of HorizonConfig) unless 1 <= minimum <= initial <= maximum,
+  /// alpha >= 1, threshold > 0 and finite.
+  AdaptiveHorizon(int initial, int minimum, int maximum, double threshold_rad, int alpha, bool report_cap);
+  int update(double tracking_error_rad) noexcept override;
+  void reset() noexcept override;
+  [[nodiscard]] int current() const noexcept override { return current_; }
+  [[nodiscard]] int capacity() const noexcept override { return maximum_; }
+  [[nodiscard]] bool cap_reached() const noexcept override { return cap_reached_; }
+
+ private:
+  int initial_, minimum_, maximum_, alpha_;
+  double threshold_rad_;
+  bool report_cap_;
+  int current_;
+  bool cap_reached_ = false;
+};
+
+/// The policy of a configuration (validates it first; throws ParameterError):
+///   fixed              -> FixedHorizon(initial)
+///   adaptive           -> AdaptiveHorizon(initial, minimum, maximum, threshold, alpha, false)
+///   adaptive_unbounded -> AdaptiveHorizon(initial, 1, allocation_cap, threshold, alpha, true)
+std::unique_ptr<HorizonPolicy> make_horizon_policy(const HorizonConfig& config);
+
+}  // namespace afmpc
