@@ -10,10 +10,23 @@ enum class Compensation {
   integrated,  ///< d̂ enters the prediction; QP limits on the total command
 };
 
+/// Which recursion computes d̂ (docs/fuzzy-observer-notes.md "Observer error law").
+enum class ObserverForm {
+  /// The paper's z-form with the gain of the current step: d̂_k = K_k x_k - z_k,
+  /// z_{k+1} = z_k + K_k ((A_k - I) x_k + B_k u_k + R_k + G_k d̂_k). Exact error law only while
+  /// K_k is constant; with a blended model it picks up (K_{k+1} - K_k) x_{k+1} per step.
+  literal,
+  /// d̂_{k+1} = Lambda d̂_k + (I - Lambda) G_k^+ (x_{k+1} - A_k x_k - B_k u_k - R_k), the error law
+  /// the z-form implements for a constant model, exact for a changing one (default).
+  increment,
+};
+
 struct ObserverConfig {
   Input lambda = Input::Constant(0.5);  ///< Lambda = diag(lambda), |lambda_i| < 1 (SCENARIOS.md 0.5)
   Compensation compensation = Compensation::paper;
-  void validate() const;  ///< throws ParameterError
+  ObserverForm form = ObserverForm::increment;
+  /// Throws ParameterError: "lambda[i]" unless finite with |lambda_i| < 1; unknown enumerators.
+  void validate() const;
 };
 
 }  // namespace afmpc

@@ -1,0 +1,121 @@
+#pragma once
+/// Condensing of the MPC problem of paper §3.1 into a dense QP (qp::Problem), for any Np and Nc.
+#include <Eigen/Core>
+#include <vector>
+
+#include "afmpc/control/reference_preview.hpp"
+#include "afmpc/fuzzy/discrete_affine_model.hpp"
+#include "afmpc/model/types.hpp"
+#include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/qp/problem.hpp"
+
+namespace afmpc {
+
+/// Sizes and weights of the condensed problem; everything fixed at construction.
+struct CondenserConfig {
+  int max_prediction_horizon = 20;            ///< largest Np (HorizonConfig::capacity()), 1 .. 10000
+  int control_horizon = 3;                    ///< Nc, 1 .. 50
+  Output output_weight = Output::Ones();      ///< Q = diag(output_weight) >= 0, on every predicted output
+  Input input_weight = Input::Constant(0.1);  ///< W = diag >= 0, on every decision move (paper's U'WU)
+  Input move_weight = Input::Zero();          ///< W_d = diag >= 0, on the moves dU (0: off)
+
+  /// Throws ParameterError: sizes in range, weights finite and >= 0, and for every channel
+  /// input_weight_i > 0 or move_weight_i > 0 (so that E is positive definite for any model).
+  void validate() const;
+  /// The condenser of an MPC configuration: its weights, Nc and Np capacity().
+  static CondenserConfig from(const MpcConfig& config);
+};
+
+/// What the QP of one step depends on besides the model: the measurement, the known additive
+/// term, the previous command and the limits chosen by the controller for this step.
+struct StepInputs {
+  State state = State::Zero();           ///< x_k [rad, rad/s]
+  State offset = State::Zero();          ///< known per-step additive term, e.g. G_z d̂ (integrated mode)
+  Input previous_input = Input::Zero();  ///< u_prev [N m] (rate limit of U_0, move weight of dU_0)
+  Input lower = Input::Constant(-qp::kInfinity);      ///< amplitude lower bound of every move [N m]
+  Input upper = Input::Constant(qp::kInfinity);       ///< amplitude upper bound of every move [N m]
+  Input rate_limit = Input::Constant(qp::kInfinity);  ///< |U_0 - u_prev|, |U_i - U_{i-1}| <= limit, >= 0
+};
+
+/// The condensed MPC QP of paper §3.1.
+///
+/// Model, frozen over the horizon: x_{j+1} = A x_j + B u_j + c, c = R + offset, y = C x.
+/// Decision U = [U_0 .. U_{Nu-1}] with Nu = min(Nc, Np) (the effective control horizon); the
+/// inputs after the control horizon are held: u_j = U_{Nu-1} for j >= Nu.
+/// Prediction Y = [y_{k+1} .. y_{k+Np}] = Y_free + H U, where Y_free is the response to x_k and c
+/// with U = 0 (P x_k plus the affine and disturbance terms) and H the block lower-triangular
+/// matrix of Markov parameters C A^l B (last block column: their cumulative sums, for the hold).
+/// Cost (r_j = reference.at(j) = r(t_k + j ts)):
+///   J(U) = sum_{j=1}^{Np} (y_j - r_j)' Q (y_j - r_j) + sum_{i<Nu} U_i' W U_i
+///          + sum_{i<Nu} dU_i' W_d dU_i,  dU_0 = U_0 - u_prev, dU_i = U_i - U_{i-1}
+/// (W counts each decision move once, even the held last one; held moves have dU = 0.)
+/// QP, in the scale the paper writes (J = 1/2 U'EU + F'U + const):
+///   E = 2 (H'QH + W + D'W_d D),  F = 2 (H'Q (Y_free - Rref) - D'W_d e_1 u_prev),
+/// with lb <= U_i <= ub (variable bounds) and the 3 Nu rate rows A U, A = [I; -I I; ...]:
+///   u_prev - limit <= U_0 <= u_prev + limit,  -limit <= U_i - U_{i-1} <= limit.
+/// The QP has n = m = 3 Nu; one qp::Problem per Nu in 1..Nc is preallocated (so the solver's
+/// warm start sees a constant size while Nu is constant), its constraint matrix filled once.
+///
+/// Cost of a step: prepare() O(Np (36 + 27 Nu^2)) flops — Markov parameters by the recursion
+/// T_{l+1} = A T_l, no powers or big products; update() O(Np (36 + 9 Nu)). Both are noexcept and
+/// allocation-free for Np <= max_prediction_horizon.
+class Condenser {
+ public:
+  explicit Condenser(const CondenserConfig& config);  ///< validates; allocates all workspace
+
+  /// The part that depends on the model and Np only: Markov parameters and the Hessian E of the
+  /// problem for Nu = min(Nc, Np). Np is clamped to [1, max_prediction_horizon].
+  void prepare(const DiscreteAffineModel& model, int prediction_horizon) noexcept;
+
+  /// The part that depends on x_k, the reference and the limits: free response, gradient F and
+  /// the bounds, for the model of the last prepare(). Precondition: prepare() was called and
+  /// !reference.empty() (samples beyond the preview are held by ReferencePreview::at).
+  const qp::Problem& update(const StepInputs& inputs, const ReferencePreview& reference) noexcept;
+
+  /// prepare() then update().
+  const qp::Problem& condense(const DiscreteAffineModel& model, int prediction_horizon,
+                              const StepInputs& inputs, const ReferencePreview& reference) noexcept {
+    prepare(model, prediction_horizon);
+    return update(inputs, reference);
+  }
+
+  /// The problem of the last update() (n = m = 3 control_horizon()).
+  [[nodiscard]] const qp::Problem& problem() const noexcept { return problems_[control_horizon_ - 1]; }
+  [[nodiscard]] int prediction_horizon() const noexcept { return prediction_horizon_; }  ///< Np in use
+  [[nodiscard]] int control_horizon() const noexcept { return control_horizon_; }        ///< Nu = min(Nc, Np)
+  [[nodiscard]] int max_prediction_horizon() const noexcept { return config_.max_prediction_horizon; }
+  [[nodiscard]] int max_control_horizon() const noexcept { return config_.control_horizon; }
+  [[nodiscard]] const CondenserConfig& config() const noexcept { return config_; }
+
+  /// Y = Y_free + H U for the last update(): moves has 3 Nu entries, outputs 3 Np (preconditions).
+  void predict_outputs(const Eigen::Ref<const Eigen::VectorXd>& moves,
+                       Eigen::Ref<Eigen::VectorXd> outputs) const noexcept;
+  /// Y_free (3 Np) of the last update().
+  [[nodiscard]] Eigen::VectorXd::ConstSegmentReturnType free_response() const noexcept {
+    return free_response_.head(kOutputDim * prediction_horizon_);
+  }
+  /// The cost J(U) above, evaluated directly (not through E and F), for the last update().
+  [[nodiscard]] double cost(const Eigen::Ref<const Eigen::VectorXd>& moves) const noexcept;
+  /// Block (j, i) of H: the effect of move i on y_{k+j}, j = 1..Np, i = 0..Nu-1.
+  [[nodiscard]] Eigen::Matrix3d prediction_block(int j, int i) const noexcept;
+  /// The dense H (3 Np x 3 Nu) for diagnostics and tests (resizes out: allocates).
+  void prediction_matrix(Eigen::MatrixXd& out) const;
+
+ private:
+  CondenserConfig config_;
+  std::vector<qp::Problem> problems_;        // index Nu - 1
+  std::vector<Eigen::Matrix3d> markov_;      // C A^l B, l = 0 .. Np-1
+  std::vector<Eigen::Matrix3d> markov_sum_;  // sum_{s<=l} C A^s B
+  Eigen::VectorXd free_response_;            // 3 Npmax
+  Eigen::VectorXd reference_;                // 3 Npmax: r_1 .. r_Np
+  StateMatrix a_ = StateMatrix::Identity();
+  State r_ = State::Zero();
+  Eigen::Matrix3d q_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d w_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d w_move_ = Eigen::Matrix3d::Zero();
+  Input previous_input_ = Input::Zero();
+  int prediction_horizon_ = 1;
+  int control_horizon_ = 1;
+};
+
+}  // namespace afmpc

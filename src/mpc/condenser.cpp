@@ -1,0 +1,220 @@
+#include "afmpc/mpc/condenser.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "afmpc/model/parameter_error.hpp"
+
+namespace afmpc {
+namespace {
+
+constexpr int kLargestPredictionHorizon = 10000;
+constexpr int kLargestControlHorizon = 50;
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+template <int N>
+void require_non_negative(const char* field, const Eigen::Matrix<double, N, 1>& v) {
+  for (int i = 0; i < N; ++i) {
+    if (!std::isfinite(v(i)) || v(i) < 0.0) {
+      throw ParameterError(std::string(field) + "[" + std::to_string(i) + "]", ">= 0 and finite",
+                           "got " + number(v(i)));
+    }
+  }
+}
+
+}  // namespace
+
+void CondenserConfig::validate() const {
+  if (max_prediction_horizon < 1 || max_prediction_horizon > kLargestPredictionHorizon) {
+    throw ParameterError("max_prediction_horizon", "1 .. " + std::to_string(kLargestPredictionHorizon),
+                         "got " + std::to_string(max_prediction_horizon));
+  }
+  if (control_horizon < 1 || control_horizon > kLargestControlHorizon) {
+    throw ParameterError("control_horizon", "1 .. " + std::to_string(kLargestControlHorizon),
+                         "got " + std::to_string(control_horizon));
+  }
+  require_non_negative("output_weight", output_weight);
+  require_non_negative("input_weight", input_weight);
+  require_non_negative("move_weight", move_weight);
+  for (int i = 0; i < kInputDim; ++i) {
+    if (input_weight(i) <= 0.0 && move_weight(i) <= 0.0) {
+      throw ParameterError("input_weight[" + std::to_string(i) + "]",
+                           "> 0, or move_weight[" + std::to_string(i) + "] > 0 (positive definite E)",
+                           "both weights of input channel " + std::to_string(i) + " are 0");
+    }
+  }
+}
+
+CondenserConfig CondenserConfig::from(const MpcConfig& config) {
+  CondenserConfig out;
+  out.max_prediction_horizon = config.horizon.capacity();
+  out.control_horizon = config.control_horizon;
+  out.output_weight = config.output_weight;
+  out.input_weight = config.input_weight;
+  out.move_weight = config.move_weight;
+  return out;
+}
+
+Condenser::Condenser(const CondenserConfig& config) : config_(config) {
+  config_.validate();
+  const int np = config_.max_prediction_horizon;
+  const int nc = config_.control_horizon;
+  problems_.reserve(nc);
+  for (int nu = 1; nu <= nc; ++nu) {
+    qp::Problem p = qp::Problem::sized(kInputDim * nu, kInputDim * nu);
+    // Rate rows: block 0 is U_0 (bounds shifted by u_prev), block i is U_i - U_{i-1}.
+    for (int i = 0; i < nu; ++i) {
+      p.constraint_matrix.block<kInputDim, kInputDim>(kInputDim * i, kInputDim * i).setIdentity();
+      if (i > 0) {
+        p.constraint_matrix.block<kInputDim, kInputDim>(kInputDim * i, kInputDim * (i - 1)) =
+            -Eigen::Matrix3d::Identity();
+      }
+    }
+    problems_.push_back(std::move(p));
+  }
+  markov_.assign(np, Eigen::Matrix3d::Zero());
+  markov_sum_.assign(np, Eigen::Matrix3d::Zero());
+  free_response_ = Eigen::VectorXd::Zero(kOutputDim * np);
+  reference_ = Eigen::VectorXd::Zero(kOutputDim * np);
+  q_ = config_.output_weight.asDiagonal();
+  w_ = config_.input_weight.asDiagonal();
+  w_move_ = config_.move_weight.asDiagonal();
+}
+
+Eigen::Matrix3d Condenser::prediction_block(int j, int i) const noexcept {
+  const int lag = j - 1 - i;  // y_{k+j} sees u_i through C A^{j-1-i} B
+  if (lag < 0) return Eigen::Matrix3d::Zero();
+  return i < control_horizon_ - 1 ? markov_[lag] : markov_sum_[lag];
+}
+
+void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon) noexcept {
+  prediction_horizon_ = std::clamp(prediction_horizon, 1, config_.max_prediction_horizon);
+  control_horizon_ = std::min(config_.control_horizon, prediction_horizon_);
+  a_ = model.a;
+  r_ = model.r;
+  const OutputMatrix c = output_matrix();
+
+  // Markov parameters by recursion: T_0 = B, T_{l+1} = A T_l, M_l = C T_l, S_l = S_{l-1} + M_l.
+  InputMatrix t = model.b;
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  for (int l = 0; l < prediction_horizon_; ++l) {
+    markov_[l] = c * t;
+    sum += markov_[l];
+    markov_sum_[l] = sum;
+    t = (model.a * t).eval();
+  }
+
+  // E = 2 (H'QH + W + D'W_d D), block by block (a, b), symmetric.
+  const int nu = control_horizon_;
+  qp::Problem& p = problems_[nu - 1];
+  for (int a = 0; a < nu; ++a) {
+    for (int b = a; b < nu; ++b) {
+      Eigen::Matrix3d block = Eigen::Matrix3d::Zero();
+      // H(j, a) and H(j, b) are both non-zero only for j - 1 >= max(a, b) = b.
+      for (int j = b + 1; j <= prediction_horizon_; ++j) {
+        block.noalias() += prediction_block(j, a).transpose() * q_ * prediction_block(j, b);
+      }
+      if (a == b) {
+        block = (0.5 * (block + block.transpose())).eval();  // exactly symmetric, not to rounding
+        block += w_;
+        // dU_a involves U_a; dU_{a+1} too when a + 1 < Nu.
+        block += (a + 1 < nu ? 2.0 : 1.0) * w_move_;
+      } else if (b == a + 1) {
+        block -= w_move_;
+      }
+      p.hessian.block<3, 3>(3 * a, 3 * b) = 2.0 * block;
+      if (a != b) p.hessian.block<3, 3>(3 * b, 3 * a) = 2.0 * block.transpose();
+    }
+  }
+}
+
+const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePreview& reference) noexcept {
+  assert(!reference.empty());
+  const int np = prediction_horizon_;
+  const int nu = control_horizon_;
+  qp::Problem& p = problems_[nu - 1];
+  previous_input_ = inputs.previous_input;
+
+  // Free response: x_j = A x_{j-1} + c with U = 0, c = R + offset.
+  const State c = r_ + inputs.offset;
+  State x = inputs.state;
+  for (int j = 1; j <= np; ++j) {
+    x = (a_ * x + c).eval();
+    free_response_.segment<3>(3 * (j - 1)) = output_of(x);
+    reference_.segment<3>(3 * (j - 1)) = reference.at(static_cast<std::size_t>(j));
+  }
+
+  // F = 2 (H'Q (Y_free - Rref) - D'W_d e_1 u_prev).
+  for (int i = 0; i < nu; ++i) {
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (int j = i + 1; j <= np; ++j) {
+      const Eigen::Vector3d e = free_response_.segment<3>(3 * (j - 1)) - reference_.segment<3>(3 * (j - 1));
+      g.noalias() += prediction_block(j, i).transpose() * (q_ * e);
+    }
+    if (i == 0) g -= w_move_ * inputs.previous_input;
+    p.gradient.segment<3>(3 * i) = 2.0 * g;
+  }
+
+  // Bounds: amplitude on every move; rate rows, the first shifted by u_prev.
+  for (int i = 0; i < nu; ++i) {
+    p.variable_lower.segment<3>(3 * i) = inputs.lower;
+    p.variable_upper.segment<3>(3 * i) = inputs.upper;
+    if (i == 0) {
+      p.constraint_lower.segment<3>(0) = inputs.previous_input - inputs.rate_limit;
+      p.constraint_upper.segment<3>(0) = inputs.previous_input + inputs.rate_limit;
+    } else {
+      p.constraint_lower.segment<3>(3 * i) = -inputs.rate_limit;
+      p.constraint_upper.segment<3>(3 * i) = inputs.rate_limit;
+    }
+  }
+  return p;
+}
+
+void Condenser::predict_outputs(const Eigen::Ref<const Eigen::VectorXd>& moves,
+                                Eigen::Ref<Eigen::VectorXd> outputs) const noexcept {
+  assert(moves.size() == 3 * control_horizon_ && outputs.size() == 3 * prediction_horizon_);
+  for (int j = 1; j <= prediction_horizon_; ++j) {
+    Eigen::Vector3d y = free_response_.segment<3>(3 * (j - 1));
+    for (int i = 0; i < control_horizon_ && i <= j - 1; ++i) {
+      y.noalias() += prediction_block(j, i) * moves.segment<3>(3 * i);
+    }
+    outputs.segment<3>(3 * (j - 1)) = y;
+  }
+}
+
+double Condenser::cost(const Eigen::Ref<const Eigen::VectorXd>& moves) const noexcept {
+  assert(moves.size() == 3 * control_horizon_);
+  double j_total = 0.0;
+  for (int j = 1; j <= prediction_horizon_; ++j) {
+    Eigen::Vector3d y = free_response_.segment<3>(3 * (j - 1));
+    for (int i = 0; i < control_horizon_ && i <= j - 1; ++i) {
+      y.noalias() += prediction_block(j, i) * moves.segment<3>(3 * i);
+    }
+    const Eigen::Vector3d e = y - reference_.segment<3>(3 * (j - 1));
+    j_total += e.dot(q_ * e);
+  }
+  for (int i = 0; i < control_horizon_; ++i) {
+    const Eigen::Vector3d u = moves.segment<3>(3 * i);
+    const Eigen::Vector3d du =
+        u - (i == 0 ? Eigen::Vector3d(previous_input_) : Eigen::Vector3d(moves.segment<3>(3 * (i - 1))));
+    j_total += u.dot(w_ * u) + du.dot(w_move_ * du);
+  }
+  return j_total;
+}
+
+void Condenser::prediction_matrix(Eigen::MatrixXd& out) const {
+  out.setZero(3 * prediction_horizon_, 3 * control_horizon_);
+  for (int j = 1; j <= prediction_horizon_; ++j) {
+    for (int i = 0; i < control_horizon_; ++i) out.block<3, 3>(3 * (j - 1), 3 * i) = prediction_block(j, i);
+  }
+}
+
+}  // namespace afmpc

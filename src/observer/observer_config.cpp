@@ -1,0 +1,28 @@
+#include "afmpc/observer/observer_config.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "afmpc/model/parameter_error.hpp"
+
+namespace afmpc {
+
+void ObserverConfig::validate() const {
+  for (int i = 0; i < kInputDim; ++i) {
+    if (!std::isfinite(lambda(i)) || !(std::abs(lambda(i)) < 1.0)) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.17g", lambda(i));
+      throw ParameterError("lambda[" + std::to_string(i) + "]", "finite, |lambda| < 1",
+                           std::string("got ") + buffer);
+    }
+  }
+  if (compensation != Compensation::paper && compensation != Compensation::integrated) {
+    throw ParameterError("compensation", "paper or integrated", "got an unknown enumerator");
+  }
+  if (form != ObserverForm::literal && form != ObserverForm::increment) {
+    throw ParameterError("form", "literal or increment", "got an unknown enumerator");
+  }
+}
+
+}  // namespace afmpc
