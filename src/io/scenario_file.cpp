@@ -158,23 +158,27 @@ void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
 
 void read_observer(const Field& f, ObserverConfig& o) {
   if (!f.defined()) return;
-  f.expect_map({"lambda", "compensation"});
+  f.expect_map({"lambda", "compensation", "form"});
   if (const Field c = f.child("lambda"); c.defined()) o.lambda = read_vector3(c);
   if (const Field c = f.child("compensation"); c.defined()) {
     o.compensation = c.as_choice({"paper", "integrated"}) == "paper" ? Compensation::paper : Compensation::integrated;
+  }
+  if (const Field c = f.child("form"); c.defined()) {
+    o.form = c.as_choice({"increment", "literal"}) == "increment" ? ObserverForm::increment : ObserverForm::literal;
   }
 }
 
 /// Reads the MPC block through its layers (entry overrides first, then the shared block).
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
   f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "rate_limit_fraction", "model",
-                "fuzzy", "horizon", "observer", "max_qp_iterations"});
+                "fuzzy", "horizon", "observer", "max_qp_iterations", "fault_hold_s"});
   if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
   if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
   if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
   f.read_int("control_horizon", m.control_horizon, 1, 1000);
   f.read_number("rate_limit_fraction", m.rate_limit_fraction);
   f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
+  f.read_number("fault_hold_s", m.fault_hold_s);
   if (const Field c = f.child("model"); c.defined()) {
     m.model = c.as_choice({"hover", "fuzzy"}) == "hover" ? PredictionModel::hover : PredictionModel::fuzzy;
   }
@@ -564,6 +568,8 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   emit_number(out, m.rate_limit_fraction);
   out << YAML::Key << "model" << YAML::Value << (m.model == PredictionModel::hover ? "hover" : "fuzzy");
   out << YAML::Key << "max_qp_iterations" << YAML::Value << m.max_qp_iterations;
+  out << YAML::Key << "fault_hold_s";
+  emit_number(out, m.fault_hold_s);
   out << YAML::Key << "fuzzy" << YAML::Value << YAML::BeginMap;
   emit_list(out, "phi_points_rad", m.fuzzy.phi_points_rad);
   emit_list(out, "theta_points_rad", m.fuzzy.theta_points_rad);
@@ -587,6 +593,7 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
     emit_vector3(out, "lambda", m.observer->lambda);
     out << YAML::Key << "compensation" << YAML::Value
         << (m.observer->compensation == Compensation::paper ? "paper" : "integrated");
+    out << YAML::Key << "form" << YAML::Value << (m.observer->form == ObserverForm::increment ? "increment" : "literal");
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

@@ -8,16 +8,6 @@
 #include "afmpc/mpc/condenser.hpp"
 
 namespace afmpc {
-namespace {
-
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
-}  // namespace
-
 void MpcConfig::validate() const {
   try {
     fuzzy.validate();
@@ -45,10 +35,17 @@ void MpcConfig::validate() const {
     throw;
   }
   if (!std::isfinite(rate_limit_fraction) || rate_limit_fraction <= 0.0 || rate_limit_fraction > 2.0) {
-    throw ParameterError("rate_limit_fraction", "in (0, 2]", "got " + number(rate_limit_fraction));
+    throw ParameterError("rate_limit_fraction", "in (0, 2]", "got " + format_number(rate_limit_fraction));
   }
   if (model != PredictionModel::hover && model != PredictionModel::fuzzy) {
     throw ParameterError("model", "hover or fuzzy", "got an unknown enumerator");
+  }
+  if (control_horizon > kMaxControlHorizon) {
+    throw ParameterError("control_horizon", "1 .. " + std::to_string(kMaxControlHorizon) + " (QP solver capacity)",
+                         "got " + std::to_string(control_horizon));
+  }
+  if (!std::isfinite(fault_hold_s) || fault_hold_s < 0.0) {
+    throw ParameterError("fault_hold_s", ">= 0 and finite", "got " + format_number(fault_hold_s));
   }
   if (max_qp_iterations < 0) {
     throw ParameterError("max_qp_iterations", ">= 0 (0: automatic)",

@@ -1,5 +1,6 @@
 #include "afmpc/sim/controller_factory.hpp"
 
+#include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/pid/pid_controller.hpp"
 
 namespace afmpc {
@@ -24,10 +25,9 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Sc
     case ControllerKind::fuzzy_mpc:
     case ControllerKind::afmpc:
     case ControllerKind::do_afmpc:
-      break;
+      return std::make_unique<MpcController>(scenario.nominal, scenario.sample_time_s, spec.mpc, spec.label);
   }
-  throw ParameterError("type", "pid", std::string("controller type '") + controller_kind_name(spec.kind) +
-                                          "' is not available in this build");
+  throw ParameterError("type", "pid, mpc, fuzzy-mpc, afmpc, do-afmpc", "unknown controller kind");
 }
 
 }  // namespace afmpc

@@ -15,6 +15,9 @@ enum class PredictionModel {
   fuzzy,  ///< the T-S blend at the current state, frozen over the horizon
 };
 
+/// Largest Nc: the QP solver holds at most 48 variables (3 Nc).
+inline constexpr int kMaxControlHorizon = 16;
+
 /// The MPC family: MPC = hover + fixed; fuzzy MPC = fuzzy + fixed; AFMPC = fuzzy + adaptive;
 /// DO-AFMPC = AFMPC + observer. Weights are diagonals.
 struct MpcConfig {
@@ -28,6 +31,7 @@ struct MpcConfig {
   HorizonConfig horizon;
   std::optional<ObserverConfig> observer;      ///< present: DO-AFMPC
   int max_qp_iterations = 0;                   ///< 0: the solver's automatic cap
+  double fault_hold_s = 0.4;                   ///< on a non-finite measurement: hold the last command this long [s], then ramp to 0
   void validate() const;                       ///< throws ParameterError
 };
 

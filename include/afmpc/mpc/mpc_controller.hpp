@@ -1,0 +1,92 @@
+#pragma once
+/// The MPC family of paper §3 as one controller composed of small parts (DESIGN.md):
+/// model source (hover or T-S fuzzy) + horizon policy + condenser + QP solver + optional observer.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "afmpc/control/controller.hpp"
+#include "afmpc/fuzzy/fuzzy_model.hpp"
+#include "afmpc/model/input_bounds.hpp"
+#include "afmpc/mpc/condenser.hpp"
+#include "afmpc/mpc/horizon_policy.hpp"
+#include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/observer/disturbance_observer.hpp"
+#include "afmpc/qp/solver.hpp"
+
+namespace afmpc {
+
+/// Receives every QP the controller solves, in order (for `afmpc run --dump-qp`).
+class QpSink {
+ public:
+  virtual ~QpSink() = default;
+  virtual void on_qp(const qp::Problem& problem) noexcept = 0;
+};
+
+/// MPC = hover model + fixed Np; fuzzy MPC = T-S model + fixed Np; AFMPC = T-S + adaptive Np;
+/// DO-AFMPC = AFMPC + disturbance observer (paper §2, §3; SCENARIOS.md "Timing and conventions").
+///
+/// step(x_k, r) does, in order:
+///  1. e(k) = ||y_k - r(t_k)||; Np <- policy(e(k)) (the updated Np is used by this step's QP);
+///  2. blended model (A, B, R) at (phi_k, theta_k), frozen over the horizon;
+///  3. observer: d̂_k from x_k and this step's model (before the QP);
+///  4. condensed QP (paper §3.1): amplitude bounds on every move and rate limits
+///     |U_0 - u_prev| <= l, |U_i - U_{i-1}| <= l, l = rate_limit_fraction * bound;
+///       compensation `paper`:      limits on u_c, u_prev = previous u_c, then u = sat(u_c + K_d d̂);
+///       compensation `integrated`: B d̂ in the prediction, limits on the total u, u_prev = previous u;
+///  5. dense dual active-set solve, warm-started from the previous active set;
+///  6. the observer records the saturated command actually applied.
+/// Faults (never thrown): a non-finite measurement or reference returns the last valid command
+/// for fault_hold_s, then ramps it to zero within the rate limits; internal state is untouched,
+/// and the first valid step afterwards resets the controller (flag `recovered`). A QP that is not
+/// solved to optimality gives the solver's last iterate (or u_prev) clamped into the bounds and
+/// the rate limits of the first move (flag `qp_not_optimal`).
+/// step() performs no heap allocation.
+class MpcController final : public Controller {
+ public:
+  /// Throws ParameterError for invalid parameters or settings (fields of MpcConfig, "sample_time_s").
+  MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                std::string name = "mpc");
+
+  Command step(const State& x, const ReferencePreview& reference) noexcept override;
+  void reset() noexcept override;
+  [[nodiscard]] std::string_view name() const noexcept override { return name_; }
+  [[nodiscard]] int preview_length() const noexcept override { return 1 + horizon_->capacity(); }
+
+  /// K_d of the compensation u = u_c + K_d d̂ (paper §2; -I for the matched disturbance).
+  [[nodiscard]] const Eigen::Matrix3d& compensation_gain() const noexcept { return compensation_gain_; }
+  [[nodiscard]] const InputBounds& bounds() const noexcept { return bounds_; }
+  [[nodiscard]] const Input& rate_limit() const noexcept { return rate_limit_; }
+  [[nodiscard]] const FuzzyModel& model() const noexcept { return model_; }
+  [[nodiscard]] const MpcConfig& config() const noexcept { return config_; }
+  /// Every solved QP goes to `sink` (nullptr: none). The sink must outlive the controller's use.
+  void set_qp_sink(QpSink* sink) noexcept { qp_sink_ = sink; }
+
+ private:
+  Command fault_command(StepFlag flag) noexcept;
+  Input fallback_first_move(const Input& lower, const Input& upper) const noexcept;
+
+  MpcConfig config_;
+  std::string name_;
+  double sample_time_s_;
+  InputBounds bounds_;
+  Input rate_limit_;
+  FuzzyModel model_;
+  std::unique_ptr<HorizonPolicy> horizon_;
+  Condenser condenser_;
+  qp::Solver solver_;
+  std::optional<DisturbanceObserver> observer_;
+  Eigen::Matrix3d compensation_gain_ = -Eigen::Matrix3d::Identity();
+  QpSink* qp_sink_ = nullptr;
+
+  // Per-run state.
+  DiscreteAffineModel blended_;
+  Input previous_rate_reference_ = Input::Zero();  // u_prev of the rate limit (u_c or total by mode)
+  Input last_command_ = Input::Zero();             // last total command returned
+  int last_problem_size_ = 0;
+  int last_horizon_ = 0;
+  bool faulted_ = false;
+  double fault_elapsed_s_ = 0.0;
+};
+
+}  // namespace afmpc

@@ -1,0 +1,194 @@
+#include "afmpc/mpc/mpc_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "afmpc/mpc/unconstrained_feedback.hpp"
+
+namespace afmpc {
+namespace {
+
+FuzzyModel make_model(const QuadrotorParams& nominal, double ts, const MpcConfig& config) {
+  return config.model == PredictionModel::hover ? FuzzyModel::hover(nominal, ts, config.fuzzy.discretisation)
+                                                : FuzzyModel(nominal, ts, config.fuzzy);
+}
+
+const MpcConfig& validated(const MpcConfig& config, const QuadrotorParams& nominal, double ts) {
+  config.validate();
+  nominal.validate();
+  if (!std::isfinite(ts) || ts <= 0.0) throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts));
+  return config;
+}
+
+SolveStatus to_solve_status(qp::Status status) {
+  switch (status) {
+    case qp::Status::optimal:
+      return SolveStatus::optimal;
+    case qp::Status::iteration_limit:
+      return SolveStatus::iteration_limit;
+    case qp::Status::primal_infeasible:
+      return SolveStatus::infeasible;
+    case qp::Status::not_positive_definite:
+    case qp::Status::invalid_problem:
+      return SolveStatus::not_positive_definite;
+  }
+  return SolveStatus::not_positive_definite;
+}
+
+bool finite_preview(const ReferencePreview& reference, int needed) {
+  if (reference.empty()) return false;
+  const std::size_t n = std::min<std::size_t>(reference.size(), static_cast<std::size_t>(needed));
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!reference.at(j).allFinite()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                             std::string name)
+    : config_(validated(config, nominal, sample_time_s)),
+      name_(std::move(name)),
+      sample_time_s_(sample_time_s),
+      bounds_(input_bounds(nominal)),
+      rate_limit_(config.rate_limit_fraction * bounds_.upper),
+      model_(make_model(nominal, sample_time_s, config)),
+      horizon_(make_horizon_policy(config.horizon)),
+      condenser_(CondenserConfig::from(config)),
+      solver_(kInputDim * config.control_horizon, kInputDim * config.control_horizon,
+              qp::Settings{.max_iterations = config.max_qp_iterations}) {
+  if (config_.observer) observer_.emplace(*config_.observer);
+  // K_d from the steady-state condition of paper §2 with the unconstrained MPC law of the hover
+  // model as the stabilising feedback; G_z = B_z (matched), so this is -I (docs/paper-notes.md).
+  const FuzzyModel hover = FuzzyModel::hover(nominal, sample_time_s, config.fuzzy.discretisation);
+  const DiscreteAffineModel& hover_model = hover.local_model(0);
+  const FeedbackGain feedback = unconstrained_feedback(condenser_, hover_model, config.horizon.initial);
+  compensation_gain_ = afmpc::compensation_gain(hover_model, hover_model.b, feedback);
+  reset();
+}
+
+void MpcController::reset() noexcept {
+  horizon_->reset();
+  if (observer_) observer_->reset();
+  solver_.reset_warm_start();
+  previous_rate_reference_.setZero();
+  last_command_.setZero();
+  last_problem_size_ = 0;
+  last_horizon_ = 0;
+  faulted_ = false;
+  fault_elapsed_s_ = 0.0;
+}
+
+Command MpcController::fault_command(StepFlag flag) noexcept {
+  // Hold the last valid command for fault_hold_s, then ramp it to zero within the rate limits.
+  if (faulted_) fault_elapsed_s_ += sample_time_s_;
+  faulted_ = true;
+  if (fault_elapsed_s_ >= config_.fault_hold_s) {
+    for (int i = 0; i < kInputDim; ++i) {
+      last_command_(i) = std::clamp(0.0, last_command_(i) - rate_limit_(i), last_command_(i) + rate_limit_(i));
+    }
+  }
+  Command command;
+  command.torque = bounds_.saturate(last_command_);
+  command.diagnostics.flags = flag;
+  return command;
+}
+
+Input MpcController::fallback_first_move(const Input& lower, const Input& upper) const noexcept {
+  const qp::Result& r = solver_.result();
+  Input candidate = previous_rate_reference_;
+  if (r.x.size() >= kInputDim && r.x.head<kInputDim>().allFinite()) candidate = r.x.head<kInputDim>();
+  Input out;
+  for (int i = 0; i < kInputDim; ++i) {
+    const double lo = std::max(lower(i), previous_rate_reference_(i) - rate_limit_(i));
+    const double hi = std::min(upper(i), previous_rate_reference_(i) + rate_limit_(i));
+    out(i) = lo <= hi ? std::clamp(candidate(i), lo, hi) : std::clamp(candidate(i), lower(i), upper(i));
+  }
+  return out;
+}
+
+Command MpcController::step(const State& x, const ReferencePreview& reference) noexcept {
+  if (!x.allFinite() || !finite_preview(reference, preview_length())) {
+    return fault_command(StepFlag::non_finite_measurement);
+  }
+  StepFlag flags = StepFlag::none;
+  if (faulted_) {  // measurements are valid again: start afresh rather than from poisoned state
+    reset();
+    flags |= StepFlag::recovered;
+  }
+  Command command;
+  StepDiagnostics& d = command.diagnostics;
+
+  // 1. Horizon from the tracking error of this sample.
+  const Output y = output_of(x);
+  d.tracking_error = (y - reference.current()).norm();
+  const int np = horizon_->update(d.tracking_error);
+  if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
+
+  // 2. Blended model at the premise (phi_k, theta_k).
+  const std::span<double> memberships(d.memberships.data(),
+                                      static_cast<std::size_t>(std::min(model_.rule_count(), kMaxRules)));
+  if (!model_.blend(x, blended_, memberships)) return fault_command(StepFlag::non_finite_measurement);
+  d.rule_count = static_cast<int>(memberships.size());
+
+  // 3. Disturbance estimate d̂_k (before the QP).
+  Input d_hat = Input::Zero();
+  if (observer_) {
+    if (const std::optional<Input> estimate = observer_->estimate(x, blended_)) {
+      d_hat = *estimate;
+      d.disturbance_estimate_valid = true;
+      d.disturbance_estimate = d_hat;
+    }
+  }
+  const bool integrated = observer_ && config_.observer->compensation == Compensation::integrated;
+
+  // 4. Condensed QP.
+  StepInputs inputs;
+  inputs.state = x;
+  inputs.previous_input = previous_rate_reference_;
+  inputs.lower = bounds_.lower();
+  inputs.upper = bounds_.upper;
+  inputs.rate_limit = rate_limit_;
+  if (integrated) inputs.offset = blended_.b * d_hat;  // G_z d̂ with G_z = B_z
+  const qp::Problem& problem = condenser_.condense(blended_, np, inputs, reference);
+  if (qp_sink_ != nullptr) qp_sink_->on_qp(problem);
+
+  // 5. Solve, warm-started while the size is unchanged; H is unchanged for the hover model at the same Np.
+  const int size = problem.num_variables();
+  const qp::Start start = size == last_problem_size_ ? qp::Start::warm : qp::Start::cold;
+  const qp::Hessian hessian = (config_.model == PredictionModel::hover && np == last_horizon_ && start == qp::Start::warm)
+                                  ? qp::Hessian::unchanged
+                                  : qp::Hessian::changed;
+  const qp::Status status = solver_.solve(problem, start, hessian);
+  last_problem_size_ = size;
+  last_horizon_ = np;
+  const qp::Result& result = solver_.result();
+  d.solve_status = to_solve_status(status);
+  d.qp_iterations = result.iterations;
+  d.horizon = np;
+  d.control_horizon = condenser_.control_horizon();
+
+  Input first_move;
+  if (status == qp::Status::optimal) {
+    first_move = result.x.head<kInputDim>();
+  } else {
+    first_move = fallback_first_move(inputs.lower, inputs.upper);
+    flags |= StepFlag::qp_not_optimal;
+  }
+  d.optimiser_command = first_move;
+
+  // Total command: add-after compensation or the QP's total command.
+  const Input total = (observer_ && !integrated) ? Input(first_move + compensation_gain_ * d_hat) : first_move;
+  command.torque = bounds_.saturate(total);
+  if (!bounds_.contains(total)) flags |= StepFlag::command_saturated;
+
+  // 6. The observer sees the command actually applied.
+  if (observer_) observer_->record_applied_input(command.torque);
+  previous_rate_reference_ = integrated || !observer_ ? command.torque : first_move;
+  last_command_ = command.torque;
+  d.flags = flags;
+  return command;
+}
+
+}  // namespace afmpc
