@@ -106,8 +106,8 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   j0_.assign(n * n, 0.0);
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
-  for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rhs_}) v->assign(n + 1, 0.0);
-  for (auto* v : {&ax_, &norm1_, &norm2_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
+  for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &rhs_}) v->assign(n + 1, 0.0);
+  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
   hi_.assign(nc, 0.0);
   active_.assign(n + 1, 0);
@@ -143,26 +143,30 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     const double inv = 1.0 / ljj;
     for (int i = j + 1; i < n; ++i) col[i] *= inv;
   }
-  // J0 = L^-T (upper triangular): column c solves L' y = e_c.
+  // J0 = L^-T: row c of J0 is column c of X = L^-1, from L X = I by column-oriented forward
+  // substitution (axpys on L's columns, multiplications by the inverse diagonal).
   double* J0 = j0_.data();
+  double* inv_diag = g_.data();
+  double* y = z_.data();
+  for (int k = 0; k < n; ++k) inv_diag[k] = 1.0 / L[k + k * n];
   for (int c = 0; c < n; ++c) {
-    double* y = J0 + c * n;
     for (int i = 0; i < n; ++i) y[i] = 0.0;
-    y[c] = 1.0 / L[c + c * n];
-    for (int i = c - 1; i >= 0; --i) {
-      const double* li = L + i * n;
-      double s = 0.0;
-      for (int k = i + 1; k <= c; ++k) s += li[k] * y[k];
-      y[i] = -s / li[i];
+    y[c] = 1.0;
+    for (int k = c; k < n; ++k) {
+      const double yk = y[k] * inv_diag[k];
+      y[k] = yk;
+      const double* lk = L + k * n;
+      for (int i = k + 1; i < n; ++i) y[i] -= lk[i] * yk;
     }
+    for (int k = 0; k < n; ++k) J0[c + k * n] = y[k];
   }
   return true;
 }
 
-template <int N>
+template <int N, int M>
 Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian) noexcept {
   const int n = size_of<N>(problem.num_variables());
-  const int m = problem.num_constraints();
+  const int m = size_of<M>(problem.num_constraints());
   const int nc = n + m;
   Result& res = result_;
   res.iterations = 0;
@@ -187,6 +191,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* lo = lo_.data();
   double* hi = hi_.data();
   double* bA = rhs_.data();
+  double* rinv = rinv_.data();
+  double* sax = sax_.data();
+  bool ax_current = false;  // ax = A x for the current x
   int* act = active_.data();
   std::int8_t* sd = side_.data();
   int* pos = position_.data();
@@ -218,26 +225,24 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     res.active_set_size = q;
     for (int i = 0; i < q; ++i) res.active_set[static_cast<std::size_t>(i)] = act[i];
     // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility).
-    for (int j = 0; j < m; ++j) ax[j] = 0.0;
+    if (!ax_current) {
+      for (int j = 0; j < m; ++j) ax[j] = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
+        for (int j = 0; j < m; ++j) ax[j] += col[j] * x[k];
+      }
+    }
+    for (int j = 0; j < m; ++j) sax[j] = 0.0;
     for (int k = 0; k < n; ++k) {
       const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-      for (int j = 0; j < m; ++j) ax[j] += col[j] * x[k];
+      const double ak = std::abs(x[k]);
+      for (int j = 0; j < m; ++j) sax[j] += std::abs(col[j]) * ak;
     }
     double worst_abs = 0.0;
     bool feasible = true;
     for (int c = 0; c < nc; ++c) {
-      double value;
-      double scale;
-      if (c < n) {
-        value = x[c];
-        scale = 1.0 + std::abs(x[c]);
-      } else {
-        const int j = c - n;
-        value = ax[j];
-        double s = 0.0;
-        for (int k = 0; k < n; ++k) s += std::abs(A[j + k * m] * x[k]);
-        scale = 1.0 + s;
-      }
+      const double value = c < n ? x[c] : ax[c - n];
+      const double scale = 1.0 + (c < n ? std::abs(x[c]) : sax[c - n]);
       const double viol = std::max({lo[c] - value, value - hi[c], 0.0});
       worst_abs = std::max(worst_abs, viol);
       if (!(viol <= st.feasibility_tolerance * scale)) feasible = false;
@@ -325,15 +330,17 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double a = d[j - 1];
       const double bb = d[j];
       if (bb == 0.0) continue;
-      const double h = std::hypot(a, bb);
-      const double cs = a / h;
-      const double sn = bb / h;
+      const double h = std::sqrt(a * a + bb * bb);
+      const double ih = 1.0 / h;
+      const double cs = a * ih;
+      const double sn = bb * ih;
       d[j - 1] = h;
       d[j] = 0.0;
       rotate<N>(cs, sn, J + (j - 1) * n, J + j * n, n);
     }
     double* rc = R + q * n;
     for (int i = 0; i <= q; ++i) rc[i] = d[i];
+    rinv[q] = 1.0 / d[q];
     act[q] = c;
     sd[q] = static_cast<std::int8_t>(side);
     bA[q] = b;
@@ -360,9 +367,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double a = R[c + c * n];
       const double bb = R[c + 1 + c * n];
       if (bb == 0.0) continue;
-      const double h = std::hypot(a, bb);
-      const double cs = a / h;
-      const double sn = bb / h;
+      const double h = std::sqrt(a * a + bb * bb);
+      const double ih = 1.0 / h;
+      const double cs = a * ih;
+      const double sn = bb * ih;
       R[c + c * n] = h;
       R[c + 1 + c * n] = 0.0;
       for (int col = c + 1; col < q; ++col) {
@@ -374,14 +382,15 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       }
       rotate<N>(cs, sn, J + c * n, J + (c + 1) * n, n);
     }
+    for (int c = k; c < q; ++c) rinv[c] = 1.0 / R[c + c * n];
   };
   // out = R^-1 in (first q entries), back substitution by columns.
   const auto back_solve = [&](int q, const double* in, double* out) noexcept {
     for (int i = 0; i < q; ++i) out[i] = in[i];
     for (int k = q - 1; k >= 0; --k) {
       const double* rc = R + k * n;
-      out[k] /= rc[k];
-      const double v = out[k];
+      const double v = out[k] * rinv[k];
+      out[k] = v;
       for (int i = 0; i < k; ++i) out[i] -= rc[i] * v;
     }
   };
@@ -428,7 +437,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double* rc = R + i * n;
       double s = bA[i];
       for (int k = 0; k < i; ++k) s -= rc[k] * rs[k];
-      rs[i] = s / rc[i];
+      rs[i] = s * rinv[i];
     }
     if (q == 0) break;
     for (int i = 0; i < q; ++i) z[i] = rs[i] + g[i];
@@ -464,6 +473,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       xinf = std::max(xinf, std::abs(xk));
       for (int j = 0; j < m; ++j) ax[j] += col[j] * xk;
     }
+    ax_current = true;
     int p = -1;
     int pside = 0;
     double best = 0.0;
@@ -538,6 +548,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         for (int i = 0; i < n; ++i) z[i] = 0.0;
         for (int j = q; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
         axpy<N>(t, z, x, n);
+        ax_current = false;
       }
       for (int i = 0; i < q; ++i) u[i] -= t * rs[i];
       up += t;
@@ -579,12 +590,11 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
     prev_q_ = -1;
     return Status::invalid_problem;
   }
-  switch (n) {
-    case 9:
-      return solve_kernel<9>(problem, start, hessian);
-    default:
-      return solve_kernel<0>(problem, start, hessian);
+  // Compile-time sizes for the default MPC (Nc = 3: n = 9, 9 rate rows); run-time otherwise.
+  if (n == 9) {
+    return m == 9 ? solve_kernel<9, 9>(problem, start, hessian) : solve_kernel<9, 0>(problem, start, hessian);
   }
+  return solve_kernel<0, 0>(problem, start, hessian);
 }
 
 }  // namespace afmpc::qp

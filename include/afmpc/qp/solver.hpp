@@ -120,7 +120,7 @@ class Solver {
   void reset_warm_start() noexcept { prev_q_ = -1; }
 
  private:
-  template <int N>
+  template <int N, int M>
   Status solve_kernel(const Problem& problem, Start start, Hessian hessian) noexcept;
   template <int N>
   bool factorize(const double* h, int n_rt) noexcept;
@@ -137,7 +137,7 @@ class Solver {
   // GI state: J = L^-T Q (n x n), R (upper q x q), both column-major with leading dimension n.
   std::vector<double> j_;
   std::vector<double> r_;
-  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, ax_, lo_, hi_, norm1_, norm2_, rhs_;
+  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, ax_, sax_, lo_, hi_, norm1_, norm2_, rhs_;
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
   std::vector<int> position_;      // active position per constraint, -1 inactive, -2 ignored
