@@ -22,7 +22,9 @@ int reproduce(const ReproduceOptions& o) {
   options.out_dir = o.out;
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   if (terminal) {
-    options.progress = [](std::string_view what) { std::cerr << "\r\33[2Kafmpc reproduce: running " << what << std::flush; };
+    options.progress = [](std::string_view what) {
+      std::cerr << "\r\33[2Kafmpc reproduce: running " << what << std::flush;
+    };
   }
   const auto experiments = run_experiments(options);
   if (terminal) std::cerr << "\r\33[2K";

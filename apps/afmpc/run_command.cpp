@@ -1,7 +1,5 @@
 #include "run_command.hpp"
 
-#include "exit_codes.hpp"
-
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -13,6 +11,7 @@
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
+#include "exit_codes.hpp"
 
 namespace afmpc::cli {
 namespace {
@@ -25,15 +24,16 @@ struct RunOptions {
 };
 
 void print_summary(const Scenario& scenario, const std::vector<io::RunRecord>& runs) {
-  std::cout << fmt::format("{} ({} s, ts = {} s)\n", scenario.name, scenario.duration_s, scenario.sample_time_s);
-  std::cout << fmt::format("{:<16} {:>10} {:>10} {:>10} {:>11} {:>8} {:>11}\n", "controller", "RMSE phi", "RMSE theta",
-                           "RMSE psi", "settle [s]", "sat [%]", "step [us]");
+  std::cout << fmt::format("{} ({} s, ts = {} s)\n", scenario.name, scenario.duration_s,
+                           scenario.sample_time_s);
+  std::cout << fmt::format("{:<22} {:>10} {:>10} {:>10} {:>11} {:>8} {:>11}\n", "controller", "RMSE phi",
+                           "RMSE theta", "RMSE psi", "settle [s]", "sat [%]", "step [us]");
   for (const io::RunRecord& run : runs) {
     const RunMetrics& m = run.metrics;
     const std::string settle = m.settling.settled ? fmt::format("{:.1f}", m.settling.time_s) : "never";
-    std::cout << fmt::format("{:<16} {:>10.4f} {:>10.4f} {:>10.4f} {:>11} {:>8.1f} {:>11.1f}\n", run.spec->label,
-                             m.rmse(0), m.rmse(1), m.rmse(2), settle, 100.0 * m.saturation.any,
-                             m.step_time.median_s * 1e6);
+    std::cout << fmt::format("{:<22} {:>10.4f} {:>10.4f} {:>10.4f} {:>11} {:>8.1f} {:>11.1f}\n",
+                             run.spec->label, m.rmse(0), m.rmse(1), m.rmse(2), settle,
+                             100.0 * m.saturation.any, m.step_time.median_s * 1e6);
   }
 }
 
@@ -43,8 +43,8 @@ int run(const RunOptions& options) {
   const Scenario scenario = io::load_scenario(options.scenario, overrides);
   const std::vector<io::RunRecord> runs = run_scenario(scenario, options.controllers);
 
-  const std::filesystem::path out =
-      options.out.empty() ? std::filesystem::path("results") / scenario.name : std::filesystem::path(options.out);
+  const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results") / scenario.name
+                                                        : std::filesystem::path(options.out);
   std::filesystem::create_directories(out);
   for (const io::RunRecord& run : runs) {
     std::ostringstream csv;
@@ -53,9 +53,9 @@ int run(const RunOptions& options) {
   }
   io::write_file_atomically(out / "metrics.json", io::scenario_metrics_json(scenario, runs));
   io::write_file_atomically(out / "timing.json", io::timing_json(scenario, runs));
-  io::write_file_atomically(out / "scenario.resolved.yaml",
-                            "# afmpc " + std::string(kVersion) + ": resolved from " + options.scenario + "\n" +
-                                io::scenario_to_yaml(scenario));
+  io::write_file_atomically(out / "scenario.resolved.yaml", "# afmpc " + std::string(kVersion) +
+                                                                ": resolved from " + options.scenario + "\n" +
+                                                                io::scenario_to_yaml(scenario));
   print_summary(scenario, runs);
   std::cout << "results in " << out.string() << "\n";
   return kOk;
@@ -69,7 +69,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("scenario", options->scenario, "Scenario file (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("--controller", options->controllers, "Controller label to run (repeatable; default: all)");
   cmd->add_option("--out", options->out, "Output folder (default: results/<scenario name>)");
-  cmd->add_option("--set", options->sets, "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
+  cmd->add_option("--set", options->sets,
+                  "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
   cmd->callback([options]() { throw CLI::RuntimeError(run(*options)); });
 }
 

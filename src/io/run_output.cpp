@@ -1,6 +1,7 @@
 #include "afmpc/io/run_output.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -10,7 +11,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "afmpc/version.hpp"
 
@@ -123,13 +123,15 @@ nlohmann::json run_json(const RunRecord& run) {
       max_np = std::max(max_np, d.horizon);
       np_sum += d.horizon;
     }
-    if (has_flag(d.flags, StepFlag::non_finite_measurement) || has_flag(d.flags, StepFlag::qp_not_optimal)) ++faults;
+    if (has_flag(d.flags, StepFlag::non_finite_measurement) || has_flag(d.flags, StepFlag::qp_not_optimal))
+      ++faults;
   }
   j["solve_status_counts"] = statuses;
   j["qp_iterations"] = {{"mean", solves > 0 ? static_cast<double>(iterations) / solves : 0.0},
                         {"max", max_iterations}};
   if (max_np > 0) {
-    j["horizon"] = {{"min", min_np}, {"max", max_np}, {"mean", np_sum / static_cast<double>(run.trajectory.size())}};
+    j["horizon"] = {
+        {"min", min_np}, {"max", max_np}, {"mean", np_sum / static_cast<double>(run.trajectory.size())}};
   }
   j["fault_steps"] = faults;
   j["samples"] = run.trajectory.size();
@@ -144,8 +146,10 @@ std::string timing_json(const Scenario& scenario, const std::vector<RunRecord>& 
   j["note"] = "wall time of each controller step() measured by the runner; differs between runs";
   for (const RunRecord& run : runs) {
     const TimingStats& t = run.metrics.step_time;
-    j["step_time_us"][run.spec->label] = {
-        {"mean", t.mean_s * 1e6}, {"median", t.median_s * 1e6}, {"p99", t.p99_s * 1e6}, {"max", t.max_s * 1e6}};
+    j["step_time_us"][run.spec->label] = {{"mean", t.mean_s * 1e6},
+                                          {"median", t.median_s * 1e6},
+                                          {"p99", t.p99_s * 1e6},
+                                          {"max", t.max_s * 1e6}};
   }
   return j.dump(2) + "\n";
 }

@@ -21,7 +21,8 @@ using detail::Source;
 /// A 3-vector written as one number (every channel) or a list of 3 numbers.
 Eigen::Vector3d read_vector3(const Field& f) {
   if (f.is_scalar()) return Eigen::Vector3d::Constant(f.as_number());
-  if (f.sequence_size() != 3) f.fail("expected 3 numbers or one number, got a list of " + std::to_string(f.sequence_size()));
+  if (f.sequence_size() != 3)
+    f.fail("expected 3 numbers or one number, got a list of " + std::to_string(f.sequence_size()));
   return {f.element(0).as_number(), f.element(1).as_number(), f.element(2).as_number()};
 }
 
@@ -33,8 +34,8 @@ std::vector<double> read_number_list(const Field& f) {
 
 void read_params(const Field& f, QuadrotorParams& p) {
   if (!f.defined()) return;
-  f.expect_map({"mass_kg", "arm_length_m", "thrust_coefficient", "drag_coefficient", "inertia_xx", "inertia_yy",
-                "inertia_zz", "omega_min", "omega_max", "gravity"});
+  f.expect_map({"mass_kg", "arm_length_m", "thrust_coefficient", "drag_coefficient", "inertia_xx",
+                "inertia_yy", "inertia_zz", "omega_min", "omega_max", "gravity"});
   f.read_number("mass_kg", p.mass_kg);
   f.read_number("arm_length_m", p.arm_length_m);
   f.read_number("thrust_coefficient", p.thrust_coefficient);
@@ -121,7 +122,8 @@ void read_fuzzy(const Field& f, FuzzyModelConfig& fuzzy) {
   if (const Field c = f.child("theta_points_rad"); c.defined()) fuzzy.theta_points_rad = read_number_list(c);
   f.read_number("sigma_rad", fuzzy.sigma_rad);
   if (const Field c = f.child("discretisation"); c.defined()) {
-    fuzzy.discretisation = c.as_choice({"zoh", "euler"}) == "zoh" ? Discretisation::zoh : Discretisation::euler;
+    fuzzy.discretisation =
+        c.as_choice({"zoh", "euler"}) == "zoh" ? Discretisation::zoh : Discretisation::euler;
   }
 }
 
@@ -143,7 +145,7 @@ void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
   if (const Field c = f.child("rule"); c.defined()) {
     if (!rule_allowed) c.fail("the horizon rule is set by the controller type; set it in a controller entry");
     const std::string rule = c.as_choice({"fixed", "adaptive", "adaptive_unbounded"});
-    h.rule = rule == "fixed" ? HorizonRule::fixed
+    h.rule = rule == "fixed"      ? HorizonRule::fixed
              : rule == "adaptive" ? HorizonRule::adaptive
                                   : HorizonRule::adaptive_unbounded;
   }
@@ -161,17 +163,19 @@ void read_observer(const Field& f, ObserverConfig& o) {
   f.expect_map({"lambda", "compensation", "form"});
   if (const Field c = f.child("lambda"); c.defined()) o.lambda = read_vector3(c);
   if (const Field c = f.child("compensation"); c.defined()) {
-    o.compensation = c.as_choice({"paper", "integrated"}) == "paper" ? Compensation::paper : Compensation::integrated;
+    o.compensation =
+        c.as_choice({"paper", "integrated"}) == "paper" ? Compensation::paper : Compensation::integrated;
   }
   if (const Field c = f.child("form"); c.defined()) {
-    o.form = c.as_choice({"increment", "literal"}) == "increment" ? ObserverForm::increment : ObserverForm::literal;
+    o.form = c.as_choice({"increment", "literal"}) == "increment" ? ObserverForm::increment
+                                                                  : ObserverForm::literal;
   }
 }
 
 /// Reads the MPC block through its layers (entry overrides first, then the shared block).
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
-  f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "rate_limit_fraction", "model",
-                "fuzzy", "horizon", "observer", "max_qp_iterations", "fault_hold_s"});
+  f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "rate_limit_fraction",
+                "model", "fuzzy", "horizon", "observer", "max_qp_iterations", "fault_hold_s"});
   if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
   if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
   if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
@@ -185,7 +189,8 @@ void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_l
   read_fuzzy(f.child("fuzzy"), m.fuzzy);
   // The rule may come only from an entry layer: the shared block's layer path starts "mpc.".
   const Field horizon = f.child("horizon");
-  const bool rule_from_entry = !horizon.child("rule").defined() || horizon.child("rule").path().rfind("controllers", 0) == 0;
+  const bool rule_from_entry =
+      !horizon.child("rule").defined() || horizon.child("rule").path().rfind("controllers", 0) == 0;
   read_horizon(horizon, m.horizon, is_entry_layered && rule_from_entry);
   const Field observer = f.child("observer");
   if (kind == ControllerKind::do_afmpc) {
@@ -367,16 +372,17 @@ std::string normalise_key(const std::string& key) {
     }
     break;
   }
-  const std::string problem = error.detail() + " (allowed: " + error.allowed() + ")" +
-                              (complete ? "" : " [default value]") + suffix;
+  const std::string problem =
+      error.detail() + " (allowed: " + error.allowed() + ")" + (complete ? "" : " [default value]") + suffix;
   throw ConfigError(deepest.location() + ": " + written + ": " + problem);
 }
 
 ParsedScenario parse_root(const Field& root) {
   ParsedScenario parsed;
   Scenario& s = parsed.scenario;
-  root.expect_map({"name", "description", "sample_time_s", "duration_s", "integration_step_s", "seed", "nominal",
-                   "plant", "initial_state", "reference", "disturbance", "controllers", "pid", "mpc"});
+  root.expect_map({"name", "description", "sample_time_s", "duration_s", "integration_step_s", "seed",
+                   "nominal", "plant", "initial_state", "reference", "disturbance", "controllers", "pid",
+                   "mpc"});
   const Field name = root.child("name");
   if (!name.defined()) name.fail("missing required key");
   s.name = name.as_string();
@@ -394,7 +400,8 @@ ParsedScenario parse_root(const Field& root) {
     if (c.sequence_size() != kStateDim) {
       c.fail("expected 6 numbers [phi, p, theta, q, psi, r], got " + std::to_string(c.sequence_size()));
     }
-    for (int i = 0; i < kStateDim; ++i) s.initial_state(i) = c.element(static_cast<std::size_t>(i)).as_number();
+    for (int i = 0; i < kStateDim; ++i)
+      s.initial_state(i) = c.element(static_cast<std::size_t>(i)).as_number();
   }
   static const char* const angle_channels[3] = {"phi", "theta", "psi"};
   static const char* const torque_channels[3] = {"u1", "u2", "u3"};
@@ -413,9 +420,11 @@ ParsedScenario parse_root(const Field& root) {
     read_mpc(shared_mpc, unused, ControllerKind::do_afmpc, false);
   }
   const Field controllers = root.child("controllers");
-  if (!controllers.defined()) controllers.fail("missing required key (a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc)");
+  if (!controllers.defined())
+    controllers.fail("missing required key (a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc)");
   for (std::size_t i = 0; i < controllers.sequence_size(); ++i) {
-    s.controllers.push_back(read_controller(controllers.element(i), shared_pid, shared_mpc, parsed.controller_fields));
+    s.controllers.push_back(
+        read_controller(controllers.element(i), shared_pid, shared_mpc, parsed.controller_fields));
   }
   return parsed;
 }
@@ -457,10 +466,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": not valid YAML: " + e.msg);
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
   }
-  if (!root.IsDefined() || root.IsNull()) detail::fail_file(source, "the file is empty; expected a scenario map");
+  if (!root.IsDefined() || root.IsNull())
+    detail::fail_file(source, "the file is empty; expected a scenario map");
   if (!root.IsMap()) detail::fail_file(source, "expected a map of scenario keys at the top level");
   for (const Override& o : overrides) {
     apply_override(root, o);
@@ -476,7 +486,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<Over
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (ec || !std::filesystem::exists(status)) throw ConfigError(file.string() + ": no such file");
-  if (std::filesystem::is_directory(status)) throw ConfigError(file.string() + ": is a directory, expected a scenario file");
+  if (std::filesystem::is_directory(status))
+    throw ConfigError(file.string() + ": is a directory, expected a scenario file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
   std::ostringstream text;
@@ -499,11 +510,16 @@ void emit_vector3(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v)
 
 void emit_params(YAML::Emitter& out, const char* key, const QuadrotorParams& p) {
   out << YAML::Key << key << YAML::Value << YAML::BeginMap;
-  const std::pair<const char*, double> fields[] = {
-      {"mass_kg", p.mass_kg},           {"arm_length_m", p.arm_length_m}, {"thrust_coefficient", p.thrust_coefficient},
-      {"drag_coefficient", p.drag_coefficient}, {"inertia_xx", p.inertia_xx}, {"inertia_yy", p.inertia_yy},
-      {"inertia_zz", p.inertia_zz},     {"omega_min", p.omega_min},       {"omega_max", p.omega_max},
-      {"gravity", p.gravity}};
+  const std::pair<const char*, double> fields[] = {{"mass_kg", p.mass_kg},
+                                                   {"arm_length_m", p.arm_length_m},
+                                                   {"thrust_coefficient", p.thrust_coefficient},
+                                                   {"drag_coefficient", p.drag_coefficient},
+                                                   {"inertia_xx", p.inertia_xx},
+                                                   {"inertia_yy", p.inertia_yy},
+                                                   {"inertia_zz", p.inertia_zz},
+                                                   {"omega_min", p.omega_min},
+                                                   {"omega_max", p.omega_max},
+                                                   {"gravity", p.gravity}};
   for (const auto& [name, value] : fields) {
     out << YAML::Key << name;
     emit_number(out, value);
@@ -546,7 +562,8 @@ void emit_signal(YAML::Emitter& out, const char* key, const ScalarSignal& s) {
   out << YAML::EndSeq;
 }
 
-void emit_vector_signal(YAML::Emitter& out, const char* key, const VectorSignal& s, const char* const names[3]) {
+void emit_vector_signal(YAML::Emitter& out, const char* key, const VectorSignal& s,
+                        const char* const names[3]) {
   out << YAML::Key << key << YAML::Value << YAML::BeginMap;
   for (int c = 0; c < 3; ++c) emit_signal(out, names[c], s.channels[c]);
   out << YAML::EndMap;
@@ -593,7 +610,8 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
     emit_vector3(out, "lambda", m.observer->lambda);
     out << YAML::Key << "compensation" << YAML::Value
         << (m.observer->compensation == Compensation::paper ? "paper" : "integrated");
-    out << YAML::Key << "form" << YAML::Value << (m.observer->form == ObserverForm::increment ? "increment" : "literal");
+    out << YAML::Key << "form" << YAML::Value
+        << (m.observer->form == ObserverForm::increment ? "increment" : "literal");
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
@@ -630,7 +648,8 @@ std::string scenario_to_yaml(const Scenario& s) {
     if (c.kind == ControllerKind::pid) {
       out << YAML::Key << "pid" << YAML::Value << YAML::BeginMap << YAML::Key << "closed_loop_pole";
       emit_number(out, c.pid.closed_loop_pole);
-      out << YAML::Key << "anti_windup" << YAML::Value << (c.pid.anti_windup ? "true" : "false") << YAML::EndMap;
+      out << YAML::Key << "anti_windup" << YAML::Value << (c.pid.anti_windup ? "true" : "false")
+          << YAML::EndMap;
     } else {
       emit_mpc(out, c.mpc);
     }

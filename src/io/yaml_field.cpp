@@ -63,7 +63,9 @@ std::string suggestion(const std::string& key, const std::vector<std::string>& a
   return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 
-void fail_file(const Source& source, const std::string& problem) { throw ConfigError(source.file + ": " + problem); }
+void fail_file(const Source& source, const std::string& problem) {
+  throw ConfigError(source.file + ": " + problem);
+}
 
 const Field::Layer* Field::winning() const {
   for (const Layer& layer : layers_) {
@@ -116,7 +118,8 @@ Field Field::child(const std::string& key) const {
     if (node.IsMap() && node[key]) found.push_back({node[key], child_path(layer.path, key)});
   }
   // Keep one undefined layer when nothing defines the key, for the path of error messages.
-  if (found.empty()) found.push_back({YAML::Node(YAML::NodeType::Undefined), child_path(layers_.front().path, key)});
+  if (found.empty())
+    found.push_back({YAML::Node(YAML::NodeType::Undefined), child_path(layers_.front().path, key)});
   return Field(*source_, std::move(found));
 }
 
@@ -181,9 +184,9 @@ std::string Field::scalar_text() const {
 double Field::as_number() const {
   const std::string text = scalar_text();
   if (winning()->node.Tag() == "!") fail("expected a number, got the quoted string '" + text + "'");
-  static const std::set<std::string> special = {".nan", ".NaN", ".NAN", "nan", "NaN", "NAN", ".inf", ".Inf",
-                                                ".INF", "+.inf", "+.Inf", "+.INF", "-.inf", "-.Inf", "-.INF",
-                                                "inf", "-inf", "+inf", "infinity", "-infinity"};
+  static const std::set<std::string> special = {
+      ".nan",  ".NaN",  ".NAN",  "nan",   "NaN",   "NAN", ".inf", ".Inf", ".INF",     "+.inf",
+      "+.Inf", "+.INF", "-.inf", "-.Inf", "-.INF", "inf", "-inf", "+inf", "infinity", "-infinity"};
   if (special.count(text) != 0) fail("expected a finite number, got " + text);
   double value = 0.0;
   const char* begin = text.data();
@@ -200,7 +203,8 @@ int Field::as_int(int min, int max) const {
   const double value = as_number();
   if (value != std::floor(value)) fail("expected an integer, got " + scalar_text());
   if (value < min || value > max) {
-    fail("out of range: got " + scalar_text() + " (allowed: " + std::to_string(min) + " .. " + std::to_string(max) + ")");
+    fail("out of range: got " + scalar_text() + " (allowed: " + std::to_string(min) + " .. " +
+         std::to_string(max) + ")");
   }
   return static_cast<int>(value);
 }

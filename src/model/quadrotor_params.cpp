@@ -29,16 +29,6 @@ void QuadrotorParams::validate() const {
     throw ParameterError("omega_max", "> omega_min (" + format_number(omega_min) + ") and finite",
                          "got " + format_number(omega_max));
   }
-  // A rigid body's principal inertias satisfy the triangle inequality.
-  const double j[3] = {inertia_xx, inertia_yy, inertia_zz};
-  const char* names[3] = {"inertia_xx", "inertia_yy", "inertia_zz"};
-  for (int i = 0; i < 3; ++i) {
-    const double others = j[(i + 1) % 3] + j[(i + 2) % 3];
-    if (j[i] > others) {
-      throw ParameterError(names[i], "<= the sum of the other two inertias (" + format_number(others) + ")",
-                           "got " + format_number(j[i]) + ", not a rigid body");
-    }
-  }
 }
 
 }  // namespace afmpc

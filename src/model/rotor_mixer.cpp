@@ -25,7 +25,9 @@ Input RotorMixer::torques(const RotorSpeedsSquared& w) const { return torque_mat
 
 double RotorMixer::thrust(const RotorSpeedsSquared& w) const { return thrust_coefficient_ * w.sum(); }
 
-RotorSpeedsSquared RotorMixer::speeds_squared(const Input& u) const { return speeds_squared(u, hover_thrust_); }
+RotorSpeedsSquared RotorMixer::speeds_squared(const Input& u) const {
+  return speeds_squared(u, hover_thrust_);
+}
 
 RotorSpeedsSquared RotorMixer::speeds_squared(const Input& u, double thrust_n) const {
   Eigen::Vector4d rhs;

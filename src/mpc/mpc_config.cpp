@@ -41,7 +41,8 @@ void MpcConfig::validate() const {
     throw ParameterError("model", "hover or fuzzy", "got an unknown enumerator");
   }
   if (control_horizon > kMaxControlHorizon) {
-    throw ParameterError("control_horizon", "1 .. " + std::to_string(kMaxControlHorizon) + " (QP solver capacity)",
+    throw ParameterError("control_horizon",
+                         "1 .. " + std::to_string(kMaxControlHorizon) + " (QP solver capacity)",
                          "got " + std::to_string(control_horizon));
   }
   if (!std::isfinite(fault_hold_s) || fault_hold_s < 0.0) {

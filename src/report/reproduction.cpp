@@ -25,7 +25,8 @@ const io::RunRecord* find_run(const ExperimentResult& e, std::string_view label)
 
 std::string rmse_table(const ExperimentResult& e) {
   std::string out =
-      "| controller | phi RMSE (ours) | paper | ratio | theta RMSE (ours) | paper | ratio | psi RMSE (ours) | paper | "
+      "| controller | phi RMSE (ours) | paper | ratio | theta RMSE (ours) | paper | ratio | psi RMSE (ours) "
+      "| paper | "
       "ratio |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const io::RunRecord& run : e.runs) {
     const auto paper = paper_rmse(e.id, run.spec->label);
@@ -45,9 +46,12 @@ std::string rmse_table(const ExperimentResult& e) {
 }
 
 std::string settling_table(const ExperimentResult& e) {
-  std::string out = "| controller | Np | roll settling time [s] (ours) | paper | ratio | phi RMSE |\n|---|---|---|---|---|---|\n";
+  std::string out =
+      "| controller | Np | roll settling time [s] (ours) | paper | ratio | phi RMSE "
+      "|\n|---|---|---|---|---|---|\n";
   for (const io::RunRecord& run : e.runs) {
-    const bool fixed = run.spec->kind != ControllerKind::pid && run.spec->mpc.horizon.rule == HorizonRule::fixed;
+    const bool fixed =
+        run.spec->kind != ControllerKind::pid && run.spec->mpc.horizon.rule == HorizonRule::fixed;
     const int np = run.spec->mpc.horizon.initial;
     std::string paper = "–", ratio = "–";
     const SettlingTime& st = run.metrics.settling;
@@ -59,8 +63,9 @@ std::string settling_table(const ExperimentResult& e) {
         }
       }
     }
-    out += fmt::format("| {} | {} | {} | {} | {} | {:.4f} |\n", run.spec->label, fixed ? std::to_string(np) : "adaptive",
-                       st.settled ? fmt::format("{:.1f}", st.time_s) : "never", paper, ratio, run.metrics.rmse(0));
+    out += fmt::format(
+        "| {} | {} | {} | {} | {} | {:.4f} |\n", run.spec->label, fixed ? std::to_string(np) : "adaptive",
+        st.settled ? fmt::format("{:.1f}", st.time_s) : "never", paper, ratio, run.metrics.rmse(0));
   }
   return out;
 }
@@ -85,7 +90,8 @@ std::string claims(const ExperimentResult& e) {
     const double vs_af = 1.0 - best->metrics.rmse(0) / af->metrics.rmse(0);
     const double vs_mpc = 1.0 - best->metrics.rmse(0) / mpc->metrics.rmse(0);
     out += fmt::format(
-        "- \"roll RMSE 36 % below AFMPC\": ours {:.0f} % → **{}**; \"54 % below MPC\": ours {:.0f} % → **{}** "
+        "- \"roll RMSE 36 % below AFMPC\": ours {:.0f} % → **{}**; \"54 % below MPC\": ours {:.0f} % → "
+        "**{}** "
         "(confirmed when ours is at least the paper's figure).\n",
         100 * vs_af, vs_af >= 0.36 ? "confirmed" : "not confirmed", 100 * vs_mpc,
         vs_mpc >= 0.54 ? "confirmed" : "not confirmed");
@@ -101,7 +107,8 @@ std::string claims(const ExperimentResult& e) {
     std::sort(fixed.begin(), fixed.end());
     bool falling = fixed.size() >= 2;
     for (std::size_t i = 1; i < fixed.size(); ++i) falling = falling && fixed[i].second < fixed[i - 1].second;
-    out += fmt::format("- \"settling time falls as Np grows\": **{}**.\n", falling ? "confirmed" : "not confirmed");
+    out += fmt::format("- \"settling time falls as Np grows\": **{}**.\n",
+                       falling ? "confirmed" : "not confirmed");
   }
   return out;
 }
@@ -147,8 +154,10 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
 
 std::string reproduction_report(const std::vector<ExperimentResult>& experiments) {
   std::string out = "# Reproduction of DO-AFMPC (paper §5)\n\n";
-  out += fmt::format("Produced by `afmpc reproduce` (afmpc {}). Experiments as defined in SCENARIOS.md; ratio = ours / paper.\n\n",
-                     kVersion);
+  out += fmt::format(
+      "Produced by `afmpc reproduce` (afmpc {}). Experiments as defined in SCENARIOS.md; ratio = ours / "
+      "paper.\n\n",
+      kVersion);
   for (const ExperimentResult& e : experiments) {
     out += fmt::format("## {} — {}\n\n{}\n\nScenario file: `{}`, seed {}.\n\n", e.id, e.scenario.name,
                        e.scenario.description, e.file.filename().string(), e.scenario.seed);
@@ -158,7 +167,8 @@ std::string reproduction_report(const std::vector<ExperimentResult>& experiments
   return out;
 }
 
-void write_reproduction(const ReproductionOptions& options, const std::vector<ExperimentResult>& experiments) {
+void write_reproduction(const ReproductionOptions& options,
+                        const std::vector<ExperimentResult>& experiments) {
   std::filesystem::create_directories(options.out_dir);
   nlohmann::json summary;
   summary["version"] = kVersion;

@@ -12,7 +12,8 @@ std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vec
     if (spec == nullptr) {
       std::string known;
       for (const ControllerSpec& c : scenario.controllers) known += (known.empty() ? "" : ", ") + c.label;
-      throw ParameterError("controller", "one of " + known, "'" + label + "' is not a controller of " + scenario.name);
+      throw ParameterError("controller", "one of " + known,
+                           "'" + label + "' is not a controller of " + scenario.name);
     }
     selected.push_back(spec);
   }

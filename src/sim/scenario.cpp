@@ -18,7 +18,8 @@ bool is_multiple(double value, double step) {
   return std::abs(ratio - std::round(ratio)) <= 1e-9 * std::max(1.0, ratio);
 }
 
-void validate_signal(const VectorSignal& signal, const std::string& name, const char* const channel_names[3]) {
+void validate_signal(const VectorSignal& signal, const std::string& name,
+                     const char* const channel_names[3]) {
   for (int c = 0; c < 3; ++c) {
     const auto& terms = signal.channels[c].terms;
     for (std::size_t i = 0; i < terms.size(); ++i) {
@@ -66,7 +67,8 @@ void Scenario::validate() const {
                          "got " + format_number(duration_s));
   }
   if (duration_s / sample_time_s > 1e7) {
-    throw ParameterError("duration_s", "<= 1e7 samples", "got " + format_number(duration_s / sample_time_s) + " samples");
+    throw ParameterError("duration_s", "<= 1e7 samples",
+                         "got " + format_number(duration_s / sample_time_s) + " samples");
   }
   try {
     nominal.validate();
@@ -80,7 +82,8 @@ void Scenario::validate() const {
   }
   for (int i = 0; i < kStateDim; ++i) {
     if (!std::isfinite(initial_state(i))) {
-      throw ParameterError("initial_state", "finite numbers", "entry " + std::to_string(i) + " is " + format_number(initial_state(i)));
+      throw ParameterError("initial_state", "finite numbers",
+                           "entry " + std::to_string(i) + " is " + format_number(initial_state(i)));
     }
   }
   if (std::abs(initial_state(state_index::kTheta)) >= 1.5) {
@@ -91,7 +94,8 @@ void Scenario::validate() const {
   static const char* const torque_names[3] = {"u1", "u2", "u3"};
   validate_signal(reference, "reference", angle_names);
   validate_signal(disturbance, "disturbance", torque_names);
-  if (controllers.empty()) throw ParameterError("controllers", "at least one controller", "the list is empty");
+  if (controllers.empty())
+    throw ParameterError("controllers", "at least one controller", "the list is empty");
   std::set<std::string> labels;
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     const ControllerSpec& c = controllers[i];

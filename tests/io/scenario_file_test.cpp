@@ -89,16 +89,18 @@ TEST(ScenarioFile, SetOverridesAValueAndIsNamedInErrors) {
   EXPECT_DOUBLE_EQ(s.duration_s, 3.2);
   EXPECT_EQ(error_of(kMinimal, {parse_override("duration_s=-1")}),
             "--set duration_s: duration_s: got -1 (allowed: > 0 and finite)");
-  EXPECT_EQ(error_of(kMinimal, {parse_override("mpc.horizon.intial=3")}),
-            "--set mpc.horizon.intial: mpc.horizon.intial: unknown key 'intial' (allowed: rule, initial, minimum, "
-            "maximum, threshold_rad, alpha, allocation_cap); did you mean 'initial'?");
+  EXPECT_EQ(
+      error_of(kMinimal, {parse_override("mpc.horizon.intial=3")}),
+      "--set mpc.horizon.intial: mpc.horizon.intial: unknown key 'intial' (allowed: rule, initial, minimum, "
+      "maximum, threshold_rad, alpha, allocation_cap); did you mean 'initial'?");
 }
 
 TEST(ScenarioFile, UnknownKeyNamesLineAndSuggestion) {
-  EXPECT_EQ(error_of("name: t\nduration_s: 1\ncontrollers: [pid]\nsample_tme_s: 0.1\n"),
-            "test.yaml:4:1: sample_tme_s: unknown key 'sample_tme_s' (allowed: name, description, sample_time_s, "
-            "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, "
-            "controllers, pid, mpc); did you mean 'sample_time_s'?");
+  EXPECT_EQ(
+      error_of("name: t\nduration_s: 1\ncontrollers: [pid]\nsample_tme_s: 0.1\n"),
+      "test.yaml:4:1: sample_tme_s: unknown key 'sample_tme_s' (allowed: name, description, sample_time_s, "
+      "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, "
+      "controllers, pid, mpc); did you mean 'sample_time_s'?");
 }
 
 TEST(ScenarioFile, WrongTypesAndMissingKeys) {
@@ -109,9 +111,10 @@ TEST(ScenarioFile, WrongTypesAndMissingKeys) {
             "test.yaml:2:13: duration_s: expected a number, got the quoted string '4'");
   EXPECT_EQ(error_of("name: t\nduration_s: .nan\ncontrollers: [pid]\n"),
             "test.yaml:2:13: duration_s: expected a finite number, got .nan");
-  EXPECT_EQ(error_of("name: t\nduration_s: 1\ncontrollers: [pdi]\n"),
-            "test.yaml:3:15: controllers[0]: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, do-afmpc); "
-            "did you mean 'pid'?");
+  EXPECT_EQ(
+      error_of("name: t\nduration_s: 1\ncontrollers: [pdi]\n"),
+      "test.yaml:3:15: controllers[0]: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, do-afmpc); "
+      "did you mean 'pid'?");
   EXPECT_EQ(error_of("name: t\nduration_s: 1\ncontrollers: [pid]\ninitial_state: [0, 0]\n"),
             "test.yaml:4:16: initial_state: expected 6 numbers [phi, p, theta, q, psi, r], got 2");
   EXPECT_EQ(error_of(""), "test.yaml: the file is empty; expected a scenario map");
@@ -121,8 +124,9 @@ TEST(ScenarioFile, WrongTypesAndMissingKeys) {
 TEST(ScenarioFile, ValidationErrorsPointAtTheKeyInTheFile) {
   EXPECT_EQ(error_of(kMinimal + "nominal:\n  inertia_xx: -0.029\n"),
             "test.yaml:5:15: nominal.inertia_xx: got -0.029000000000000001 (allowed: > 0 and finite)");
-  EXPECT_EQ(error_of(kMinimal + "plant:\n  omega_min: 1200\n"),
-            "test.yaml:5:3: plant.omega_max: got 1100 (allowed: > omega_min (1200) and finite) [default value]");
+  EXPECT_EQ(
+      error_of(kMinimal + "plant:\n  omega_min: 1200\n"),
+      "test.yaml:5:3: plant.omega_max: got 1100 (allowed: > omega_min (1200) and finite) [default value]");
   EXPECT_EQ(error_of(kMinimal + "sample_time_s: 0.3\n"),
             "test.yaml:2:13: duration_s: got 1 (allowed: a multiple of sample_time_s (0.29999999999999999))");
 }

@@ -87,31 +87,16 @@ TEST(QuadrotorParams, OmegaMaxMustExceedOmegaMin) {
   EXPECT_EQ(error_of(p).field(), "omega_max");
 }
 
-TEST(QuadrotorParams, EachInertiaMustSatisfyTheTriangleInequality) {
-  const struct {
-    double jxx, jyy, jzz;
-    const char* message;
-  } cases[] = {
-      {2.0, 0.5, 1.0,
-       "inertia_xx: got 2, not a rigid body (allowed: <= the sum of the other two inertias (1.5))"},
-      {0.5, 2.0, 1.0,
-       "inertia_yy: got 2, not a rigid body (allowed: <= the sum of the other two inertias (1.5))"},
-      {0.25, 0.25, 1.0,
-       "inertia_zz: got 1, not a rigid body (allowed: <= the sum of the other two inertias (0.5))"},
-  };
-  for (const auto& c : cases) {
-    QuadrotorParams p;
-    p.inertia_xx = c.jxx;
-    p.inertia_yy = c.jyy;
-    p.inertia_zz = c.jzz;
-    EXPECT_EQ(std::string(error_of(p).what()), c.message);
-  }
-  // The flat plate (equality) is a valid limit case.
-  QuadrotorParams plate;
-  plate.inertia_xx = 0.25;
-  plate.inertia_yy = 0.25;
-  plate.inertia_zz = 0.5;
-  EXPECT_NO_THROW(plate.validate());
+TEST(QuadrotorParams, InertiasOutsideTheRigidBodyTriangleAreAccepted) {
+  // SCENARIOS.md's E4 corner (Jxx x1.1, Jyy x0.9, Jzz x1.1) has Jzz > Jxx + Jyy: no rigid body has
+  // these inertias, yet the experiment is defined with them and the equations are well posed, so
+  // validation must not reject it (docs/paper-notes.md, "E4 corner").
+  QuadrotorParams p;
+  p.inertia_xx = 1.1 * 0.029;
+  p.inertia_yy = 0.9 * 0.029;
+  p.inertia_zz = 1.1 * 0.055;
+  ASSERT_GT(p.inertia_zz, p.inertia_xx + p.inertia_yy);
+  EXPECT_NO_THROW(p.validate());
 }
 
 TEST(QuadrotorParams, NestedErrorPrefixesTheFieldPath) {

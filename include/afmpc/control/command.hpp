@@ -42,15 +42,15 @@ constexpr bool has_flag(StepFlag set, StepFlag flag) {
 /// (e.g. horizon = 0 and solve_status = not_run for PID; disturbance_estimate_valid = false
 /// without an observer) so "not applicable" is never confused with a plausible zero.
 struct StepDiagnostics {
-  int horizon = 0;                ///< prediction horizon Np used by this step's QP (0: none)
-  int control_horizon = 0;        ///< effective control horizon min(Nc, Np) (0: none)
+  int horizon = 0;          ///< prediction horizon Np used by this step's QP (0: none)
+  int control_horizon = 0;  ///< effective control horizon min(Nc, Np) (0: none)
   SolveStatus solve_status = SolveStatus::not_run;
   int qp_iterations = 0;
   StepFlag flags = StepFlag::none;
   bool disturbance_estimate_valid = false;
-  Input disturbance_estimate = Input::Zero();  ///< d̂_k [N m] when valid
-  Input optimiser_command = Input::Zero();     ///< u_c, the QP's first move [N m] (MPC family)
-  int rule_count = 0;                          ///< number of valid entries in memberships
+  Input disturbance_estimate = Input::Zero();   ///< d̂_k [N m] when valid
+  Input optimiser_command = Input::Zero();      ///< u_c, the QP's first move [N m] (MPC family)
+  int rule_count = 0;                           ///< number of valid entries in memberships
   std::array<double, kMaxRules> memberships{};  ///< normalised mu_i(z_k)
   double tracking_error = std::numeric_limits<double>::quiet_NaN();  ///< e(k) = ||y_k - r_k|| [rad]
 };

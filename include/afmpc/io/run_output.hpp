@@ -37,7 +37,6 @@ std::string scenario_metrics_json(const Scenario& scenario, const std::vector<Ru
 /// JSON of the step() wall-time statistics per controller [us].
 std::string timing_json(const Scenario& scenario, const std::vector<RunRecord>& runs);
 
-
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so a
 /// reader never sees a truncated file. Throws std::runtime_error naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);

@@ -10,12 +10,12 @@ enum class HorizonRule {
 
 struct HorizonConfig {
   HorizonRule rule = HorizonRule::adaptive;
-  int initial = 10;            ///< Np at start (SCENARIOS.md: 10)
-  int minimum = 3;             ///< Np_min (SCENARIOS.md: Nc)
-  int maximum = 20;            ///< Np_max (SCENARIOS.md: 20)
-  double threshold_rad = 0.01; ///< e(k) threshold (paper §3.2: 0.01)
-  int alpha = 1;               ///< step of the rule (paper: 1)
-  int allocation_cap = 200;    ///< adaptive_unbounded only: the largest Np storage is sized for
+  int initial = 10;             ///< Np at start (SCENARIOS.md: 10)
+  int minimum = 3;              ///< Np_min (SCENARIOS.md: Nc)
+  int maximum = 20;             ///< Np_max (SCENARIOS.md: 20)
+  double threshold_rad = 0.01;  ///< e(k) threshold (paper §3.2: 0.01)
+  int alpha = 1;                ///< step of the rule (paper: 1)
+  int allocation_cap = 200;     ///< adaptive_unbounded only: the largest Np storage is sized for
   /// Largest Np the policy can produce (for preallocation).
   [[nodiscard]] int capacity() const;
   void validate() const;  ///< throws ParameterError

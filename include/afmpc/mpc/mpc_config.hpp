@@ -21,18 +21,19 @@ inline constexpr int kMaxControlHorizon = 16;
 /// The MPC family: MPC = hover + fixed; fuzzy MPC = fuzzy + fixed; AFMPC = fuzzy + adaptive;
 /// DO-AFMPC = AFMPC + observer. Weights are diagonals.
 struct MpcConfig {
-  Output output_weight = Output::Ones();       ///< Q = diag, on every predicted output (SCENARIOS: I3)
-  Input input_weight = Input::Constant(0.1);   ///< W = diag, on absolute torques (paper's U'WU)
-  Input move_weight = Input::Zero();           ///< optional weight on moves dU (0: off)
-  int control_horizon = 3;                     ///< Nc >= 1
-  double rate_limit_fraction = 0.5;            ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
+  Output output_weight = Output::Ones();      ///< Q = diag, on every predicted output (SCENARIOS: I3)
+  Input input_weight = Input::Constant(0.1);  ///< W = diag, on absolute torques (paper's U'WU)
+  Input move_weight = Input::Zero();          ///< optional weight on moves dU (0: off)
+  int control_horizon = 3;                    ///< Nc >= 1
+  double rate_limit_fraction = 0.5;           ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
   PredictionModel model = PredictionModel::fuzzy;
-  FuzzyModelConfig fuzzy;                      ///< used for the fuzzy model, and its discretisation for hover too
+  FuzzyModelConfig fuzzy;  ///< used for the fuzzy model, and its discretisation for hover too
   HorizonConfig horizon;
-  std::optional<ObserverConfig> observer;      ///< present: DO-AFMPC
-  int max_qp_iterations = 0;                   ///< 0: the solver's automatic cap
-  double fault_hold_s = 0.4;                   ///< on a non-finite measurement: hold the last command this long [s], then ramp to 0
-  void validate() const;                       ///< throws ParameterError
+  std::optional<ObserverConfig> observer;  ///< present: DO-AFMPC
+  int max_qp_iterations = 0;               ///< 0: the solver's automatic cap
+  double fault_hold_s =
+      0.4;  ///< on a non-finite measurement: hold the last command this long [s], then ramp to 0
+  void validate() const;  ///< throws ParameterError
 };
 
 }  // namespace afmpc

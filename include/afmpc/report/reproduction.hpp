@@ -20,8 +20,8 @@ struct ExperimentResult {
 };
 
 struct ReproductionOptions {
-  std::filesystem::path scenario_dir;  ///< holds e*.yaml, one file per experiment
-  std::filesystem::path out_dir;       ///< report.md, summary.json, <experiment>/<controller>.csv
+  std::filesystem::path scenario_dir;              ///< holds e*.yaml, one file per experiment
+  std::filesystem::path out_dir;                   ///< report.md, summary.json, <experiment>/<controller>.csv
   std::function<void(std::string_view)> progress;  ///< called before each run (may be empty)
 };
 

@@ -11,6 +11,7 @@ namespace afmpc {
 /// Runs every controller of `scenario` whose label is in `labels` (all when empty), in the
 /// scenario's order. Throws ParameterError("controller", ...) for a label the scenario lacks,
 /// listing the labels it has.
-std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vector<std::string>& labels = {});
+std::vector<io::RunRecord> run_scenario(const Scenario& scenario,
+                                        const std::vector<std::string>& labels = {});
 
 }  // namespace afmpc

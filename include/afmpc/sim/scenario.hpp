@@ -24,23 +24,23 @@ const char* controller_kind_name(ControllerKind kind);
 struct ControllerSpec {
   std::string label;  ///< unique within the scenario; the preset name unless the entry gives one
   ControllerKind kind = ControllerKind::pid;
-  PidConfig pid;      ///< used when kind == pid
-  MpcConfig mpc;      ///< used by the MPC kinds
+  PidConfig pid;  ///< used when kind == pid
+  MpcConfig mpc;  ///< used by the MPC kinds
 };
 
 /// Everything a closed-loop run needs. Units SI, angles in rad.
 struct Scenario {
   std::string name;
   std::string description;
-  double sample_time_s = 0.2;         ///< ts (paper §5: 0.2 s)
-  double duration_s = 0.0;            ///< t_N, a multiple of ts
-  double integration_step_s = 1e-3;   ///< plant RK4 step; ts is a multiple of it
-  std::uint64_t seed = 1;             ///< base seed of any random draw of the scenario
-  QuadrotorParams nominal;            ///< what the controllers believe (paper's table by default)
-  QuadrotorParams plant;              ///< the "true" plant (= nominal unless the file says otherwise)
+  double sample_time_s = 0.2;        ///< ts (paper §5: 0.2 s)
+  double duration_s = 0.0;           ///< t_N, a multiple of ts
+  double integration_step_s = 1e-3;  ///< plant RK4 step; ts is a multiple of it
+  std::uint64_t seed = 1;            ///< base seed of any random draw of the scenario
+  QuadrotorParams nominal;           ///< what the controllers believe (paper's table by default)
+  QuadrotorParams plant;             ///< the "true" plant (= nominal unless the file says otherwise)
   State initial_state = State::Zero();
-  VectorSignal reference;             ///< (phi, theta, psi) [rad]
-  VectorSignal disturbance;           ///< (u1, u2, u3) torques [N m], added after saturation
+  VectorSignal reference;    ///< (phi, theta, psi) [rad]
+  VectorSignal disturbance;  ///< (u1, u2, u3) torques [N m], added after saturation
   std::vector<ControllerSpec> controllers;
 
   /// Throws ParameterError with the dotted field path (e.g. "controllers[2].mpc.horizon.minimum").
