@@ -9,11 +9,14 @@ build="$root/build/test"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFMPC_WERROR=ON \
   -DCMAKE_INSTALL_PREFIX="$build/install" >/dev/null
 cmake --build "$build"
-ctest --test-dir "$build" --output-on-failure -j2
 
-# The exported CMake package works for a separate project.
+# The exported CMake package works for a separate project (built against the installed tree).
+rm -rf "$build/install" "$build/consumer"
 cmake --install "$build" >/dev/null
 cmake -S "$root/examples/consumer" -B "$build/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$build/install" >/dev/null
 cmake --build "$build/consumer"
 "$build/consumer/afmpc_consumer"
+
+# Every test; ctest's summary is the last thing printed.
+ctest --test-dir "$build" --output-on-failure -j2

@@ -7,7 +7,9 @@
 #include <memory>
 #include <sstream>
 
+#include "afmpc/io/qp_format.hpp"
 #include "afmpc/io/run_output.hpp"
+#include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
@@ -21,6 +23,30 @@ struct RunOptions {
   std::vector<std::string> controllers;
   std::string out;
   std::vector<std::string> sets;
+  std::string dump_qp;
+};
+
+/// Appends every QP of a run to a qpset file; an I/O failure is kept and reported after the run
+/// (on_qp runs inside the noexcept controller step).
+class QpFileSink final : public QpSink {
+ public:
+  QpFileSink(const std::string& path, const std::string& description) : writer_(path, description) {}
+  void on_qp(const qp::Problem& problem) noexcept override {
+    if (!error_.empty()) return;
+    try {
+      writer_.write(problem);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+  void check() const {
+    if (!error_.empty()) throw std::runtime_error(error_);
+  }
+  [[nodiscard]] std::size_t records() const { return writer_.records_written(); }
+
+ private:
+  io::QpDumpWriter writer_;
+  std::string error_;
 };
 
 void print_summary(const Scenario& scenario, const std::vector<io::RunRecord>& runs) {
@@ -41,7 +67,23 @@ int run(const RunOptions& options) {
   std::vector<io::Override> overrides;
   for (const std::string& s : options.sets) overrides.push_back(io::parse_override(s));
   const Scenario scenario = io::load_scenario(options.scenario, overrides);
-  const std::vector<io::RunRecord> runs = run_scenario(scenario, options.controllers);
+  std::unique_ptr<QpFileSink> sink;
+  if (!options.dump_qp.empty()) {
+    if (options.controllers.size() != 1) {
+      throw io::ConfigError("--dump-qp: select exactly one controller with --controller (the file holds one run's QPs)");
+    }
+    const ControllerSpec* spec = scenario.find_controller(options.controllers.front());
+    if (spec != nullptr && spec->kind == ControllerKind::pid) {
+      throw io::ConfigError("--dump-qp: controller '" + spec->label + "' is a PID controller and solves no QP");
+    }
+    sink = std::make_unique<QpFileSink>(options.dump_qp, "afmpc run " + options.scenario + " --controller " +
+                                                             options.controllers.front() + ", QPs in solve order");
+  }
+  const std::vector<io::RunRecord> runs = run_scenario(scenario, options.controllers, sink.get());
+  if (sink) {
+    sink->check();
+    std::cout << sink->records() << " QPs written to " << options.dump_qp << "\n";
+  }
 
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results") / scenario.name
                                                         : std::filesystem::path(options.out);
@@ -69,6 +111,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("scenario", options->scenario, "Scenario file (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("--controller", options->controllers, "Controller label to run (repeatable; default: all)");
   cmd->add_option("--out", options->out, "Output folder (default: results/<scenario name>)");
+  cmd->add_option("--dump-qp", options->dump_qp, "Write every QP of the run, in order, to FILE (qpset v1)");
   cmd->add_option("--set", options->sets,
                   "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
   cmd->callback([options]() { throw CLI::RuntimeError(run(*options)); });

@@ -1,11 +1,13 @@
 #include "afmpc/report/scenario_runner.hpp"
 
 #include "afmpc/model/input_bounds.hpp"
+#include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/sim/controller_factory.hpp"
 
 namespace afmpc {
 
-std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vector<std::string>& labels) {
+std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vector<std::string>& labels,
+                                        QpSink* qp_sink) {
   std::vector<const ControllerSpec*> selected;
   for (const std::string& label : labels) {
     const ControllerSpec* spec = scenario.find_controller(label);
@@ -25,6 +27,7 @@ std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vec
   std::vector<io::RunRecord> runs;
   for (const ControllerSpec* spec : selected) {
     auto controller = make_controller(*spec, scenario);
+    if (auto* mpc = dynamic_cast<MpcController*>(controller.get()); mpc != nullptr) mpc->set_qp_sink(qp_sink);
     io::RunRecord run;
     run.spec = spec;
     run.trajectory = run_closed_loop(setup, *controller);
