@@ -9,7 +9,15 @@ reference:
   phi:   {sine: {amplitude: 0.3, frequency_hz: 0.1}}                              # 0.3 sin(0.2 pi t)
   theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)
   psi:   {sine: {amplitude: 0.3, frequency_hz: 0.05}}                             # 0.3 sin(0.1 pi t)
-controllers: [pid, mpc, afmpc, do-afmpc]
+controllers:
+  - pid
+  - mpc
+  - afmpc
+  - do-afmpc
+  # Variants (not tuned; docs/paper-notes.md): fixed-Np fuzzy MPC, Euler models, literal horizon.
+  - {type: fuzzy-mpc, label: fuzzy-mpc-Np10, mpc: {horizon: {initial: 10}}}
+  - {type: afmpc, label: afmpc-euler, mpc: {fuzzy: {discretisation: euler}}}
+  - {type: afmpc, label: afmpc-literal-horizon, mpc: {horizon: {rule: adaptive_unbounded}}}
 # Shared settings of SCENARIOS.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6

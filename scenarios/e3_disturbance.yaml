@@ -11,7 +11,16 @@ reference:
   psi: 0
 disturbance:
   all: {sine: {amplitude: 0.1, frequency_hz: 0.0318}}   # d_i(t) = 0.1 sin(2 pi 0.0318 t) N m
-controllers: [pid, mpc, afmpc, do-afmpc]
+controllers:
+  - pid
+  - mpc
+  - afmpc
+  - do-afmpc
+  # Variants (not tuned; docs/paper-notes.md): both compensation modes and Lambda in {0.2, 0.5, 0.8}.
+  - {type: do-afmpc, label: do-afmpc-integrated, mpc: {observer: {compensation: integrated}}}
+  - {type: do-afmpc, label: do-afmpc-lambda0.2, mpc: {observer: {lambda: 0.2}}}
+  - {type: do-afmpc, label: do-afmpc-lambda0.8, mpc: {observer: {lambda: 0.8}}}
+  - {type: do-afmpc, label: do-afmpc-literal-observer, mpc: {observer: {form: literal}}}
 # Shared settings of SCENARIOS.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6
