@@ -16,7 +16,8 @@ FuzzyModel make_model(const QuadrotorParams& nominal, double ts, const MpcConfig
 const MpcConfig& validated(const MpcConfig& config, const QuadrotorParams& nominal, double ts) {
   config.validate();
   nominal.validate();
-  if (!std::isfinite(ts) || ts <= 0.0) throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts));
+  if (!std::isfinite(ts) || ts <= 0.0)
+    throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts));
   return config;
 }
 
@@ -86,7 +87,8 @@ Command MpcController::fault_command(StepFlag flag) noexcept {
   faulted_ = true;
   if (fault_elapsed_s_ >= config_.fault_hold_s) {
     for (int i = 0; i < kInputDim; ++i) {
-      last_command_(i) = std::clamp(0.0, last_command_(i) - rate_limit_(i), last_command_(i) + rate_limit_(i));
+      last_command_(i) =
+          std::clamp(0.0, last_command_(i) - rate_limit_(i), last_command_(i) + rate_limit_(i));
     }
   }
   Command command;
@@ -157,9 +159,10 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   // 5. Solve, warm-started while the size is unchanged; H is unchanged for the hover model at the same Np.
   const int size = problem.num_variables();
   const qp::Start start = size == last_problem_size_ ? qp::Start::warm : qp::Start::cold;
-  const qp::Hessian hessian = (config_.model == PredictionModel::hover && np == last_horizon_ && start == qp::Start::warm)
-                                  ? qp::Hessian::unchanged
-                                  : qp::Hessian::changed;
+  const qp::Hessian hessian =
+      (config_.model == PredictionModel::hover && np == last_horizon_ && start == qp::Start::warm)
+          ? qp::Hessian::unchanged
+          : qp::Hessian::changed;
   const qp::Status status = solver_.solve(problem, start, hessian);
   last_problem_size_ = size;
   last_horizon_ = np;
@@ -179,7 +182,8 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   d.optimiser_command = first_move;
 
   // Total command: add-after compensation or the QP's total command.
-  const Input total = (observer_ && !integrated) ? Input(first_move + compensation_gain_ * d_hat) : first_move;
+  const Input total =
+      (observer_ && !integrated) ? Input(first_move + compensation_gain_ * d_hat) : first_move;
   command.torque = bounds_.saturate(total);
   if (!bounds_.contains(total)) flags |= StepFlag::command_saturated;
 

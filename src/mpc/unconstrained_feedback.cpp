@@ -6,7 +6,8 @@
 
 namespace afmpc {
 
-FeedbackGain unconstrained_feedback(Condenser& condenser, const DiscreteAffineModel& model, int prediction_horizon) {
+FeedbackGain unconstrained_feedback(Condenser& condenser, const DiscreteAffineModel& model,
+                                    int prediction_horizon) {
   DiscreteAffineModel linear = model;
   linear.r.setZero();
   condenser.prepare(linear, prediction_horizon);
@@ -18,7 +19,8 @@ FeedbackGain unconstrained_feedback(Condenser& condenser, const DiscreteAffineMo
     inputs.state = State::Unit(i);
     const qp::Problem& p = condenser.update(inputs, reference);
     const Eigen::LLT<Eigen::MatrixXd> llt(p.hessian);
-    if (llt.info() != Eigen::Success) throw std::runtime_error("unconstrained_feedback: E is not positive definite");
+    if (llt.info() != Eigen::Success)
+      throw std::runtime_error("unconstrained_feedback: E is not positive definite");
     const Eigen::VectorXd moves = llt.solve(-p.gradient);
     k.col(i) = moves.head<kInputDim>();
   }

@@ -14,6 +14,7 @@ using FeedbackGain = Eigen::Matrix<double, kInputDim, kStateDim>;
 /// column through the same condensing the controller uses (so it is the law the QP implements
 /// while no constraint is active). `model.r` is ignored. Design-time; uses the condenser's workspace.
 /// Throws std::runtime_error when E is not positive definite.
-FeedbackGain unconstrained_feedback(Condenser& condenser, const DiscreteAffineModel& model, int prediction_horizon);
+FeedbackGain unconstrained_feedback(Condenser& condenser, const DiscreteAffineModel& model,
+                                    int prediction_horizon);
 
 }  // namespace afmpc
