@@ -139,7 +139,8 @@ void timed(benchmark::State& state, std::size_t period, Body&& body, Between&& b
   us.resize(i);
   if (us.empty()) return;
   const auto quantile = [&](double q) {
-    const std::size_t idx = std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size() - 1)));
+    const std::size_t idx =
+        std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size() - 1)));
     std::nth_element(us.begin(), us.begin() + static_cast<std::ptrdiff_t>(idx), us.end());
     return us[idx];
   };
@@ -260,23 +261,28 @@ void bench_qp(benchmark::State& state) {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RegisterBenchmark("Step/pid", [](benchmark::State& s) { bench_step(s, Kind::pid, 0); })
-      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Step/pid", [](benchmark::State& s) {
+    bench_step(s, Kind::pid, 0);
+  })->Unit(benchmark::kMicrosecond);
   for (const Kind kind : {Kind::mpc, Kind::fuzzy_mpc, Kind::afmpc, Kind::do_afmpc}) {
     for (const int np : {3, 6, 10, 20}) {
       const std::string name = std::string("Step/") + kind_name(kind) + "/Np:" + std::to_string(np);
-      benchmark::RegisterBenchmark(name.c_str(), [kind, np](benchmark::State& s) { bench_step(s, kind, np); })
-          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(name.c_str(), [kind, np](benchmark::State& s) {
+        bench_step(s, kind, np);
+      })->Unit(benchmark::kMicrosecond);
     }
   }
   for (const Kind kind : {Kind::afmpc, Kind::do_afmpc}) {
     const std::string name = std::string("Step/") + kind_name(kind) + "/preset";
-    benchmark::RegisterBenchmark(name.c_str(), [kind](benchmark::State& s) { bench_step(s, kind, 0); })
-        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(name.c_str(), [kind](benchmark::State& s) {
+      bench_step(s, kind, 0);
+    })->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("Split/do-afmpc/Np:20/blend", bench_blend)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("Split/do-afmpc/Np:20/observer", bench_observer)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("Split/do-afmpc/Np:20/condense", bench_condense)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Split/do-afmpc/Np:20/observer", bench_observer)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Split/do-afmpc/Np:20/condense", bench_condense)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("Split/do-afmpc/Np:20/qp", bench_qp)->Unit(benchmark::kMicrosecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -9,8 +9,8 @@
 
 #include "afmpc/io/qp_format.hpp"
 #include "afmpc/io/run_output.hpp"
-#include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/io/scenario_file.hpp"
+#include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
 #include "exit_codes.hpp"
@@ -70,14 +70,17 @@ int run(const RunOptions& options) {
   std::unique_ptr<QpFileSink> sink;
   if (!options.dump_qp.empty()) {
     if (options.controllers.size() != 1) {
-      throw io::ConfigError("--dump-qp: select exactly one controller with --controller (the file holds one run's QPs)");
+      throw io::ConfigError(
+          "--dump-qp: select exactly one controller with --controller (the file holds one run's QPs)");
     }
     const ControllerSpec* spec = scenario.find_controller(options.controllers.front());
     if (spec != nullptr && spec->kind == ControllerKind::pid) {
-      throw io::ConfigError("--dump-qp: controller '" + spec->label + "' is a PID controller and solves no QP");
+      throw io::ConfigError("--dump-qp: controller '" + spec->label +
+                            "' is a PID controller and solves no QP");
     }
     sink = std::make_unique<QpFileSink>(options.dump_qp, "afmpc run " + options.scenario + " --controller " +
-                                                             options.controllers.front() + ", QPs in solve order");
+                                                             options.controllers.front() +
+                                                             ", QPs in solve order");
   }
   const std::vector<io::RunRecord> runs = run_scenario(scenario, options.controllers, sink.get());
   if (sink) {

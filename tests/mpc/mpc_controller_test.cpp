@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -21,8 +21,8 @@
 namespace afmpc {
 namespace {
 
-constexpr double kTs = 0.2;            // paper §5 sample time [s]
-constexpr double kLimitSlack = 1e-9;   // bound / rate-limit tolerance [N m]
+constexpr double kTs = 0.2;           // paper §5 sample time [s]
+constexpr double kLimitSlack = 1e-9;  // bound / rate-limit tolerance [N m]
 
 enum class Preset { mpc, fuzzy_mpc, afmpc, do_afmpc };
 constexpr Preset kPresets[] = {Preset::mpc, Preset::fuzzy_mpc, Preset::afmpc, Preset::do_afmpc};
@@ -144,7 +144,8 @@ TEST(MpcControllerClosedLoop, EveryPresetRespectsBoundsAndRateLimitsOnE2AndStep)
       MpcController c(params, kTs, preset(p, comp), preset_name(p));
       ASSERT_TRUE(c.bounds().upper.isApprox(bounds.upper, 1e-15));
       ASSERT_TRUE(c.rate_limit().isApprox(0.5 * bounds.upper, 1e-15));
-      const std::string tag = std::string(preset_name(p)) + (comp == Compensation::integrated ? "/integrated" : "");
+      const std::string tag =
+          std::string(preset_name(p)) + (comp == Compensation::integrated ? "/integrated" : "");
       const Trajectory step = run_closed_loop(step_setup(), c);
       expect_bounds_and_rate_limits(step, c, tag + " step");
       const Trajectory e2 = run_closed_loop(e2_setup(), c);
@@ -165,7 +166,9 @@ TEST(MpcControllerClosedLoop, EveryPresetRespectsBoundsAndRateLimitsOnE2AndStep)
   }
 }
 
-Output final_error(const Trajectory& run) { return output_of(run.samples.back().x) - run.samples.back().reference; }
+Output final_error(const Trajectory& run) {
+  return output_of(run.samples.back().x) - run.samples.back().reference;
+}
 
 /// GIVEN a constant 0.03 N m disturbance on every axis and a 0.1 rad reference
 /// THEN DO-AFMPC removes the offset (< 1e-4 rad at t = 30 s) while AFMPC keeps one (> 1e-3 rad).
@@ -206,7 +209,8 @@ TEST(MpcControllerObserver, CompensationGainIsMinusIdentityForTheMatchedDisturba
   const QuadrotorParams params;
   for (const Preset p : kPresets) {
     const MpcController c(params, kTs, preset(p), preset_name(p));
-    EXPECT_LT((c.compensation_gain() + Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-9) << preset_name(p);
+    EXPECT_LT((c.compensation_gain() + Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-9)
+        << preset_name(p);
   }
 }
 
@@ -310,7 +314,8 @@ Replay e2_replay(int preview_length) {
   for (std::size_t k = 0; k < run.size(); ++k) {
     r.states.push_back(run[k].x);
     std::vector<Output> preview;
-    for (int j = 0; j < preview_length; ++j) preview.push_back(setup.reference.evaluate(run[k].t_s + j * kTs));
+    for (int j = 0; j < preview_length; ++j)
+      preview.push_back(setup.reference.evaluate(run[k].t_s + j * kTs));
     r.previews.push_back(std::move(preview));
   }
   return r;
@@ -356,7 +361,9 @@ TEST(MpcControllerFaults, NanStateHoldsThenRampsToZeroAndRecoversLikeAFreshContr
   for (const Preset p : kPresets) {
     const MpcConfig config = preset(p);
     MpcController c(params, kTs, config, preset_name(p));
-    const auto preview = [&](std::size_t k) { return ReferencePreview(std::span<const Output>(replay.previews[k])); };
+    const auto preview = [&](std::size_t k) {
+      return ReferencePreview(std::span<const Output>(replay.previews[k]));
+    };
     Input last_valid = Input::Zero();
     for (std::size_t k = 0; k < kValidBefore; ++k) last_valid = c.step(replay.states[k], preview(k)).torque;
     ASSERT_GT(last_valid.cwiseAbs().maxCoeff(), 1e-3) << "pick a fault instant with a non-trivial command";
@@ -472,7 +479,8 @@ TEST(MpcControllerPrediction, QpPredictionMatchesStepByStepSimulationOfTheBlende
   for (int j = 0; j < np; ++j) {
     const Input u = moves.segment<kInputDim>(kInputDim * std::min(j, nu - 1));
     xj = model.step(xj, u);
-    worst = std::max(worst, (predicted.segment<kOutputDim>(kOutputDim * j) - output_of(xj)).cwiseAbs().maxCoeff());
+    worst = std::max(worst,
+                     (predicted.segment<kOutputDim>(kOutputDim * j) - output_of(xj)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-12);
   // The direct cost of the simulated trajectory is the QP cost (up to the constant).

@@ -52,7 +52,8 @@ TEST(UnconstrainedFeedback, ReproducesTheUnconstrainedQpFirstMoveForRandomStates
       ASSERT_TRUE(k.allFinite());
       model.r.setZero();  // the law is for R = 0
       for (int trial = 0; trial < 20; ++trial) {
-        std::mt19937_64 rng(0x5eedULL * 1000003ULL + static_cast<std::uint64_t>(np * 100 + (rule + 1)) * 131ULL +
+        std::mt19937_64 rng(0x5eedULL * 1000003ULL +
+                            static_cast<std::uint64_t>(np * 100 + (rule + 1)) * 131ULL +
                             static_cast<std::uint64_t>(trial));
         StepInputs inputs;  // infinite limits, u_prev = 0
         inputs.state = random_state(rng);
