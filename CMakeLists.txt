@@ -46,6 +46,12 @@ target_link_libraries(afmpc PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json:
 target_compile_features(afmpc PUBLIC cxx_std_20)
 set_target_properties(afmpc PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The commit the build came from, for the reports (configure time; "unknown" outside git).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE AFMPC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR AFMPC_GIT_COMMIT STREQUAL "")
+  set(AFMPC_GIT_COMMIT "unknown")
+endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/afmpc/version.hpp @ONLY)
 
 if(AFMPC_BUILD_APPS)

@@ -8,6 +8,7 @@
 
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/report/paper_results.hpp"
+#include "afmpc/report/plots.hpp"
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
 
@@ -153,18 +154,33 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
   return experiments;
 }
 
-std::string reproduction_report(const std::vector<ExperimentResult>& experiments) {
+std::string reproduction_report(const std::vector<ExperimentResult>& experiments,
+                                const ReportFigures& figures) {
   std::string out = "# Reproduction of DO-AFMPC (paper §5)\n\n";
   out += fmt::format(
-      "Produced by `afmpc reproduce` (afmpc {}). Experiments as defined in SCENARIOS.md; ratio = ours / "
-      "paper.\n\n",
-      kVersion);
+  out += fmt::format(
+      "Produced by `afmpc reproduce` (afmpc {}, commit {}). Experiments as defined in SCENARIOS.md, not tuned; "
+      "ratio = ours / paper. Each experiment's folder holds its resolved scenario (`scenario.resolved.yaml`, every "
+      "setting spelled out), one CSV per run, and the plots.\n\n",
+      kVersion, kGitCommit);
   for (const ExperimentResult& e : experiments) {
-    out += fmt::format("## {} — {}\n\n{}\n\nScenario file: `{}`, seed {}.\n\n", e.id, e.scenario.name,
-                       e.scenario.description, e.file.filename().string(), e.scenario.seed);
+    const QuadrotorParams& n = e.scenario.nominal;
+    const QuadrotorParams& p = e.scenario.plant;
+    out += fmt::format(
+        "## {} — {}\n\n{}\n\nScenario file: `{}`, seed {}; ts = {} s, {} s; nominal J = ({}, {}, {}) kg m², "
+        "plant J = ({}, {}, {}) kg m².\n\n",
+        e.id, e.scenario.name, e.scenario.description, e.file.filename().string(), e.scenario.seed,
+        e.scenario.sample_time_s, e.scenario.duration_s, n.inertia_xx, n.inertia_yy, n.inertia_zz,
+        p.inertia_xx, p.inertia_yy, p.inertia_zz);
     out += e.id == "E1" ? settling_table(e) : rmse_table(e);
     out += fmt::format("\n{}\n### Step time\n\n{}\n", claims(e), timing_table(e));
+    if (const auto it = figures.by_experiment.find(e.id); it != figures.by_experiment.end()) {
+      out += "### Figures\n\n";
+      for (const ReportFigure& f : it->second)
+        out += fmt::format("![{0}]({1})\n\n*{0}*\n\n", f.caption, f.svg);
+    }
   }
+  if (!figures.note.empty()) out += "## Plots\n\n" + figures.note + "\n";
   return out;
 }
 
@@ -185,7 +201,27 @@ void write_reproduction(const ReproductionOptions& options,
     summary["experiments"][e.id] = nlohmann::json::parse(io::scenario_metrics_json(e.scenario, e.runs));
   }
   io::write_file_atomically(options.out_dir / "summary.json", summary.dump(2) + "\n");
-  io::write_file_atomically(options.out_dir / "report.md", reproduction_report(experiments));
+
+  ReportFigures figures;
+  if (!gnuplot_available()) {
+    figures.note =
+        "gnuplot was not found on this machine, so no plots were drawn; the tables above are complete.";
+  } else {
+    for (const ExperimentResult& e : experiments) {
+      const InputBounds bounds = input_bounds(e.scenario.nominal);
+      for (const PlotScript& p : experiment_plot_scripts(e, e.id, bounds)) {
+        const std::filesystem::path script =
+            options.out_dir / (p.plot.svg.substr(0, p.plot.svg.size() - 4) + ".gp");
+        const std::string error = run_gnuplot(options.out_dir, script, p.script);
+        if (error.empty()) {
+          figures.by_experiment[e.id].push_back({p.plot.svg, p.plot.caption});
+        } else {
+          figures.note += "- " + error + "\n";
+        }
+      }
+    }
+  }
+  io::write_file_atomically(options.out_dir / "report.md", reproduction_report(experiments, figures));
 }
 
 }  // namespace afmpc

@@ -2,6 +2,7 @@
 /// The paper reproduction: runs the experiment scenarios and writes the report (paper §5).
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,11 +30,27 @@ struct ReproductionOptions {
 /// Throws io::ConfigError for a bad file, before any run starts.
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options);
 
-/// The report in Markdown: one table per paper table with the paper's figure, ours and the
-/// ratio ours/paper; the paper's claims checked against our numbers; solve times; settings.
-std::string reproduction_report(const std::vector<ExperimentResult>& experiments);
+/// A figure of the report: an SVG path relative to the report and its caption.
+struct ReportFigure {
+  std::string svg;
+  std::string caption;
+};
 
-/// Writes report.md, summary.json and each run's CSV to options.out_dir (atomically per file).
+/// What the report shows besides the runs: figures per experiment id, and a note on plotting
+/// (e.g. that gnuplot is missing), empty when all went well.
+struct ReportFigures {
+  std::map<std::string, std::vector<ReportFigure>> by_experiment;
+  std::string note;
+};
+
+/// The report in Markdown: one table per paper table with the paper's figure, ours and the
+/// ratio ours/paper; the paper's claims checked against our numbers; solve times; settings;
+/// the figures.
+std::string reproduction_report(const std::vector<ExperimentResult>& experiments,
+                                const ReportFigures& figures = {});
+
+/// Writes report.md, summary.json, each run's CSV and the plots (SVG through gnuplot, when it
+/// is installed; the report says so when it is not) to options.out_dir (atomically per file).
 void write_reproduction(const ReproductionOptions& options, const std::vector<ExperimentResult>& experiments);
 
 }  // namespace afmpc
