@@ -158,9 +158,10 @@ std::string reproduction_report(const std::vector<ExperimentResult>& experiments
                                 const ReportFigures& figures) {
   std::string out = "# Reproduction of DO-AFMPC (paper §5)\n\n";
   out += fmt::format(
-  out += fmt::format(
-      "Produced by `afmpc reproduce` (afmpc {}, commit {}). Experiments as defined in SCENARIOS.md, not tuned; "
-      "ratio = ours / paper. Each experiment's folder holds its resolved scenario (`scenario.resolved.yaml`, every "
+      "Produced by `afmpc reproduce` (afmpc {}, commit {}). Experiments as defined in SCENARIOS.md, not "
+      "tuned; "
+      "ratio = ours / paper. Each experiment's folder holds its resolved scenario (`scenario.resolved.yaml`, "
+      "every "
       "setting spelled out), one CSV per run, and the plots.\n\n",
       kVersion, kGitCommit);
   for (const ExperimentResult& e : experiments) {
