@@ -12,12 +12,6 @@
 namespace afmpc {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 void require_samples(const Trajectory& trajectory) {
   if (trajectory.empty())
     throw ParameterError("trajectory.samples", "non-empty", "the trajectory has no samples");
@@ -39,7 +33,7 @@ void SettlingOptions::validate() const {
     throw ParameterError("channel", "0, 1 or 2 (phi, theta, psi)", "got " + std::to_string(channel));
   }
   if (!std::isfinite(tolerance_rad) || tolerance_rad < 0.0) {
-    throw ParameterError("tolerance_rad", ">= 0 and finite", "got " + number(tolerance_rad));
+    throw ParameterError("tolerance_rad", ">= 0 and finite", "got " + format_number(tolerance_rad));
   }
 }
 
@@ -75,7 +69,7 @@ SaturationFraction saturation_fraction(const Trajectory& trajectory, const Input
                                        double relative_tolerance) {
   require_samples(trajectory);
   if (!std::isfinite(relative_tolerance) || relative_tolerance < 0.0 || relative_tolerance >= 1.0) {
-    throw ParameterError("relative_tolerance", "[0, 1)", "got " + number(relative_tolerance));
+    throw ParameterError("relative_tolerance", "[0, 1)", "got " + format_number(relative_tolerance));
   }
   Input counts = Input::Zero();
   double any = 0.0;

@@ -10,12 +10,6 @@
 namespace afmpc {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 void validate_axis(const char* field, const std::vector<double>& points) {
   if (points.empty() || points.size() > 7) {
     throw ParameterError(field, "1 to 7 points", "got " + std::to_string(points.size()) + " points");
@@ -23,11 +17,12 @@ void validate_axis(const char* field, const std::vector<double>& points) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string item = std::string(field) + "[" + std::to_string(i) + "]";
     if (!std::isfinite(points[i]) || !(std::abs(points[i]) < std::numbers::pi / 2.0)) {
-      throw ParameterError(item, "finite, |value| < pi/2 rad", "got " + number(points[i]));
+      throw ParameterError(item, "finite, |value| < pi/2 rad", "got " + format_number(points[i]));
     }
     if (i > 0 && !(points[i] > points[i - 1])) {
-      throw ParameterError(item, "> the previous point (" + number(points[i - 1]) + "), strictly increasing",
-                           "got " + number(points[i]));
+      throw ParameterError(item,
+                           "> the previous point (" + format_number(points[i - 1]) + "), strictly increasing",
+                           "got " + format_number(points[i]));
     }
   }
 }
@@ -38,7 +33,7 @@ void FuzzyModelConfig::validate() const {
   validate_axis("phi_points_rad", phi_points_rad);
   validate_axis("theta_points_rad", theta_points_rad);
   if (!std::isfinite(sigma_rad) || sigma_rad <= 0.0) {
-    throw ParameterError("sigma_rad", "> 0 and finite", "got " + number(sigma_rad));
+    throw ParameterError("sigma_rad", "> 0 and finite", "got " + format_number(sigma_rad));
   }
   if (discretisation != Discretisation::zoh && discretisation != Discretisation::euler) {
     throw ParameterError("discretisation", "zoh or euler", "got an unknown enumerator");

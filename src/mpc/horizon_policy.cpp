@@ -12,12 +12,6 @@ namespace {
 
 constexpr int kLargestHorizon = 10000;  // storage is O(Np); beyond this a configuration is a typo
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 void require_range(const char* field, int value, int lo, int hi, const std::string& allowed) {
   if (value < lo || value > hi) throw ParameterError(field, allowed, "got " + std::to_string(value));
 }
@@ -30,7 +24,7 @@ void validate_rule(int initial, int minimum, int maximum, double threshold_rad, 
   require_range("initial", initial, minimum, maximum,
                 "within [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]");
   if (!std::isfinite(threshold_rad) || threshold_rad <= 0.0) {
-    throw ParameterError("threshold_rad", "> 0 and finite [rad]", "got " + number(threshold_rad));
+    throw ParameterError("threshold_rad", "> 0 and finite [rad]", "got " + format_number(threshold_rad));
   }
   require_range("alpha", alpha, 1, kLargestHorizon, ">= 1");
 }

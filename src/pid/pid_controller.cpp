@@ -8,22 +8,12 @@
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
-namespace {
-
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
-}  // namespace
-
 PidGains design_pid_gains(double inertia, double sample_time_s, double pole) {
   if (!std::isfinite(inertia) || inertia <= 0.0) {
-    throw ParameterError("inertia", "> 0 and finite", "got " + number(inertia));
+    throw ParameterError("inertia", "> 0 and finite", "got " + format_number(inertia));
   }
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
-    throw ParameterError("sample_time_s", "> 0 and finite", "got " + number(sample_time_s));
+    throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s));
   }
   PidConfig{pole, true}.validate();
   const double p = pole, ts = sample_time_s, j = inertia;
@@ -41,7 +31,7 @@ PidController::PidController(const QuadrotorParams& nominal, double sample_time_
     : sample_time_s_(sample_time_s), anti_windup_(config.anti_windup) {
   nominal.validate();
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
-    throw ParameterError("sample_time_s", "> 0 and finite", "got " + number(sample_time_s));
+    throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s));
   }
   config.validate();
   const double inertia[3] = {nominal.inertia_xx, nominal.inertia_yy, nominal.inertia_zz};

@@ -7,20 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "afmpc/model/parameter_error.hpp"
 #include "afmpc/sim/plant.hpp"
 
 namespace afmpc {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 void require_positive(const char* field, double value) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw ParameterError(field, "> 0 and finite", "got " + number(value));
+    throw ParameterError(field, "> 0 and finite", "got " + format_number(value));
   }
 }
 
@@ -40,7 +35,7 @@ void require_finite_signal(const std::string& name, const VectorSignal& signal) 
         if (!std::isfinite(value)) {
           throw ParameterError(
               name + ".channels[" + std::to_string(i) + "].terms[" + std::to_string(j) + "]." + field,
-              "finite", "got " + number(value));
+              "finite", "got " + format_number(value));
         }
       }
     }
@@ -58,14 +53,16 @@ void ClosedLoopSetup::validate() const {
   require_positive("integration_step_s", integration_step_s);
   require_positive("sample_time_s", sample_time_s);
   if (integer_multiple(sample_time_s, integration_step_s) == 0) {
-    throw ParameterError("sample_time_s",
-                         "an integer multiple of integration_step_s (" + number(integration_step_s) + ")",
-                         "got " + number(sample_time_s));
+    throw ParameterError(
+        "sample_time_s",
+        "an integer multiple of integration_step_s (" + format_number(integration_step_s) + ")",
+        "got " + format_number(sample_time_s));
   }
   require_positive("duration_s", duration_s);
   if (integer_multiple(duration_s, sample_time_s) == 0) {
-    throw ParameterError("duration_s", "an integer multiple of sample_time_s (" + number(sample_time_s) + ")",
-                         "got " + number(duration_s));
+    throw ParameterError("duration_s",
+                         "an integer multiple of sample_time_s (" + format_number(sample_time_s) + ")",
+                         "got " + format_number(duration_s));
   }
   if (!initial_state.allFinite()) {
     throw ParameterError("initial_state", "finite", "a component is NaN or infinite");

@@ -5,18 +5,9 @@
 #include <string>
 
 #include "afmpc/model/dynamics.hpp"
+#include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
-namespace {
-
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
-}  // namespace
-
 long integer_multiple(double duration, double step) noexcept {
   if (!(std::isfinite(duration) && std::isfinite(step) && duration > 0.0 && step > 0.0)) return 0;
   const double ratio = duration / step;
@@ -28,7 +19,7 @@ long integer_multiple(double duration, double step) noexcept {
 
 void PlantConfig::validate() const {
   if (!std::isfinite(integration_step_s) || integration_step_s <= 0.0) {
-    throw ParameterError("integration_step_s", "> 0 and finite", "got " + number(integration_step_s));
+    throw ParameterError("integration_step_s", "> 0 and finite", "got " + format_number(integration_step_s));
   }
 }
 
@@ -46,9 +37,10 @@ Plant::Plant(const QuadrotorParams& true_params, PlantConfig config, VectorSigna
 long Plant::steps_in(double duration) const {
   const long n = integer_multiple(duration, step_s_);
   if (n == 0) {
-    throw ParameterError("duration_s",
-                         "a positive integer multiple of the integration step (" + number(step_s_) + " s)",
-                         "got " + number(duration));
+    throw ParameterError(
+        "duration_s",
+        "a positive integer multiple of the integration step (" + format_number(step_s_) + " s)",
+        "got " + format_number(duration));
   }
   return n;
 }
