@@ -112,11 +112,17 @@ void add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run a scenario's controllers in closed loop");
   cmd->add_option("scenario", options->scenario, "Scenario file (YAML, docs/scenario-format.md)")->required();
-  cmd->add_option("--controller", options->controllers, "Controller label to run (repeatable; default: all)");
+  cmd->add_option("--controller", options->controllers, "Controller label to run (repeatable; default: all)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--out", options->out, "Output folder (default: results/<scenario name>)");
   cmd->add_option("--dump-qp", options->dump_qp, "Write every QP of the run, in order, to FILE (qpset v1)");
   cmd->add_option("--set", options->sets,
-                  "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
+                  "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->callback([options]() { throw CLI::RuntimeError(run(*options)); });
 }
 
