@@ -178,7 +178,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
 
   const double* A = problem.constraint_matrix.data();
   const double* f = problem.gradient.data();
-  double* J = j_.data();
+  // J starts as the stored factor J0 and is copied to the work array on first modification
+  // (own()), so a solve that never adds a constraint never copies it.
+  double* J = j0_.data();
+  bool j_owned = false;
   double* R = r_.data();
   double* d = d_.data();
   double* z = z_.data();
@@ -224,7 +227,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
     res.active_set_size = q;
     for (int i = 0; i < q; ++i) res.active_set[static_cast<std::size_t>(i)] = act[i];
-    // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility).
+    // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility). The absolute
+    // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
+    // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
     if (!ax_current) {
       for (int j = 0; j < m; ++j) ax[j] = 0.0;
       for (int k = 0; k < n; ++k) {
@@ -232,20 +237,26 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         for (int j = 0; j < m; ++j) ax[j] += col[j] * x[k];
       }
     }
-    for (int j = 0; j < m; ++j) sax[j] = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-      const double ak = std::abs(x[k]);
-      for (int j = 0; j < m; ++j) sax[j] += std::abs(col[j]) * ak;
-    }
     double worst_abs = 0.0;
-    bool feasible = true;
     for (int c = 0; c < nc; ++c) {
       const double value = c < n ? x[c] : ax[c - n];
-      const double scale = 1.0 + (c < n ? std::abs(x[c]) : sax[c - n]);
       const double viol = std::max({lo[c] - value, value - hi[c], 0.0});
       worst_abs = std::max(worst_abs, viol);
-      if (!(viol <= st.feasibility_tolerance * scale)) feasible = false;
+    }
+    bool feasible = true;
+    if (!(worst_abs <= st.feasibility_tolerance)) {
+      for (int j = 0; j < m; ++j) sax[j] = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
+        const double ak = std::abs(x[k]);
+        for (int j = 0; j < m; ++j) sax[j] += std::abs(col[j]) * ak;
+      }
+      for (int c = 0; c < nc; ++c) {
+        const double value = c < n ? x[c] : ax[c - n];
+        const double scale = 1.0 + (c < n ? std::abs(x[c]) : sax[c - n]);
+        const double viol = std::max({lo[c] - value, value - hi[c], 0.0});
+        if (!(viol <= st.feasibility_tolerance * scale)) feasible = false;
+      }
     }
     res.max_violation = worst_abs;
     res.primal_feasible = feasible;
@@ -294,6 +305,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       pos[n + j] = -2;
     }
   }
+  double* inv_norm2 = norm2_.data();  // from here on: 1 / ||a_j||_2 (inf for a zero row)
+  for (int j = 0; j < m; ++j) inv_norm2[j] = 1.0 / norm2_[j];
   for (int c = 0; c < nc; ++c) {
     if (std::isnan(lo[c]) || std::isnan(hi[c])) nan_bound = true;
     if (lo[c] > hi[c]) contradictory = true;
@@ -309,7 +322,13 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     factor_n_ = n;
   }
 
-  std::copy(j0_.data(), j0_.data() + n * n, J);
+  const auto own = [&]() noexcept {
+    if (!j_owned) {
+      std::copy(j0_.data(), j0_.data() + n * n, j_.data());
+      J = j_.data();
+      j_owned = true;
+    }
+  };
 
   // Oriented normal of constraint c (side +1: n = a, b = lower; side -1: n = -a, b = -upper),
   // d = J' n; returns n'x.
@@ -326,6 +345,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   };
   // Givens rotations zeroing d[q+1..n) into d[q]; then R(:, q) = d(0..q].
   const auto add = [&](int& q, int c, int side, double b, double multiplier) noexcept {
+    own();
     for (int j = n - 1; j > q; --j) {
       const double a = d[j - 1];
       const double bb = d[j];
@@ -351,6 +371,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // Remove active position k: shift R's columns left, restore triangularity with rotations of
   // rows (k, k+1), ... applied to J's columns.
   const auto drop = [&](int& q, int k) noexcept {
+    own();
     pos[act[k]] = -1;
     for (int c = k; c + 1 < q; ++c) {
       double* dst = R + c * n;
@@ -497,7 +518,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       if (pos[c] != -1) continue;
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
-      const double scale = 1.0 / norm2_[j];
+      const double scale = inv_norm2[j];
       const double base = 1.0 + norm1_[j] * xinf;
       if (vl * scale > best && vl > tol * (base + std::abs(lo[c]))) {
         best = vl * scale;
