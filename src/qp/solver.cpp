@@ -102,7 +102,6 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
 
   const auto n = static_cast<std::size_t>(max_n_);
   const auto nc = static_cast<std::size_t>(max_n_ + max_m_);
-  chol_.assign(n * n, 0.0);
   j0_.assign(n * n, 0.0);
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
@@ -123,7 +122,11 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
 template <int N>
 bool Solver::factorize(const double* h, int n_rt) noexcept {
   const int n = size_of<N>(n_rt);
-  double* L = chol_.data();
+  // All work happens in local arrays: the compiler then knows they alias nothing (with the
+  // member workspace it had to assume they might, and every inner-loop update went through
+  // memory as a store-to-load chain). Arithmetic and its order are unchanged.
+  constexpr int cap = N > 0 ? N : kMaxVariables;
+  double L[cap * cap];
   double max_diag = 0.0;
   for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(h[i + i * n]));
   const double threshold = settings_.pivot_tolerance * max_diag;
@@ -146,8 +149,8 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   // J0 = L^-T: row c of J0 is column c of X = L^-1, from L X = I by column-oriented forward
   // substitution (axpys on L's columns, multiplications by the inverse diagonal).
   double* J0 = j0_.data();
-  double* inv_diag = g_.data();
-  double* y = z_.data();
+  double inv_diag[cap];
+  double y[cap];
   for (int k = 0; k < n; ++k) inv_diag[k] = 1.0 / L[k + k * n];
   for (int c = 0; c < n; ++c) {
     for (int i = 0; i < n; ++i) y[i] = 0.0;
@@ -168,6 +171,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   const int n = size_of<N>(problem.num_variables());
   const int m = size_of<M>(problem.num_constraints());
   const int nc = n + m;
+  constexpr int mcap = M > 0 ? M : kMaxConstraints;
   Result& res = result_;
   res.iterations = 0;
   res.warm_start_constraints = 0;
@@ -486,13 +490,18 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   int it = 0;
   for (;;) {
     // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
-    for (int j = 0; j < m; ++j) ax[j] = 0.0;
     double xinf = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-      const double xk = x[k];
-      xinf = std::max(xinf, std::abs(xk));
-      for (int j = 0; j < m; ++j) ax[j] += col[j] * xk;
+    {
+      // Local accumulators (no aliasing with A or x: they stay in registers).
+      double acc[mcap];
+      for (int j = 0; j < m; ++j) acc[j] = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
+        const double xk = x[k];
+        xinf = std::max(xinf, std::abs(xk));
+        for (int j = 0; j < m; ++j) acc[j] += col[j] * xk;
+      }
+      for (int j = 0; j < m; ++j) ax[j] = acc[j];
     }
     ax_current = true;
     int p = -1;

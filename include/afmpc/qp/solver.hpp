@@ -130,8 +130,7 @@ class Solver {
   Settings settings_;
   Result result_;
 
-  // Factorisation: L (lower, column-major) and J0 = L^-T (upper), leading dimension n.
-  std::vector<double> chol_;
+  // Factorisation: J0 = L^-T (upper, column-major, leading dimension n); L lives only in factorize().
   std::vector<double> j0_;
   int factor_n_ = -1;
   // GI state: J = L^-T Q (n x n), R (upper q x q), both column-major with leading dimension n.
