@@ -186,24 +186,42 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // (own()), so a solve that never adds a constraint never copies it.
   double* J = j0_.data();
   bool j_owned = false;
-  double* R = r_.data();
-  double* d = d_.data();
-  double* z = z_.data();
-  double* rs = step_.data();
-  double* u = u_.data();
-  double* np = normal_.data();
-  double* x = x_.data();
-  double* g = g_.data();
-  double* ax = ax_.data();
-  double* lo = lo_.data();
-  double* hi = hi_.data();
-  double* bA = rhs_.data();
-  double* rinv = rinv_.data();
-  double* sax = sax_.data();
+  // Workspace: with compile-time sizes it lives on the stack, where the compiler can see that
+  // none of it aliases the problem data, the result or each other (it then keeps values in
+  // registers across the loops); the run-time-size kernel uses the members sized at construction.
+  constexpr bool local_n = N > 0;
+  constexpr bool local_c = N > 0 && M > 0;
+  constexpr int ln = local_n ? N : 1;
+  constexpr int lc = local_c ? N + M : 1;
+  double j_loc[ln * ln];
+  double r_loc[ln * ln];
+  double v_loc[10][ln + 1];
+  double c_loc[4][lc + 1];
+  double bnd_loc[2][lc];
+  int act_loc[ln + 1];
+  std::int8_t sd_loc[ln + 1];
+  int pos_loc[lc];
+  double* const j_work = local_n ? j_loc : j_.data();
+  double* R = local_n ? r_loc : r_.data();
+  double* d = local_n ? v_loc[0] : d_.data();
+  double* z = local_n ? v_loc[1] : z_.data();
+  double* rs = local_n ? v_loc[2] : step_.data();
+  double* u = local_n ? v_loc[3] : u_.data();
+  double* np = local_n ? v_loc[4] : normal_.data();
+  double* x = local_n ? v_loc[5] : x_.data();
+  double* g = local_n ? v_loc[6] : g_.data();
+  double* bA = local_n ? v_loc[7] : rhs_.data();
+  double* rinv = local_n ? v_loc[8] : rinv_.data();
+  double* ax = local_c ? c_loc[0] : ax_.data();
+  double* sax = local_c ? c_loc[1] : sax_.data();
+  double* norm1 = local_c ? c_loc[2] : norm1_.data();
+  double* norm2 = local_c ? c_loc[3] : norm2_.data();
+  double* lo = local_c ? bnd_loc[0] : lo_.data();
+  double* hi = local_c ? bnd_loc[1] : hi_.data();
+  int* act = local_n ? act_loc : active_.data();
+  std::int8_t* sd = local_n ? sd_loc : side_.data();
+  int* pos = local_c ? pos_loc : position_.data();
   bool ax_current = false;  // ax = A x for the current x
-  int* act = active_.data();
-  std::int8_t* sd = side_.data();
-  int* pos = position_.data();
   const Settings& st = settings_;
   const int max_it = st.max_iterations > 0 ? st.max_iterations : 5 * (n + m) + 10;
 
@@ -293,24 +311,24 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     hi[n + j] = clean_upper(problem.constraint_upper[j]);
     pos[n + j] = -1;
   }
-  for (int j = 0; j < m; ++j) norm1_[j] = norm2_[j] = 0.0;
+  for (int j = 0; j < m; ++j) norm1[j] = norm2[j] = 0.0;
   for (int k = 0; k < n; ++k) {
     const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
     for (int j = 0; j < m; ++j) {
-      norm1_[j] += std::abs(col[j]);
-      norm2_[j] += col[j] * col[j];
+      norm1[j] += std::abs(col[j]);
+      norm2[j] += col[j] * col[j];
     }
   }
   for (int j = 0; j < m; ++j) {
-    norm2_[j] = std::sqrt(norm2_[j]);
-    if (norm2_[j] == 0.0) {
+    norm2[j] = std::sqrt(norm2[j]);
+    if (norm2[j] == 0.0) {
       // A zero row constrains nothing but itself: lA <= 0 <= uA.
       if (lo[n + j] > 0.0 || hi[n + j] < 0.0) contradictory = true;
       pos[n + j] = -2;
     }
   }
-  double* inv_norm2 = norm2_.data();  // from here on: 1 / ||a_j||_2 (inf for a zero row)
-  for (int j = 0; j < m; ++j) inv_norm2[j] = 1.0 / norm2_[j];
+  double* inv_norm2 = norm2;  // from here on: 1 / ||a_j||_2 (inf for a zero row)
+  for (int j = 0; j < m; ++j) inv_norm2[j] = 1.0 / norm2[j];
   for (int c = 0; c < nc; ++c) {
     if (std::isnan(lo[c]) || std::isnan(hi[c])) nan_bound = true;
     if (lo[c] > hi[c]) contradictory = true;
@@ -328,8 +346,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
 
   const auto own = [&]() noexcept {
     if (!j_owned) {
-      std::copy(j0_.data(), j0_.data() + n * n, j_.data());
-      J = j_.data();
+      std::copy(j0_.data(), j0_.data() + n * n, j_work);
+      J = j_work;
       j_owned = true;
     }
   };
@@ -528,7 +546,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
       const double scale = inv_norm2[j];
-      const double base = 1.0 + norm1_[j] * xinf;
+      const double base = 1.0 + norm1[j] * xinf;
       if (vl * scale > best && vl > tol * (base + std::abs(lo[c]))) {
         best = vl * scale;
         p = c;
