@@ -171,7 +171,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   const int n = size_of<N>(problem.num_variables());
   const int m = size_of<M>(problem.num_constraints());
   const int nc = n + m;
-  constexpr int mcap = M > 0 ? M : kMaxConstraints;
   Result& res = result_;
   res.iterations = 0;
   res.warm_start_constraints = 0;
@@ -253,10 +252,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
     // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
     if (!ax_current) {
-      for (int j = 0; j < m; ++j) ax[j] = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-        for (int j = 0; j < m; ++j) ax[j] += col[j] * x[k];
+      for (int j = 0; j < m; ++j) {
+        double acc = 0.0;
+        for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
+        ax[j] = acc;
       }
     }
     double worst_abs = 0.0;
@@ -267,11 +266,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
     bool feasible = true;
     if (!(worst_abs <= st.feasibility_tolerance)) {
-      for (int j = 0; j < m; ++j) sax[j] = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-        const double ak = std::abs(x[k]);
-        for (int j = 0; j < m; ++j) sax[j] += std::abs(col[j]) * ak;
+      for (int j = 0; j < m; ++j) {
+        double acc = 0.0;
+        for (int k = 0; k < n; ++k) acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
+        sax[j] = acc;
       }
       for (int c = 0; c < nc; ++c) {
         const double value = c < n ? x[c] : ax[c - n];
@@ -509,17 +507,13 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   for (;;) {
     // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
     double xinf = 0.0;
-    {
-      // Local accumulators (no aliasing with A or x: they stay in registers).
-      double acc[mcap];
-      for (int j = 0; j < m; ++j) acc[j] = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-        const double xk = x[k];
-        xinf = std::max(xinf, std::abs(xk));
-        for (int j = 0; j < m; ++j) acc[j] += col[j] * xk;
-      }
-      for (int j = 0; j < m; ++j) ax[j] = acc[j];
+    for (int k = 0; k < n; ++k) xinf = std::max(xinf, std::abs(x[k]));
+    // Row by row with one register accumulator each (same summation order over k as a
+    // column-oriented product, so the same values; no store-to-load chain through memory).
+    for (int j = 0; j < m; ++j) {
+      double acc = 0.0;
+      for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
+      ax[j] = acc;
     }
     ax_current = true;
     int p = -1;
