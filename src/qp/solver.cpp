@@ -130,38 +130,40 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   double max_diag = 0.0;
   for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(h[i + i * n]));
   const double threshold = settings_.pivot_tolerance * max_diag;
-  // Left-looking column Cholesky on the lower triangle: column j = H(j:n, j) - sum_k L(j,k) L(j:n, k).
+  // Left-looking column Cholesky on the lower triangle, each entry as one register-accumulated
+  // dot product: L(i,j) = (H(i,j) - sum_{k<j} L(i,k) L(j,k)) / L(j,j), k in increasing order.
   for (int j = 0; j < n; ++j) {
     double* col = L + j * n;
-    for (int i = j; i < n; ++i) col[i] = h[i + j * n];
+    double pivot = h[j + j * n];
     for (int k = 0; k < j; ++k) {
-      const double* ck = L + k * n;
-      const double ljk = ck[j];
-      for (int i = j; i < n; ++i) col[i] -= ljk * ck[i];
+      const double ljk = L[j + k * n];
+      pivot -= ljk * ljk;
     }
-    const double pivot = col[j];
     if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
     const double ljj = std::sqrt(pivot);
     col[j] = ljj;
     const double inv = 1.0 / ljj;
-    for (int i = j + 1; i < n; ++i) col[i] *= inv;
+    for (int i = j + 1; i < n; ++i) {
+      double s = h[i + j * n];
+      for (int k = 0; k < j; ++k) s -= L[j + k * n] * L[i + k * n];
+      col[i] = s * inv;
+    }
   }
-  // J0 = L^-T: row c of J0 is column c of X = L^-1, from L X = I by column-oriented forward
-  // substitution (axpys on L's columns, multiplications by the inverse diagonal).
+  // J0 = L^-T: row c of J0 is column c of X = L^-1, from L X = I by forward substitution,
+  // X(i,c) = (delta_ic - sum_{c<=k<i} L(i,k) X(k,c)) / L(i,i).
   double* J0 = j0_.data();
   double inv_diag[cap];
   double y[cap];
   for (int k = 0; k < n; ++k) inv_diag[k] = 1.0 / L[k + k * n];
   for (int c = 0; c < n; ++c) {
-    for (int i = 0; i < n; ++i) y[i] = 0.0;
-    y[c] = 1.0;
-    for (int k = c; k < n; ++k) {
-      const double yk = y[k] * inv_diag[k];
-      y[k] = yk;
-      const double* lk = L + k * n;
-      for (int i = k + 1; i < n; ++i) y[i] -= lk[i] * yk;
+    y[c] = inv_diag[c];
+    for (int i = c + 1; i < n; ++i) {
+      double s = 0.0;
+      for (int k = c; k < i; ++k) s -= L[i + k * n] * y[k];
+      y[i] = s * inv_diag[i];
     }
-    for (int k = 0; k < n; ++k) J0[c + k * n] = y[k];
+    for (int k = 0; k < c; ++k) J0[c + k * n] = 0.0;
+    for (int k = c; k < n; ++k) J0[c + k * n] = y[k];
   }
   return true;
 }
