@@ -311,23 +311,28 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     hi[n + j] = clean_upper(problem.constraint_upper[j]);
     pos[n + j] = -1;
   }
-  for (int j = 0; j < m; ++j) norm1[j] = norm2[j] = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-    for (int j = 0; j < m; ++j) {
-      norm1[j] += std::abs(col[j]);
-      norm2[j] += col[j] * col[j];
+  // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
+  // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
+  double* inv_norm2 = norm2;  // holds ||a_j||_2^2, then 1 / ||a_j||_2 (inf for a zero row)
+  for (int j = 0; j < m; ++j) {
+    double s1 = 0.0;
+    double s2 = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
+      s1 += std::abs(a);
+      s2 += a * a;
     }
+    norm1[j] = s1;
+    norm2[j] = s2;
   }
   for (int j = 0; j < m; ++j) {
-    norm2[j] = std::sqrt(norm2[j]);
     if (norm2[j] == 0.0) {
       // A zero row constrains nothing but itself: lA <= 0 <= uA.
       if (lo[n + j] > 0.0 || hi[n + j] < 0.0) contradictory = true;
       pos[n + j] = -2;
     }
   }
-  double* inv_norm2 = norm2;  // from here on: 1 / ||a_j||_2 (inf for a zero row)
+  for (int j = 0; j < m; ++j) norm2[j] = std::sqrt(norm2[j]);
   for (int j = 0; j < m; ++j) inv_norm2[j] = 1.0 / norm2[j];
   for (int c = 0; c < nc; ++c) {
     if (std::isnan(lo[c]) || std::isnan(hi[c])) nan_bound = true;
