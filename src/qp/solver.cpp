@@ -126,44 +126,40 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   // member workspace it had to assume they might, and every inner-loop update went through
   // memory as a store-to-load chain). Arithmetic and its order are unchanged.
   constexpr int cap = N > 0 ? N : kMaxVariables;
-  double L[cap * cap];
+  alignas(64) double L[cap * cap];
   double max_diag = 0.0;
   for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(h[i + i * n]));
   const double threshold = settings_.pivot_tolerance * max_diag;
-  // Left-looking column Cholesky on the lower triangle, each entry as one register-accumulated
-  // dot product: L(i,j) = (H(i,j) - sum_{k<j} L(i,k) L(j,k)) / L(j,j), k in increasing order.
+  // Left-looking column Cholesky on the lower triangle, in full-length column operations
+  // (fixed trip count n: unrolled and vectorised for compile-time n). L is kept with explicit
+  // zeros above the diagonal, so  t = H(:, j) - sum_{k<j} L(j,k) L(:, k)  gives every entry
+  // L(i,j), i >= j, with the same operations in the same order (k increasing) as the
+  // entry-wise formula; rows i < j are cleared. Only the lower triangle of H is read.
+  alignas(64) double inv_diag[cap];
   for (int j = 0; j < n; ++j) {
     double* col = L + j * n;
-    double pivot = h[j + j * n];
-    for (int k = 0; k < j; ++k) {
-      const double ljk = L[j + k * n];
-      pivot -= ljk * ljk;
-    }
+    const double* hj = h + j * n;
+    for (int i = 0; i < n; ++i) col[i] = i >= j ? hj[i] : 0.0;
+    for (int k = 0; k < j; ++k) axpy<N>(-L[j + k * n], L + k * n, col, n);
+    for (int i = 0; i < j; ++i) col[i] = 0.0;
+    const double pivot = col[j];
     if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
     const double ljj = std::sqrt(pivot);
-    col[j] = ljj;
     const double inv = 1.0 / ljj;
-    for (int i = j + 1; i < n; ++i) {
-      double s = h[i + j * n];
-      for (int k = 0; k < j; ++k) s -= L[j + k * n] * L[i + k * n];
-      col[i] = s * inv;
-    }
+    inv_diag[j] = inv;
+    for (int i = 0; i < n; ++i) col[i] *= inv;
+    col[j] = ljj;
   }
-  // J0 = L^-T: row c of J0 is column c of X = L^-1, from L X = I by forward substitution,
-  // X(i,c) = (delta_ic - sum_{c<=k<i} L(i,k) X(k,c)) / L(i,i).
+  // J0 = L^-T, column i of J0 = row i of X = L^-1, by forward substitution on whole rows:
+  // X(i,:) = (e_i' - sum_{k<i} L(i,k) X(k,:)) / L(i,i). X(k, c) = 0 for c > k, so each entry
+  // sees the same operations in the same order as the entry-wise recurrence.
   double* J0 = j0_.data();
-  double inv_diag[cap];
-  double y[cap];
-  for (int k = 0; k < n; ++k) inv_diag[k] = 1.0 / L[k + k * n];
-  for (int c = 0; c < n; ++c) {
-    y[c] = inv_diag[c];
-    for (int i = c + 1; i < n; ++i) {
-      double s = 0.0;
-      for (int k = c; k < i; ++k) s -= L[i + k * n] * y[k];
-      y[i] = s * inv_diag[i];
-    }
-    for (int k = 0; k < c; ++k) J0[c + k * n] = 0.0;
-    for (int k = c; k < n; ++k) J0[c + k * n] = y[k];
+  for (int i = 0; i < n; ++i) {
+    double* ji = J0 + i * n;
+    for (int c = 0; c < n; ++c) ji[c] = c == i ? 1.0 : 0.0;
+    for (int k = 0; k < i; ++k) axpy<N>(-L[i + k * n], J0 + k * n, ji, n);
+    const double inv = inv_diag[i];
+    for (int c = 0; c < n; ++c) ji[c] *= inv;
   }
   return true;
 }
@@ -194,14 +190,14 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   constexpr bool local_c = N > 0 && M > 0;
   constexpr int ln = local_n ? N : 1;
   constexpr int lc = local_c ? N + M : 1;
-  double j_loc[ln * ln];
-  double r_loc[ln * ln];
-  double v_loc[10][ln + 1];
-  double c_loc[4][lc + 1];
-  double bnd_loc[2][lc];
-  int act_loc[ln + 1];
-  std::int8_t sd_loc[ln + 1];
-  int pos_loc[lc];
+  alignas(64) double j_loc[ln * ln];
+  alignas(64) double r_loc[ln * ln];
+  alignas(64) double v_loc[10][ln + 1];
+  alignas(64) double c_loc[4][lc + 1];
+  alignas(64) double bnd_loc[2][lc];
+  alignas(64) int act_loc[ln + 1];
+  alignas(64) std::int8_t sd_loc[ln + 1];
+  alignas(64) int pos_loc[lc];
   double* const j_work = local_n ? j_loc : j_.data();
   double* R = local_n ? r_loc : r_.data();
   double* d = local_n ? v_loc[0] : d_.data();
