@@ -106,7 +106,7 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
   for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &rhs_}) v->assign(n + 1, 0.0);
-  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
+  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_, &rscale_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
   hi_.assign(nc, 0.0);
   active_.assign(n + 1, 0);
@@ -193,7 +193,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) double j_loc[ln * ln];
   alignas(64) double r_loc[ln * ln];
   alignas(64) double v_loc[10][ln + 1];
-  alignas(64) double c_loc[4][lc + 1];
+  alignas(64) double c_loc[5][lc + 1];
   alignas(64) double bnd_loc[2][lc];
   alignas(64) int act_loc[ln + 1];
   alignas(64) std::int8_t sd_loc[ln + 1];
@@ -213,6 +213,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* sax = local_c ? c_loc[1] : sax_.data();
   double* norm1 = local_c ? c_loc[2] : norm1_.data();
   double* norm2 = local_c ? c_loc[3] : norm2_.data();
+  double* inv_norm2 = local_c ? c_loc[4] : rscale_.data();
   double* lo = local_c ? bnd_loc[0] : lo_.data();
   double* hi = local_c ? bnd_loc[1] : hi_.data();
   int* act = local_n ? act_loc : active_.data();
@@ -309,7 +310,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   }
   // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
   // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
-  double* inv_norm2 = norm2;  // holds ||a_j||_2^2, then 1 / ||a_j||_2 (inf for a zero row)
+  // norm2 holds ||a_j||_2^2; inv_norm2 is 1 / ||a_j||_2, formed on the row's first violation.
   for (int j = 0; j < m; ++j) {
     double s1 = 0.0;
     double s2 = 0.0;
@@ -328,8 +329,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       pos[n + j] = -2;
     }
   }
-  for (int j = 0; j < m; ++j) norm2[j] = std::sqrt(norm2[j]);
-  for (int j = 0; j < m; ++j) inv_norm2[j] = 1.0 / norm2[j];
+  for (int j = 0; j < m; ++j) inv_norm2[j] = -1.0;  // 1 / ||a_j||_2 not formed yet
   for (int c = 0; c < nc; ++c) {
     if (std::isnan(lo[c]) || std::isnan(hi[c])) nan_bound = true;
     if (lo[c] > hi[c]) contradictory = true;
@@ -542,6 +542,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       if (pos[c] != -1) continue;
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
+      // A row can only win with a positive violation (best >= 0, scale > 0); 1 / ||a_j||_2 is
+      // formed on a row's first violation (a warm solve with nothing to add forms none).
+      if (!(vl > 0.0) && !(vu > 0.0)) continue;
+      if (inv_norm2[j] < 0.0) inv_norm2[j] = 1.0 / std::sqrt(norm2[j]);
       const double scale = inv_norm2[j];
       const double base = 1.0 + norm1[j] * xinf;
       if (vl * scale > best && vl > tol * (base + std::abs(lo[c]))) {
