@@ -140,7 +140,13 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     double* col = L + j * n;
     const double* hj = h + j * n;
     for (int i = 0; i < n; ++i) col[i] = i >= j ? hj[i] : 0.0;
-    for (int k = 0; k < j; ++k) axpy<N>(-L[j + k * n], L + k * n, col, n);
+    for (int k = 0; k < j; ++k) {
+      if constexpr (N > 0) {
+        axpy<N>(-L[j + k * n], L + k * n, col, n);  // fixed length: unrolled
+      } else {
+        axpy<0>(-L[j + k * n], L + k * n + j, col + j, n - j);  // rows >= j only (same values)
+      }
+    }
     for (int i = 0; i < j; ++i) col[i] = 0.0;
     const double pivot = col[j];
     if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
@@ -157,7 +163,13 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   for (int i = 0; i < n; ++i) {
     double* ji = J0 + i * n;
     for (int c = 0; c < n; ++c) ji[c] = c == i ? 1.0 : 0.0;
-    for (int k = 0; k < i; ++k) axpy<N>(-L[i + k * n], J0 + k * n, ji, n);
+    for (int k = 0; k < i; ++k) {
+      if constexpr (N > 0) {
+        axpy<N>(-L[i + k * n], J0 + k * n, ji, n);  // fixed length: unrolled
+      } else {
+        axpy<0>(-L[i + k * n], J0 + k * n, ji, k + 1);  // X(k, c) = 0 for c > k
+      }
+    }
     const double inv = inv_diag[i];
     for (int c = 0; c < n; ++c) ji[c] *= inv;
   }
