@@ -102,12 +102,11 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
 
   const auto n = static_cast<std::size_t>(max_n_);
   const auto nc = static_cast<std::size_t>(max_n_ + max_m_);
-  chol_.assign(n * n, 0.0);
   j0_.assign(n * n, 0.0);
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
   for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &rhs_}) v->assign(n + 1, 0.0);
-  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
+  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_, &rscale_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
   hi_.assign(nc, 0.0);
   active_.assign(n + 1, 0);
@@ -123,42 +122,56 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
 template <int N>
 bool Solver::factorize(const double* h, int n_rt) noexcept {
   const int n = size_of<N>(n_rt);
-  double* L = chol_.data();
+  // All work happens in local arrays: the compiler then knows they alias nothing (with the
+  // member workspace it had to assume they might, and every inner-loop update went through
+  // memory as a store-to-load chain). Arithmetic and its order are unchanged.
+  constexpr int cap = N > 0 ? N : kMaxVariables;
+  alignas(64) double L[cap * cap];
   double max_diag = 0.0;
   for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(h[i + i * n]));
   const double threshold = settings_.pivot_tolerance * max_diag;
-  // Left-looking column Cholesky on the lower triangle: column j = H(j:n, j) - sum_k L(j,k) L(j:n, k).
+  // Left-looking column Cholesky on the lower triangle, in full-length column operations
+  // (fixed trip count n: unrolled and vectorised for compile-time n). L is kept with explicit
+  // zeros above the diagonal, so  t = H(:, j) - sum_{k<j} L(j,k) L(:, k)  gives every entry
+  // L(i,j), i >= j, with the same operations in the same order (k increasing) as the
+  // entry-wise formula; rows i < j are cleared. Only the lower triangle of H is read.
+  alignas(64) double inv_diag[cap];
   for (int j = 0; j < n; ++j) {
     double* col = L + j * n;
-    for (int i = j; i < n; ++i) col[i] = h[i + j * n];
+    const double* hj = h + j * n;
+    for (int i = 0; i < n; ++i) col[i] = i >= j ? hj[i] : 0.0;
     for (int k = 0; k < j; ++k) {
-      const double* ck = L + k * n;
-      const double ljk = ck[j];
-      for (int i = j; i < n; ++i) col[i] -= ljk * ck[i];
+      if constexpr (N > 0) {
+        axpy<N>(-L[j + k * n], L + k * n, col, n);  // fixed length: unrolled
+      } else {
+        axpy<0>(-L[j + k * n], L + k * n + j, col + j, n - j);  // rows >= j only (same values)
+      }
     }
+    for (int i = 0; i < j; ++i) col[i] = 0.0;
     const double pivot = col[j];
     if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
     const double ljj = std::sqrt(pivot);
-    col[j] = ljj;
     const double inv = 1.0 / ljj;
-    for (int i = j + 1; i < n; ++i) col[i] *= inv;
+    inv_diag[j] = inv;
+    for (int i = 0; i < n; ++i) col[i] *= inv;
+    col[j] = ljj;
   }
-  // J0 = L^-T: row c of J0 is column c of X = L^-1, from L X = I by column-oriented forward
-  // substitution (axpys on L's columns, multiplications by the inverse diagonal).
+  // J0 = L^-T, column i of J0 = row i of X = L^-1, by forward substitution on whole rows:
+  // X(i,:) = (e_i' - sum_{k<i} L(i,k) X(k,:)) / L(i,i). X(k, c) = 0 for c > k, so each entry
+  // sees the same operations in the same order as the entry-wise recurrence.
   double* J0 = j0_.data();
-  double* inv_diag = g_.data();
-  double* y = z_.data();
-  for (int k = 0; k < n; ++k) inv_diag[k] = 1.0 / L[k + k * n];
-  for (int c = 0; c < n; ++c) {
-    for (int i = 0; i < n; ++i) y[i] = 0.0;
-    y[c] = 1.0;
-    for (int k = c; k < n; ++k) {
-      const double yk = y[k] * inv_diag[k];
-      y[k] = yk;
-      const double* lk = L + k * n;
-      for (int i = k + 1; i < n; ++i) y[i] -= lk[i] * yk;
+  for (int i = 0; i < n; ++i) {
+    double* ji = J0 + i * n;
+    for (int c = 0; c < n; ++c) ji[c] = c == i ? 1.0 : 0.0;
+    for (int k = 0; k < i; ++k) {
+      if constexpr (N > 0) {
+        axpy<N>(-L[i + k * n], J0 + k * n, ji, n);  // fixed length: unrolled
+      } else {
+        axpy<0>(-L[i + k * n], J0 + k * n, ji, k + 1);  // X(k, c) = 0 for c > k
+      }
     }
-    for (int k = 0; k < n; ++k) J0[c + k * n] = y[k];
+    const double inv = inv_diag[i];
+    for (int c = 0; c < n; ++c) ji[c] *= inv;
   }
   return true;
 }
@@ -178,25 +191,47 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
 
   const double* A = problem.constraint_matrix.data();
   const double* f = problem.gradient.data();
-  double* J = j_.data();
-  double* R = r_.data();
-  double* d = d_.data();
-  double* z = z_.data();
-  double* rs = step_.data();
-  double* u = u_.data();
-  double* np = normal_.data();
-  double* x = x_.data();
-  double* g = g_.data();
-  double* ax = ax_.data();
-  double* lo = lo_.data();
-  double* hi = hi_.data();
-  double* bA = rhs_.data();
-  double* rinv = rinv_.data();
-  double* sax = sax_.data();
+  // J starts as the stored factor J0 and is copied to the work array on first modification
+  // (own()), so a solve that never adds a constraint never copies it.
+  double* J = j0_.data();
+  bool j_owned = false;
+  // Workspace: with compile-time sizes it lives on the stack, where the compiler can see that
+  // none of it aliases the problem data, the result or each other (it then keeps values in
+  // registers across the loops); the run-time-size kernel uses the members sized at construction.
+  constexpr bool local_n = N > 0;
+  constexpr bool local_c = N > 0 && M > 0;
+  constexpr int ln = local_n ? N : 1;
+  constexpr int lc = local_c ? N + M : 1;
+  alignas(64) double j_loc[ln * ln];
+  alignas(64) double r_loc[ln * ln];
+  alignas(64) double v_loc[10][ln + 1];
+  alignas(64) double c_loc[5][lc + 1];
+  alignas(64) double bnd_loc[2][lc];
+  alignas(64) int act_loc[ln + 1];
+  alignas(64) std::int8_t sd_loc[ln + 1];
+  alignas(64) int pos_loc[lc];
+  double* const j_work = local_n ? j_loc : j_.data();
+  double* R = local_n ? r_loc : r_.data();
+  double* d = local_n ? v_loc[0] : d_.data();
+  double* z = local_n ? v_loc[1] : z_.data();
+  double* rs = local_n ? v_loc[2] : step_.data();
+  double* u = local_n ? v_loc[3] : u_.data();
+  double* np = local_n ? v_loc[4] : normal_.data();
+  double* x = local_n ? v_loc[5] : x_.data();
+  double* g = local_n ? v_loc[6] : g_.data();
+  double* bA = local_n ? v_loc[7] : rhs_.data();
+  double* rinv = local_n ? v_loc[8] : rinv_.data();
+  double* ax = local_c ? c_loc[0] : ax_.data();
+  double* sax = local_c ? c_loc[1] : sax_.data();
+  double* norm1 = local_c ? c_loc[2] : norm1_.data();
+  double* norm2 = local_c ? c_loc[3] : norm2_.data();
+  double* inv_norm2 = local_c ? c_loc[4] : rscale_.data();
+  double* lo = local_c ? bnd_loc[0] : lo_.data();
+  double* hi = local_c ? bnd_loc[1] : hi_.data();
+  int* act = local_n ? act_loc : active_.data();
+  std::int8_t* sd = local_n ? sd_loc : side_.data();
+  int* pos = local_c ? pos_loc : position_.data();
   bool ax_current = false;  // ax = A x for the current x
-  int* act = active_.data();
-  std::int8_t* sd = side_.data();
-  int* pos = position_.data();
   const Settings& st = settings_;
   const int max_it = st.max_iterations > 0 ? st.max_iterations : 5 * (n + m) + 10;
 
@@ -224,28 +259,35 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
     res.active_set_size = q;
     for (int i = 0; i < q; ++i) res.active_set[static_cast<std::size_t>(i)] = act[i];
-    // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility).
+    // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility). The absolute
+    // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
+    // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
     if (!ax_current) {
-      for (int j = 0; j < m; ++j) ax[j] = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-        for (int j = 0; j < m; ++j) ax[j] += col[j] * x[k];
+      for (int j = 0; j < m; ++j) {
+        double acc = 0.0;
+        for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
+        ax[j] = acc;
       }
     }
-    for (int j = 0; j < m; ++j) sax[j] = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-      const double ak = std::abs(x[k]);
-      for (int j = 0; j < m; ++j) sax[j] += std::abs(col[j]) * ak;
-    }
     double worst_abs = 0.0;
-    bool feasible = true;
     for (int c = 0; c < nc; ++c) {
       const double value = c < n ? x[c] : ax[c - n];
-      const double scale = 1.0 + (c < n ? std::abs(x[c]) : sax[c - n]);
       const double viol = std::max({lo[c] - value, value - hi[c], 0.0});
       worst_abs = std::max(worst_abs, viol);
-      if (!(viol <= st.feasibility_tolerance * scale)) feasible = false;
+    }
+    bool feasible = true;
+    if (!(worst_abs <= st.feasibility_tolerance)) {
+      for (int j = 0; j < m; ++j) {
+        double acc = 0.0;
+        for (int k = 0; k < n; ++k) acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
+        sax[j] = acc;
+      }
+      for (int c = 0; c < nc; ++c) {
+        const double value = c < n ? x[c] : ax[c - n];
+        const double scale = 1.0 + (c < n ? std::abs(x[c]) : sax[c - n]);
+        const double viol = std::max({lo[c] - value, value - hi[c], 0.0});
+        if (!(viol <= st.feasibility_tolerance * scale)) feasible = false;
+      }
     }
     res.max_violation = worst_abs;
     res.primal_feasible = feasible;
@@ -278,22 +320,28 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     hi[n + j] = clean_upper(problem.constraint_upper[j]);
     pos[n + j] = -1;
   }
-  for (int j = 0; j < m; ++j) norm1_[j] = norm2_[j] = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-    for (int j = 0; j < m; ++j) {
-      norm1_[j] += std::abs(col[j]);
-      norm2_[j] += col[j] * col[j];
+  // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
+  // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
+  // norm2 holds ||a_j||_2^2; inv_norm2 is 1 / ||a_j||_2, formed on the row's first violation.
+  for (int j = 0; j < m; ++j) {
+    double s1 = 0.0;
+    double s2 = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
+      s1 += std::abs(a);
+      s2 += a * a;
     }
+    norm1[j] = s1;
+    norm2[j] = s2;
   }
   for (int j = 0; j < m; ++j) {
-    norm2_[j] = std::sqrt(norm2_[j]);
-    if (norm2_[j] == 0.0) {
+    if (norm2[j] == 0.0) {
       // A zero row constrains nothing but itself: lA <= 0 <= uA.
       if (lo[n + j] > 0.0 || hi[n + j] < 0.0) contradictory = true;
       pos[n + j] = -2;
     }
   }
+  for (int j = 0; j < m; ++j) inv_norm2[j] = -1.0;  // 1 / ||a_j||_2 not formed yet
   for (int c = 0; c < nc; ++c) {
     if (std::isnan(lo[c]) || std::isnan(hi[c])) nan_bound = true;
     if (lo[c] > hi[c]) contradictory = true;
@@ -309,7 +357,13 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     factor_n_ = n;
   }
 
-  std::copy(j0_.data(), j0_.data() + n * n, J);
+  const auto own = [&]() noexcept {
+    if (!j_owned) {
+      std::copy(j0_.data(), j0_.data() + n * n, j_work);
+      J = j_work;
+      j_owned = true;
+    }
+  };
 
   // Oriented normal of constraint c (side +1: n = a, b = lower; side -1: n = -a, b = -upper),
   // d = J' n; returns n'x.
@@ -326,6 +380,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   };
   // Givens rotations zeroing d[q+1..n) into d[q]; then R(:, q) = d(0..q].
   const auto add = [&](int& q, int c, int side, double b, double multiplier) noexcept {
+    own();
     for (int j = n - 1; j > q; --j) {
       const double a = d[j - 1];
       const double bb = d[j];
@@ -351,6 +406,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // Remove active position k: shift R's columns left, restore triangularity with rotations of
   // rows (k, k+1), ... applied to J's columns.
   const auto drop = [&](int& q, int k) noexcept {
+    own();
     pos[act[k]] = -1;
     for (int c = k; c + 1 < q; ++c) {
       double* dst = R + c * n;
@@ -465,13 +521,14 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   int it = 0;
   for (;;) {
     // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
-    for (int j = 0; j < m; ++j) ax[j] = 0.0;
     double xinf = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double* col = A + static_cast<std::ptrdiff_t>(k) * m;
-      const double xk = x[k];
-      xinf = std::max(xinf, std::abs(xk));
-      for (int j = 0; j < m; ++j) ax[j] += col[j] * xk;
+    for (int k = 0; k < n; ++k) xinf = std::max(xinf, std::abs(x[k]));
+    // Row by row with one register accumulator each (same summation order over k as a
+    // column-oriented product, so the same values; no store-to-load chain through memory).
+    for (int j = 0; j < m; ++j) {
+      double acc = 0.0;
+      for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
+      ax[j] = acc;
     }
     ax_current = true;
     int p = -1;
@@ -497,8 +554,12 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       if (pos[c] != -1) continue;
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
-      const double scale = 1.0 / norm2_[j];
-      const double base = 1.0 + norm1_[j] * xinf;
+      // A row can only win with a positive violation (best >= 0, scale > 0); 1 / ||a_j||_2 is
+      // formed on a row's first violation (a warm solve with nothing to add forms none).
+      if (!(vl > 0.0) && !(vu > 0.0)) continue;
+      if (inv_norm2[j] < 0.0) inv_norm2[j] = 1.0 / std::sqrt(norm2[j]);
+      const double scale = inv_norm2[j];
+      const double base = 1.0 + norm1[j] * xinf;
       if (vl * scale > best && vl > tol * (base + std::abs(lo[c]))) {
         best = vl * scale;
         p = c;
