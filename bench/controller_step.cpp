@@ -78,20 +78,12 @@ std::unique_ptr<Controller> make(Kind kind, int np) {
 }
 
 ClosedLoopSetup e2_setup() {
-  const auto sine = [](double amplitude, double frequency_hz, double phase_rad) {
-    SignalTerm t;
-    t.kind = SignalTerm::Kind::sine;
-    t.amplitude = amplitude;
-    t.frequency_hz = frequency_hz;
-    t.phase_rad = phase_rad;
-    return t;
-  };
   ClosedLoopSetup s;
   s.sample_time_s = kTs;
   s.duration_s = 40.0;
-  s.reference.channels[0].terms = {sine(0.3, 0.1, 0.0)};
-  s.reference.channels[1].terms = {sine(0.3, 0.1, std::numbers::pi / 2.0)};
-  s.reference.channels[2].terms = {sine(0.3, 0.05, 0.0)};
+  s.reference.channels[0].terms = {SignalTerm::sine_term(0.3, 0.1, 0.0)};
+  s.reference.channels[1].terms = {SignalTerm::sine_term(0.3, 0.1, std::numbers::pi / 2.0)};
+  s.reference.channels[2].terms = {SignalTerm::sine_term(0.3, 0.05, 0.0)};
   return s;
 }
 

@@ -17,6 +17,32 @@ double SignalTerm::evaluate(double t) const {
   return 0.0;
 }
 
+SignalTerm SignalTerm::constant_term(double value) {
+  SignalTerm t;
+  t.kind = Kind::constant;
+  t.value = value;
+  return t;
+}
+
+SignalTerm SignalTerm::step_term(double time_s, double value, double before) {
+  SignalTerm t;
+  t.kind = Kind::step;
+  t.time_s = time_s;
+  t.value = value;
+  t.before = before;
+  return t;
+}
+
+SignalTerm SignalTerm::sine_term(double amplitude, double frequency_hz, double phase_rad, double offset) {
+  SignalTerm t;
+  t.kind = Kind::sine;
+  t.amplitude = amplitude;
+  t.frequency_hz = frequency_hz;
+  t.phase_rad = phase_rad;
+  t.offset = offset;
+  return t;
+}
+
 double ScalarSignal::evaluate(double t) const {
   double sum = 0.0;
   for (const SignalTerm& term : terms) sum += term.evaluate(t);

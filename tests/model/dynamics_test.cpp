@@ -9,6 +9,7 @@
 #include <random>
 
 #include "afmpc/model/input_bounds.hpp"
+#include "support/test_params.hpp"
 
 namespace afmpc {
 namespace {
@@ -35,15 +36,6 @@ Point random_point(std::mt19937_64& rng, const QuadrotorParams& params) {
   return pt;
 }
 
-/// An asymmetric body (all three inertias distinct) so no cross-coupling term vanishes.
-QuadrotorParams asymmetric_params() {
-  QuadrotorParams p;
-  p.inertia_xx = 0.021;
-  p.inertia_yy = 0.034;
-  p.inertia_zz = 0.047;
-  return p;
-}
-
 /// |a - b| / max(1, |a|): relative for large entries, absolute for entries below 1.
 double relative_error(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(a)); }
 
@@ -54,7 +46,7 @@ TEST(Dynamics, StateJacobianMatchesCentralDifferencesAtRandomPoints) {
   const double h = 1e-6;
   double worst = 0.0;
   for (int trial = 0; trial < kRandomPoints; ++trial) {
-    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : asymmetric_params();
+    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : test::asymmetric_params();
     const Point pt = random_point(rng, params);
     const StateMatrix analytic = state_jacobian(params, pt.x, pt.u);
     for (int j = 0; j < kStateDim; ++j) {
@@ -77,7 +69,7 @@ TEST(Dynamics, InputJacobianMatchesCentralDifferencesAtRandomPoints) {
   std::mt19937_64 rng(77);
   const double h = 1e-6;
   for (int trial = 0; trial < kRandomPoints; ++trial) {
-    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : asymmetric_params();
+    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : test::asymmetric_params();
     const Point pt = random_point(rng, params);
     const InputMatrix analytic = input_jacobian(params);
     for (int j = 0; j < kInputDim; ++j) {
@@ -93,7 +85,7 @@ TEST(Dynamics, InputJacobianMatchesCentralDifferencesAtRandomPoints) {
 }
 
 TEST(Dynamics, InputJacobianIsInverseInertiaOnTheRateRows) {
-  const QuadrotorParams params = asymmetric_params();
+  const QuadrotorParams params = test::asymmetric_params();
   InputMatrix expected = InputMatrix::Zero();
   expected(kP, 0) = 1.0 / params.inertia_xx;
   expected(kQ, 1) = 1.0 / params.inertia_yy;
@@ -104,7 +96,7 @@ TEST(Dynamics, InputJacobianIsInverseInertiaOnTheRateRows) {
 TEST(Dynamics, AffineTermReproducesTheDynamicsAtTheLinearisationPoint) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < kRandomPoints; ++trial) {
-    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : asymmetric_params();
+    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : test::asymmetric_params();
     const Point pt = random_point(rng, params);
     const AffineModel m = linearise(params, pt.x, pt.u);
     const State f = dynamics(params, pt.x, pt.u);
@@ -121,7 +113,7 @@ TEST(Dynamics, LinearisationErrorIsSecondOrderInTheDisplacement) {
   // THEN the error of the affine model f(x0 + e dx, u0 + e du) - (A x + B u + R) drops ~4x.
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 200; ++trial) {
-    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : asymmetric_params();
+    const QuadrotorParams params = trial % 2 == 0 ? QuadrotorParams::paper() : test::asymmetric_params();
     const Point pt = random_point(rng, params);
     const AffineModel m = linearise(params, pt.x, pt.u);
     State dx;

@@ -54,30 +54,14 @@ MpcConfig preset(Preset p, Compensation compensation = Compensation::paper) {
   return c;
 }
 
-SignalTerm sine(double amplitude, double frequency_hz, double phase_rad = 0.0) {
-  SignalTerm t;
-  t.kind = SignalTerm::Kind::sine;
-  t.amplitude = amplitude;
-  t.frequency_hz = frequency_hz;
-  t.phase_rad = phase_rad;
-  return t;
-}
-
-SignalTerm constant(double value) {
-  SignalTerm t;
-  t.kind = SignalTerm::Kind::constant;
-  t.value = value;
-  return t;
-}
-
 /// E2: r_phi = 0.3 sin(0.2 pi t), r_theta = 0.3 cos(0.2 pi t), r_psi = 0.3 sin(0.1 pi t), 40 s.
 ClosedLoopSetup e2_setup() {
   ClosedLoopSetup s;
   s.sample_time_s = kTs;
   s.duration_s = 40.0;
-  s.reference.channels[0].terms = {sine(0.3, 0.1)};
-  s.reference.channels[1].terms = {sine(0.3, 0.1, std::numbers::pi / 2.0)};
-  s.reference.channels[2].terms = {sine(0.3, 0.05)};
+  s.reference.channels[0].terms = {SignalTerm::sine_term(0.3, 0.1)};
+  s.reference.channels[1].terms = {SignalTerm::sine_term(0.3, 0.1, std::numbers::pi / 2.0)};
+  s.reference.channels[2].terms = {SignalTerm::sine_term(0.3, 0.05)};
   return s;
 }
 
@@ -86,7 +70,7 @@ ClosedLoopSetup step_setup(double duration_s = 12.0) {
   ClosedLoopSetup s;
   s.sample_time_s = kTs;
   s.duration_s = duration_s;
-  for (auto& ch : s.reference.channels) ch.terms = {constant(0.5)};
+  for (auto& ch : s.reference.channels) ch.terms = {SignalTerm::constant_term(0.5)};
   return s;
 }
 
@@ -95,8 +79,8 @@ ClosedLoopSetup disturbance_setup() {
   ClosedLoopSetup s;
   s.sample_time_s = kTs;
   s.duration_s = 30.0;
-  for (auto& ch : s.reference.channels) ch.terms = {constant(0.1)};
-  for (auto& ch : s.disturbance.channels) ch.terms = {constant(0.03)};
+  for (auto& ch : s.reference.channels) ch.terms = {SignalTerm::constant_term(0.1)};
+  for (auto& ch : s.disturbance.channels) ch.terms = {SignalTerm::constant_term(0.03)};
   return s;
 }
 

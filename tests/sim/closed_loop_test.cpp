@@ -16,15 +16,6 @@ namespace {
 
 using namespace state_index;
 
-SignalTerm sine(double amplitude, double frequency_hz, double phase_rad = 0.0) {
-  SignalTerm t;
-  t.kind = SignalTerm::Kind::sine;
-  t.amplitude = amplitude;
-  t.frequency_hz = frequency_hz;
-  t.phase_rad = phase_rad;
-  return t;
-}
-
 /// A test double: returns a scripted torque for the k-th step since reset and records what it saw.
 class ScriptedController final : public Controller {
  public:
@@ -74,10 +65,10 @@ ClosedLoopSetup sine_setup() {
   setup.sample_time_s = 0.2;
   setup.duration_s = 1.0;
   setup.initial_state << 0.05, 0.1, -0.02, 0.0, 0.3, -0.1;
-  setup.reference.channels[0].terms = {sine(0.3, 0.1)};
-  setup.reference.channels[1].terms = {sine(0.3, 0.1, std::numbers::pi / 2)};
-  setup.reference.channels[2].terms = {sine(0.3, 0.05)};
-  setup.disturbance.channels[1].terms = {sine(0.1, 0.0318)};
+  setup.reference.channels[0].terms = {SignalTerm::sine_term(0.3, 0.1)};
+  setup.reference.channels[1].terms = {SignalTerm::sine_term(0.3, 0.1, std::numbers::pi / 2)};
+  setup.reference.channels[2].terms = {SignalTerm::sine_term(0.3, 0.05)};
+  setup.disturbance.channels[1].terms = {SignalTerm::sine_term(0.1, 0.0318)};
   return setup;
 }
 
@@ -209,10 +200,10 @@ TEST(ClosedLoop, ValidationNamesTheOffendingField) {
   s.true_params.inertia_xx = 0.0;
   EXPECT_EQ(failing_field(s), "true_params.inertia_xx");
   s = {};
-  s.reference.channels[1].terms = {sine(0.1, 0.2), sine(nan, 0.2)};
+  s.reference.channels[1].terms = {SignalTerm::sine_term(0.1, 0.2), SignalTerm::sine_term(nan, 0.2)};
   EXPECT_EQ(failing_field(s), "reference.channels[1].terms[1].amplitude");
   s = {};
-  s.disturbance.channels[2].terms = {sine(0.1, nan)};
+  s.disturbance.channels[2].terms = {SignalTerm::sine_term(0.1, nan)};
   EXPECT_EQ(failing_field(s), "disturbance.channels[2].terms[0].frequency_hz");
 
   s = {};

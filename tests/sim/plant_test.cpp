@@ -6,35 +6,12 @@
 #include <numbers>
 
 #include "afmpc/model/input_bounds.hpp"
+#include "support/test_params.hpp"
 
 namespace afmpc {
 namespace {
 
 using namespace state_index;
-
-SignalTerm constant(double value) {
-  SignalTerm t;
-  t.kind = SignalTerm::Kind::constant;
-  t.value = value;
-  return t;
-}
-
-SignalTerm sine(double amplitude, double frequency_hz, double phase_rad = 0.0) {
-  SignalTerm t;
-  t.kind = SignalTerm::Kind::sine;
-  t.amplitude = amplitude;
-  t.frequency_hz = frequency_hz;
-  t.phase_rad = phase_rad;
-  return t;
-}
-
-QuadrotorParams asymmetric_params() {
-  QuadrotorParams p;
-  p.inertia_xx = 0.021;
-  p.inertia_yy = 0.034;
-  p.inertia_zz = 0.047;
-  return p;
-}
 
 TEST(Plant, ConstantTorqueFromRestGivesTheQuadraticAngleOnEachAxis) {
   // With only one body rate non-zero every coupling term vanishes and angle'' = u / J exactly;
@@ -60,7 +37,7 @@ TEST(Plant, AppliedTorqueIsSaturatedToTheTrueBoundsAndTheDisturbanceIsAddedAfter
   truth.omega_max = 1000.0;  // true bounds smaller than the paper's
   truth.inertia_xx = 1.1 * 0.029;
   VectorSignal disturbance;
-  disturbance.channels[0].terms = {constant(0.1)};
+  disturbance.channels[0].terms = {SignalTerm::constant_term(0.1)};
   const Plant plant(truth, PlantConfig{}, disturbance);
   const InputBounds true_bounds = input_bounds(truth);
   EXPECT_EQ(plant.applied(Input(10.0, -10.0, 0.01)),
@@ -77,7 +54,7 @@ TEST(Plant, DisturbanceIsEvaluatedAtTheStageTimes) {
   const QuadrotorParams params = QuadrotorParams::paper();
   const double amplitude = 0.05, frequency_hz = 0.5, w = 2.0 * std::numbers::pi * frequency_hz;
   VectorSignal disturbance;
-  disturbance.channels[0].terms = {sine(amplitude, frequency_hz)};
+  disturbance.channels[0].terms = {SignalTerm::sine_term(amplitude, frequency_hz)};
   const Plant plant(params, PlantConfig{}, disturbance);
   State x = State::Zero();
   for (int k = 0; k < 10; ++k) x = plant.advance(x, Input::Zero(), 0.2 * k, 0.2);  // across hold intervals
@@ -108,7 +85,7 @@ TEST(Plant, TorqueFreeTumblingConservesEnergyAndAngularMomentumMagnitude) {
     State x0;
   } cases[] = {
       {QuadrotorParams::paper(), (State() << 0.0, 0.3, 0.0, -0.2, 0.0, 2.0).finished()},
-      {asymmetric_params(), (State() << 0.1, 0.4, -0.05, 0.3, 0.2, 2.5).finished()},
+      {test::asymmetric_params(), (State() << 0.1, 0.4, -0.05, 0.3, 0.2, 2.5).finished()},
   };
   for (const auto& c : cases) {
     const Plant plant(c.params);
@@ -135,11 +112,11 @@ TEST(Plant, TorqueFreeTumblingConservesEnergyAndAngularMomentumMagnitude) {
 /// A nonlinear 1 s run: tumbling start, a command that changes every 0.1 s (zero-order hold) and a
 /// smooth disturbance on every axis, integrated with step h.
 State nonlinear_run(double h) {
-  QuadrotorParams params = asymmetric_params();
+  QuadrotorParams params = test::asymmetric_params();
   VectorSignal disturbance;
-  disturbance.channels[0].terms = {sine(0.05, 1.3)};
-  disturbance.channels[1].terms = {sine(0.03, 0.7, 0.4)};
-  disturbance.channels[2].terms = {sine(0.02, 2.1, 1.0)};
+  disturbance.channels[0].terms = {SignalTerm::sine_term(0.05, 1.3)};
+  disturbance.channels[1].terms = {SignalTerm::sine_term(0.03, 0.7, 0.4)};
+  disturbance.channels[2].terms = {SignalTerm::sine_term(0.02, 2.1, 1.0)};
   const Plant plant(params, PlantConfig{h}, disturbance);
   State x;
   x << 0.3, 1.0, -0.2, -0.8, 0.1, 1.5;

@@ -20,6 +20,14 @@ struct SignalTerm {
   double offset = 0.0;        ///< sine
 
   [[nodiscard]] double evaluate(double t) const;
+
+  /// s = value.
+  static SignalTerm constant_term(double value);
+  /// s = before for t < time_s, value for t >= time_s.
+  static SignalTerm step_term(double time_s, double value, double before = 0.0);
+  /// s = amplitude sin(2 pi frequency_hz t + phase_rad) + offset.
+  static SignalTerm sine_term(double amplitude, double frequency_hz, double phase_rad = 0.0,
+                              double offset = 0.0);
 };
 
 /// s(t) = sum of its terms (0 when empty).
