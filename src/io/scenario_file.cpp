@@ -106,6 +106,45 @@ VectorSignal read_vector_signal(const Field& f, const char* const channels[3]) {
   return signal;
 }
 
+// ---- Monte Carlo block ---------------------------------------------------------------------
+
+UniformRange read_range(const Field& f) {
+  f.expect_map({"min", "max"});
+  for (const char* key : {"min", "max"}) {
+    if (!f.child(key).defined()) f.child(key).fail("missing required key");
+  }
+  return {f.child("min").as_number(), f.child("max").as_number()};
+}
+
+State read_state(const Field& f) {
+  if (f.sequence_size() != kStateDim) {
+    f.fail("expected 6 numbers [phi, p, theta, q, psi, r], got " + std::to_string(f.sequence_size()));
+  }
+  State x;
+  for (int i = 0; i < kStateDim; ++i) x(i) = f.element(static_cast<std::size_t>(i)).as_number();
+  return x;
+}
+
+void read_monte_carlo(const Field& f, MonteCarloConfig& mc) {
+  if (!f.defined()) return;
+  f.expect_map({"draws", "inertia_scale", "mass_scale", "disturbance_amplitude_scale", "disturbance_phase_rad",
+                "initial_state"});
+  if (const Field c = f.child("draws"); c.defined())
+    mc.draws = c.as_int(1, static_cast<int>(MonteCarloConfig::kMaxDraws));
+  if (const Field c = f.child("inertia_scale"); c.defined()) mc.inertia_scale = read_range(c);
+  if (const Field c = f.child("mass_scale"); c.defined()) mc.mass_scale = read_range(c);
+  if (const Field c = f.child("disturbance_amplitude_scale"); c.defined())
+    mc.disturbance_amplitude_scale = read_range(c);
+  if (const Field c = f.child("disturbance_phase_rad"); c.defined()) mc.disturbance_phase_rad = read_range(c);
+  if (const Field c = f.child("initial_state"); c.defined()) {
+    c.expect_map({"min", "max"});
+    for (const char* key : {"min", "max"}) {
+      if (!c.child(key).defined()) c.child(key).fail("missing required key");
+    }
+    mc.initial_state = StateRange{read_state(c.child("min")), read_state(c.child("max"))};
+  }
+}
+
 // ---- controllers --------------------------------------------------------------------------
 
 void read_pid(const Field& f, PidConfig& pid) {
@@ -382,7 +421,7 @@ ParsedScenario parse_root(const Field& root) {
   Scenario& s = parsed.scenario;
   root.expect_map({"name", "description", "sample_time_s", "duration_s", "integration_step_s", "seed",
                    "nominal", "plant", "initial_state", "reference", "disturbance", "controllers", "pid",
-                   "mpc"});
+                   "mpc", "monte_carlo"});
   const Field name = root.child("name");
   if (!name.defined()) name.fail("missing required key");
   s.name = name.as_string();
@@ -407,6 +446,7 @@ ParsedScenario parse_root(const Field& root) {
   static const char* const torque_channels[3] = {"u1", "u2", "u3"};
   s.reference = read_vector_signal(root.child("reference"), angle_channels);
   s.disturbance = read_vector_signal(root.child("disturbance"), torque_channels);
+  read_monte_carlo(root.child("monte_carlo"), s.monte_carlo);
 
   const Field shared_pid = root.child("pid");
   const Field shared_mpc = root.child("mpc");
@@ -617,6 +657,38 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::EndMap;
 }
 
+void emit_range(YAML::Emitter& out, const char* key, const std::optional<UniformRange>& r) {
+  if (!r) return;
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min";
+  emit_number(out, r->min);
+  out << YAML::Key << "max";
+  emit_number(out, r->max);
+  out << YAML::EndMap;
+}
+
+void emit_state(YAML::Emitter& out, const char* key, const State& x) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < kStateDim; ++i) out << format_number(x(i));
+  out << YAML::EndSeq;
+}
+
+void emit_monte_carlo(YAML::Emitter& out, const MonteCarloConfig& mc) {
+  if (mc.empty()) return;
+  out << YAML::Key << "monte_carlo" << YAML::Value << YAML::BeginMap;
+  if (mc.draws > 0) out << YAML::Key << "draws" << YAML::Value << mc.draws;
+  emit_range(out, "inertia_scale", mc.inertia_scale);
+  emit_range(out, "mass_scale", mc.mass_scale);
+  emit_range(out, "disturbance_amplitude_scale", mc.disturbance_amplitude_scale);
+  emit_range(out, "disturbance_phase_rad", mc.disturbance_phase_rad);
+  if (mc.initial_state) {
+    out << YAML::Key << "initial_state" << YAML::Value << YAML::BeginMap;
+    emit_state(out, "min", mc.initial_state->min);
+    emit_state(out, "max", mc.initial_state->max);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string scenario_to_yaml(const Scenario& s) {
@@ -640,6 +712,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   static const char* const torque_channels[3] = {"u1", "u2", "u3"};
   emit_vector_signal(out, "reference", s.reference, angle_channels);
   emit_vector_signal(out, "disturbance", s.disturbance, torque_channels);
+  emit_monte_carlo(out, s.monte_carlo);
   out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
   for (const ControllerSpec& c : s.controllers) {
     out << YAML::BeginMap;

@@ -90,6 +90,11 @@ void Scenario::validate() const {
     throw ParameterError("initial_state", "|theta| < 1.5 rad (the Euler-angle model is singular at pi/2)",
                          "theta is " + format_number(initial_state(state_index::kTheta)));
   }
+  try {
+    monte_carlo.validate();
+  } catch (const ParameterError& e) {
+    throw e.nested_in("monte_carlo");
+  }
   static const char* const angle_names[3] = {"phi", "theta", "psi"};
   static const char* const torque_names[3] = {"u1", "u2", "u3"};
   validate_signal(reference, "reference", angle_names);

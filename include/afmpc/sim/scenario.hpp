@@ -8,6 +8,7 @@
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/pid/pid_config.hpp"
+#include "afmpc/sim/monte_carlo.hpp"
 #include "afmpc/sim/signal.hpp"
 
 namespace afmpc {
@@ -42,6 +43,7 @@ struct Scenario {
   VectorSignal reference;    ///< (phi, theta, psi) [rad]
   VectorSignal disturbance;  ///< (u1, u2, u3) torques [N m], added after saturation
   std::vector<ControllerSpec> controllers;
+  MonteCarloConfig monte_carlo;  ///< what a `afmpc montecarlo` campaign varies (empty: nothing set)
 
   /// Throws ParameterError with the dotted field path (e.g. "controllers[2].mpc.horizon.minimum").
   void validate() const;
