@@ -1,0 +1,161 @@
+#include "montecarlo_command.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <tuple>
+
+#include "afmpc/io/config_error.hpp"
+#include "afmpc/io/run_output.hpp"
+#include "afmpc/io/scenario_file.hpp"
+#include "afmpc/report/monte_carlo_run.hpp"
+#include "exit_codes.hpp"
+
+namespace afmpc::cli {
+namespace {
+
+struct MonteCarloCliOptions {
+  std::string scenario;
+  long draws = 0;
+  std::string seed;
+  int jobs = 0;
+  std::string shard;
+  std::vector<std::string> controllers;
+  std::string out;
+  std::vector<std::string> sets;
+};
+
+struct MergeCliOptions {
+  std::vector<std::string> partials;
+  std::string out;
+};
+
+/// "I/K" -> (I, K); ConfigError otherwise.
+std::pair<int, int> parse_shard(const std::string& text) {
+  int index = 0;
+  int count = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2 || count < 1 || index < 0 ||
+      index >= count) {
+    throw io::ConfigError("--shard " + text + ": expected I/K with 0 <= I < K, e.g. --shard 3/16");
+  }
+  return {index, count};
+}
+
+std::uint64_t parse_seed(const std::string& text) {
+  std::size_t used = 0;
+  std::uint64_t value = 0;
+  try {
+    value = std::stoull(text, &used, 0);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || text.front() == '-') {
+    throw io::ConfigError("--seed " + text + ": expected an unsigned 64-bit integer");
+  }
+  return value;
+}
+
+/// Draws done / total on stderr, rewriting one line, only when stderr is a terminal.
+std::function<void(long, long)> terminal_progress() {
+  if (isatty(STDERR_FILENO) == 0) return {};
+  return [](long done, long total) {
+    std::cerr << fmt::format("\rdraws {}/{}", done, total) << (done == total ? "\n" : "") << std::flush;
+  };
+}
+
+void print_summary(const MonteCarloSummary& s) {
+  std::cout << fmt::format("{}: {} draws, seed {}\n", s.scenario_name, s.draws, s.seed);
+  std::cout << fmt::format("{:<22} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "controller", "phi mean",
+                           "phi p95", "theta mean", "theta p95", "psi mean", "psi p95");
+  for (const ControllerMonteCarlo& c : s.controllers) {
+    std::cout << fmt::format("{:<22} {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f}\n", c.label,
+                             c.rmse[0].mean, c.rmse[0].p95, c.rmse[1].mean, c.rmse[1].p95, c.rmse[2].mean,
+                             c.rmse[2].p95);
+  }
+}
+
+void write_summary(const std::filesystem::path& out, const MonteCarloSummary& summary) {
+  std::filesystem::create_directories(out);
+  io::write_file_atomically(out / "montecarlo.json", summary_json(summary));
+  io::write_file_atomically(out / "draws.csv", draws_csv(summary));
+  print_summary(summary);
+  std::cout << "results in " << out.string() << "\n";
+}
+
+int run_montecarlo(const MonteCarloCliOptions& o) {
+  std::vector<io::Override> overrides;
+  for (const std::string& s : o.sets) overrides.push_back(io::parse_override(s));
+  const Scenario scenario = io::load_scenario(o.scenario, overrides);
+  MonteCarloOptions options;
+  options.draws = o.draws;
+  if (!o.seed.empty()) {
+    options.seed_given = true;
+    options.seed = parse_seed(o.seed);
+  }
+  options.jobs = o.jobs;
+  if (!o.shard.empty()) std::tie(options.shard_index, options.shard_count) = parse_shard(o.shard);
+  options.controllers = o.controllers;
+  options.progress = terminal_progress();
+  (void)plan_monte_carlo(scenario, options);  // bad options fail before any output folder is made
+  const std::filesystem::path out = o.out.empty() ? std::filesystem::path("results") / (scenario.name + "-montecarlo")
+                                                  : std::filesystem::path(o.out);
+  const MonteCarloPartial partial = run_monte_carlo_shard(scenario, options);
+  std::filesystem::create_directories(out);
+  if (!o.shard.empty()) {
+    const auto file = out / partial_file_name(partial.shard_index, partial.shard_count);
+    io::write_file_atomically(file, partial_json(partial));
+    std::cout << fmt::format("shard {}/{}: {} of {} draws written to {}\n", partial.shard_index,
+                             partial.shard_count, partial.results.size(), partial.draws, file.string());
+    return kOk;
+  }
+  write_summary(out, summarise(partial));
+  return kOk;
+}
+
+int run_merge(const MergeCliOptions& o) {
+  std::vector<MonteCarloPartial> partials;
+  for (const std::string& file : o.partials) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw io::ConfigError(file + ": cannot be read");
+    std::ostringstream text;
+    text << in.rdbuf();
+    partials.push_back(parse_partial_json(text.str(), file));
+  }
+  const MonteCarloSummary summary = summarise(merge_partials(partials));
+  write_summary(o.out.empty() ? std::filesystem::path("results") / (summary.scenario_name + "-montecarlo")
+                              : std::filesystem::path(o.out),
+                summary);
+  return kOk;
+}
+
+}  // namespace
+
+void add_montecarlo_commands(CLI::App& app) {
+  auto mc = std::make_shared<MonteCarloCliOptions>();
+  CLI::App* cmd = app.add_subcommand("montecarlo", "Run a scenario's Monte Carlo campaign (its monte_carlo block)");
+  cmd->add_option("scenario", mc->scenario, "Scenario file (YAML, docs/scenario-format.md)")->required();
+  cmd->add_option("--draws", mc->draws, "Number of draws (default: the file's monte_carlo.draws)")
+      ->check(CLI::Range(1L, MonteCarloConfig::kMaxDraws));
+  cmd->add_option("--seed", mc->seed, "Base seed (default: the file's seed)");
+  cmd->add_option("--jobs", mc->jobs, "Worker threads (default 0: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", mc->shard, "Run only the draws with index % K == I and write partial-I-of-K.json");
+  cmd->add_option("--controller", mc->controllers, "Controller label to run (repeatable; default: all)");
+  cmd->add_option("--out", mc->out, "Output folder (default: results/<scenario name>-montecarlo)");
+  cmd->add_option("--set", mc->sets, "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
+  cmd->callback([mc]() { throw CLI::RuntimeError(run_montecarlo(*mc)); });
+
+  auto merge = std::make_shared<MergeCliOptions>();
+  CLI::App* m = app.add_subcommand("merge", "Combine the partial-I-of-K.json files of every shard into one summary");
+  m->add_option("partials", merge->partials, "The partial result files of shards 0 .. K-1")->required();
+  m->add_option("--out", merge->out, "Output folder (default: results/<scenario name>-montecarlo)");
+  m->callback([merge]() { throw CLI::RuntimeError(run_merge(*merge)); });
+}
+
+}  // namespace afmpc::cli
