@@ -104,8 +104,9 @@ int run_montecarlo(const MonteCarloCliOptions& o) {
   options.controllers = o.controllers;
   options.progress = terminal_progress();
   (void)plan_monte_carlo(scenario, options);  // bad options fail before any output folder is made
-  const std::filesystem::path out = o.out.empty() ? std::filesystem::path("results") / (scenario.name + "-montecarlo")
-                                                  : std::filesystem::path(o.out);
+  const std::filesystem::path out = o.out.empty()
+                                        ? std::filesystem::path("results") / (scenario.name + "-montecarlo")
+                                        : std::filesystem::path(o.out);
   const MonteCarloPartial partial = run_monte_carlo_shard(scenario, options);
   std::filesystem::create_directories(out);
   if (!o.shard.empty()) {
@@ -139,20 +140,25 @@ int run_merge(const MergeCliOptions& o) {
 
 void add_montecarlo_commands(CLI::App& app) {
   auto mc = std::make_shared<MonteCarloCliOptions>();
-  CLI::App* cmd = app.add_subcommand("montecarlo", "Run a scenario's Monte Carlo campaign (its monte_carlo block)");
+  CLI::App* cmd =
+      app.add_subcommand("montecarlo", "Run a scenario's Monte Carlo campaign (its monte_carlo block)");
   cmd->add_option("scenario", mc->scenario, "Scenario file (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("--draws", mc->draws, "Number of draws (default: the file's monte_carlo.draws)")
       ->check(CLI::Range(1L, MonteCarloConfig::kMaxDraws));
   cmd->add_option("--seed", mc->seed, "Base seed (default: the file's seed)");
-  cmd->add_option("--jobs", mc->jobs, "Worker threads (default 0: every core)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--shard", mc->shard, "Run only the draws with index % K == I and write partial-I-of-K.json");
+  cmd->add_option("--jobs", mc->jobs, "Worker threads (default 0: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", mc->shard,
+                  "Run only the draws with index % K == I and write partial-I-of-K.json");
   cmd->add_option("--controller", mc->controllers, "Controller label to run (repeatable; default: all)");
   cmd->add_option("--out", mc->out, "Output folder (default: results/<scenario name>-montecarlo)");
-  cmd->add_option("--set", mc->sets, "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
+  cmd->add_option("--set", mc->sets,
+                  "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
   cmd->callback([mc]() { throw CLI::RuntimeError(run_montecarlo(*mc)); });
 
   auto merge = std::make_shared<MergeCliOptions>();
-  CLI::App* m = app.add_subcommand("merge", "Combine the partial-I-of-K.json files of every shard into one summary");
+  CLI::App* m =
+      app.add_subcommand("merge", "Combine the partial-I-of-K.json files of every shard into one summary");
   m->add_option("partials", merge->partials, "The partial result files of shards 0 .. K-1")->required();
   m->add_option("--out", merge->out, "Output folder (default: results/<scenario name>-montecarlo)");
   m->callback([merge]() { throw CLI::RuntimeError(run_merge(*merge)); });

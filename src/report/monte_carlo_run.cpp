@@ -89,23 +89,27 @@ MonteCarloPlan plan_monte_carlo(const Scenario& scenario, const MonteCarloOption
     throw ParameterError("shard", "I/K with K >= 1", "got K = " + std::to_string(options.shard_count));
   }
   if (options.shard_index < 0 || options.shard_index >= options.shard_count) {
-    throw ParameterError("shard", "I/K with 0 <= I < K",
-                         "got " + std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count));
+    throw ParameterError(
+        "shard", "I/K with 0 <= I < K",
+        "got " + std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count));
   }
-  if (options.jobs < 0) throw ParameterError("jobs", ">= 0 (0: every core)", "got " + std::to_string(options.jobs));
+  if (options.jobs < 0)
+    throw ParameterError("jobs", ">= 0 (0: every core)", "got " + std::to_string(options.jobs));
   plan.seed = options.seed_given ? options.seed : scenario.seed;
   for (const std::string& label : options.controllers) {
     const ControllerSpec* spec = scenario.find_controller(label);
     if (spec == nullptr) {
       std::string known;
       for (const ControllerSpec& c : scenario.controllers) known += (known.empty() ? "" : ", ") + c.label;
-      throw ParameterError("controller", "one of " + known, "'" + label + "' is not a controller of " + scenario.name);
+      throw ParameterError("controller", "one of " + known,
+                           "'" + label + "' is not a controller of " + scenario.name);
     }
     plan.controllers.push_back(spec);
   }
   // In the scenario's order, whatever the order on the command line.
   std::sort(plan.controllers.begin(), plan.controllers.end());
-  plan.controllers.erase(std::unique(plan.controllers.begin(), plan.controllers.end()), plan.controllers.end());
+  plan.controllers.erase(std::unique(plan.controllers.begin(), plan.controllers.end()),
+                         plan.controllers.end());
   if (options.controllers.empty()) {
     for (const ControllerSpec& c : scenario.controllers) plan.controllers.push_back(&c);
   }
@@ -158,26 +162,29 @@ MonteCarloPartial merge_partials(const std::vector<MonteCarloPartial>& partials)
   const auto differ = [&](const std::string& what, const std::string& a, const std::string& b, int i) {
     throw io::ConfigError("merge: partial " + std::to_string(i) + " (shard " +
                           std::to_string(partials[static_cast<std::size_t>(i)].shard_index) + "/" +
-                          std::to_string(partials[static_cast<std::size_t>(i)].shard_count) + ") has " + what +
-                          " " + b + " but the first partial has " + a + ": they are not shards of one campaign");
+                          std::to_string(partials[static_cast<std::size_t>(i)].shard_count) + ") has " +
+                          what + " " + b + " but the first partial has " + a +
+                          ": they are not shards of one campaign");
   };
   std::set<int> shards;
   for (std::size_t i = 0; i < partials.size(); ++i) {
     const MonteCarloPartial& p = partials[i];
     const int n = static_cast<int>(i);
-    if (p.scenario_hash != first.scenario_hash) differ("scenario hash", hex64(first.scenario_hash), hex64(p.scenario_hash), n);
+    if (p.scenario_hash != first.scenario_hash)
+      differ("scenario hash", hex64(first.scenario_hash), hex64(p.scenario_hash), n);
     if (p.seed != first.seed) differ("seed", std::to_string(first.seed), std::to_string(p.seed), n);
     if (p.draws != first.draws) differ("draw count", std::to_string(first.draws), std::to_string(p.draws), n);
     if (p.shard_count != first.shard_count)
       differ("shard count", std::to_string(first.shard_count), std::to_string(p.shard_count), n);
     if (p.controllers != first.controllers) differ("another controller list", "", "", n);
     if (p.shard_index < 0 || p.shard_index >= p.shard_count) {
-      throw io::ConfigError("merge: partial " + std::to_string(i) + " has shard " + std::to_string(p.shard_index) +
-                            "/" + std::to_string(p.shard_count) + ", outside 0 .. K-1");
+      throw io::ConfigError("merge: partial " + std::to_string(i) + " has shard " +
+                            std::to_string(p.shard_index) + "/" + std::to_string(p.shard_count) +
+                            ", outside 0 .. K-1");
     }
     if (!shards.insert(p.shard_index).second) {
-      throw io::ConfigError("merge: shard " + std::to_string(p.shard_index) + "/" + std::to_string(p.shard_count) +
-                            " is given twice");
+      throw io::ConfigError("merge: shard " + std::to_string(p.shard_index) + "/" +
+                            std::to_string(p.shard_count) + " is given twice");
     }
     const long expected = shard_size(p.draws, p.shard_index, p.shard_count);
     bool exact = static_cast<long>(p.results.size()) == expected;
@@ -186,8 +193,9 @@ MonteCarloPartial merge_partials(const std::vector<MonteCarloPartial>& partials)
       exact = r.draw.index == p.shard_index + j * p.shard_count && r.rmse.size() == p.controllers.size();
     }
     if (!exact) {
-      throw io::ConfigError("merge: shard " + std::to_string(p.shard_index) + "/" + std::to_string(p.shard_count) +
-                            " does not hold exactly its " + std::to_string(expected) +
+      throw io::ConfigError("merge: shard " + std::to_string(p.shard_index) + "/" +
+                            std::to_string(p.shard_count) + " does not hold exactly its " +
+                            std::to_string(expected) +
                             " draws (index % K == I, ascending) with one result per controller");
     }
   }
@@ -285,7 +293,8 @@ MonteCarloPartial parse_partial_json(const std::string& text, const std::string&
   }
   try {
     if (!j.is_object() || j.value("format", "") != kPartialFormat) {
-      throw io::ConfigError(source + ": not an afmpc Monte Carlo partial result (format " + kPartialFormat + ")");
+      throw io::ConfigError(source + ": not an afmpc Monte Carlo partial result (format " + kPartialFormat +
+                            ")");
     }
     MonteCarloPartial p;
     p.scenario_name = j.at("scenario").get<std::string>();
@@ -304,7 +313,8 @@ MonteCarloPartial parse_partial_json(const std::string& text, const std::string&
       r.draw.disturbance_amplitude_scale = d.at("disturbance_amplitude_scale").get<double>();
       r.draw.disturbance_phase_rad = d.at("disturbance_phase_rad").get<double>();
       for (int i = 0; i < kStateDim; ++i) r.draw.initial_state(i) = d.at("initial_state").at(i).get<double>();
-      for (const Json& o : d.at("rmse")) r.rmse.emplace_back(o.at(0).get<double>(), o.at(1).get<double>(), o.at(2).get<double>());
+      for (const Json& o : d.at("rmse"))
+        r.rmse.emplace_back(o.at(0).get<double>(), o.at(1).get<double>(), o.at(2).get<double>());
       p.results.push_back(std::move(r));
     }
     return p;
@@ -322,8 +332,9 @@ std::string summary_json(const MonteCarloSummary& s) {
   j["scenario_hash"] = hex64(s.scenario_hash);
   j["seed"] = s.seed;
   j["draws"] = s.draws;
-  j["statistics"] = "per RMSE channel over the draws: mean, p95 = nearest rank (the ceil(0.95 n)-th smallest), "
-                    "min, max, std = sample standard deviation (n - 1)";
+  j["statistics"] =
+      "per RMSE channel over the draws: mean, p95 = nearest rank (the ceil(0.95 n)-th smallest), "
+      "min, max, std = sample standard deviation (n - 1)";
   Json controllers = Json::array();
   for (const ControllerMonteCarlo& c : s.controllers) {
     Json entry;
@@ -341,7 +352,8 @@ std::string summary_json(const MonteCarloSummary& s) {
 
 std::string draws_csv(const MonteCarloSummary& s) {
   std::ostringstream out;
-  out << "draw,seed,inertia_scale_xx,inertia_scale_yy,inertia_scale_zz,mass_scale,disturbance_amplitude_scale,"
+  out << "draw,seed,inertia_scale_xx,inertia_scale_yy,inertia_scale_zz,mass_scale,disturbance_amplitude_"
+         "scale,"
          "disturbance_phase_rad,x0_phi,x0_p,x0_theta,x0_q,x0_psi,x0_r";
   for (const ControllerMonteCarlo& c : s.controllers) {
     for (const char* ch : kChannelNames) out << "," << c.label << "_rmse_" << ch;

@@ -17,7 +17,8 @@ void validate_range(const std::string& name, const UniformRange& r, bool positiv
     throw ParameterError(name + ".min", "> 0 (a scale factor)", "got " + format_number(r.min));
   }
   if (r.max < r.min) {
-    throw ParameterError(name + ".max", ">= min (" + format_number(r.min) + ")", "got " + format_number(r.max));
+    throw ParameterError(name + ".max", ">= min (" + format_number(r.min) + ")",
+                         "got " + format_number(r.max));
   }
 }
 
@@ -26,8 +27,8 @@ double in_range(double u, double min, double max) { return min + u * (max - min)
 }  // namespace
 
 bool MonteCarloConfig::empty() const {
-  return draws == 0 && !inertia_scale && !mass_scale && !disturbance_amplitude_scale && !disturbance_phase_rad &&
-         !initial_state;
+  return draws == 0 && !inertia_scale && !mass_scale && !disturbance_amplitude_scale &&
+         !disturbance_phase_rad && !initial_state;
 }
 
 void MonteCarloConfig::validate() const {
@@ -36,7 +37,8 @@ void MonteCarloConfig::validate() const {
   }
   if (inertia_scale) validate_range("inertia_scale", *inertia_scale, true);
   if (mass_scale) validate_range("mass_scale", *mass_scale, true);
-  if (disturbance_amplitude_scale) validate_range("disturbance_amplitude_scale", *disturbance_amplitude_scale, true);
+  if (disturbance_amplitude_scale)
+    validate_range("disturbance_amplitude_scale", *disturbance_amplitude_scale, true);
   if (disturbance_phase_rad) validate_range("disturbance_phase_rad", *disturbance_phase_rad, false);
   if (initial_state) {
     for (int i = 0; i < kStateDim; ++i) {
@@ -94,7 +96,8 @@ MonteCarloDraw make_draw(const MonteCarloConfig& config, std::uint64_t base_seed
   if (const auto& r = config.disturbance_amplitude_scale) {
     draw.disturbance_amplitude_scale = in_range(u[4], r->min, r->max);
   }
-  if (const auto& r = config.disturbance_phase_rad) draw.disturbance_phase_rad = in_range(u[5], r->min, r->max);
+  if (const auto& r = config.disturbance_phase_rad)
+    draw.disturbance_phase_rad = in_range(u[5], r->min, r->max);
   draw.initial_state = initial_state;
   if (const auto& r = config.initial_state) {
     for (int i = 0; i < kStateDim; ++i) draw.initial_state(i) = in_range(u[6 + i], r->min(i), r->max(i));

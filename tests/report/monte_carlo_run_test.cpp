@@ -1,6 +1,8 @@
 #include "afmpc/report/monte_carlo_run.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +12,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "afmpc/io/config_error.hpp"
 #include "afmpc/io/scenario_file.hpp"
@@ -223,11 +222,13 @@ TEST(MonteCarloCli, JobsShardsAndMergeGiveIdenticalFiles) {
   std::filesystem::create_directories(dir);
   { std::ofstream(dir / "s.yaml") << kScenario; }
   const std::string scen = (dir / "s.yaml").string();
-  ASSERT_EQ(run_cli("montecarlo " + scen + " --draws 9 --seed 11 --jobs 1 --out " + (dir / "j1").string()), 0);
-  ASSERT_EQ(run_cli("montecarlo " + scen + " --draws 9 --seed 11 --jobs 2 --out " + (dir / "j2").string()), 0);
+  ASSERT_EQ(run_cli("montecarlo " + scen + " --draws 9 --seed 11 --jobs 1 --out " + (dir / "j1").string()),
+            0);
+  ASSERT_EQ(run_cli("montecarlo " + scen + " --draws 9 --seed 11 --jobs 2 --out " + (dir / "j2").string()),
+            0);
   for (int k = 0; k < 2; ++k) {
-    ASSERT_EQ(run_cli("montecarlo " + scen + " --draws 9 --seed 11 --shard " + std::to_string(k) + "/2 --out " +
-                      (dir / "parts").string()),
+    ASSERT_EQ(run_cli("montecarlo " + scen + " --draws 9 --seed 11 --shard " + std::to_string(k) +
+                      "/2 --out " + (dir / "parts").string()),
               0);
   }
   const std::string p0 = (dir / "parts" / "partial-0-of-2.json").string();
@@ -242,7 +243,9 @@ TEST(MonteCarloCli, JobsShardsAndMergeGiveIdenticalFiles) {
   // Inconsistent or incomplete partials: exit 2.
   EXPECT_EQ(run_cli("merge " + p0 + " --out " + (dir / "bad").string()), 2);
   EXPECT_EQ(run_cli("merge " + p0 + " " + p0 + " " + p1 + " --out " + (dir / "bad").string()), 2);
-  ASSERT_EQ(run_cli("montecarlo " + scen + " --draws 9 --seed 12 --shard 1/2 --out " + (dir / "other").string()), 0);
+  ASSERT_EQ(
+      run_cli("montecarlo " + scen + " --draws 9 --seed 12 --shard 1/2 --out " + (dir / "other").string()),
+      0);
   EXPECT_EQ(run_cli("merge " + p0 + " " + (dir / "other" / "partial-1-of-2.json").string() + " --out " +
                     (dir / "bad").string()),
             2);

@@ -78,7 +78,8 @@ TEST(MonteCarloDraw, DependsOnlyOnSeedAndIndex) {
 
 TEST(MonteCarloDraw, ValuesStayInTheirRangesAndCoverThem) {
   const MonteCarloConfig config = full_config();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(10), hi = Eigen::Vector3d::Zero(), sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(10), hi = Eigen::Vector3d::Zero(),
+                  sum = Eigen::Vector3d::Zero();
   const int n = 4000;
   for (long i = 0; i < n; ++i) {
     const MonteCarloDraw d = make_draw(config, 1, i, State::Zero());
@@ -215,15 +216,16 @@ TEST(MonteCarloScenarioFile, ErrorsNameTheKeyAndLine) {
 }
 
 TEST(MonteCarloScenarioFile, BlockIsReadAsWrittenAndRoundTrips) {
-  const Scenario s = io::parse_scenario(kBase +
-                                            "monte_carlo:\n"
-                                            "  draws: 7\n"
-                                            "  inertia_scale: {min: 0.9, max: 1.1}\n"
-                                            "  mass_scale: {min: 0.95, max: 1.05}\n"
-                                            "  disturbance_amplitude_scale: {min: 0.5, max: 1.5}\n"
-                                            "  disturbance_phase_rad: {min: -3.14, max: 3.14}\n"
-                                            "  initial_state: {min: [-0.1, 0, -0.1, 0, 0, 0], max: [0.1, 0, 0.1, 0, 0, 0]}\n",
-                                        "mc.yaml");
+  const Scenario s = io::parse_scenario(
+      kBase +
+          "monte_carlo:\n"
+          "  draws: 7\n"
+          "  inertia_scale: {min: 0.9, max: 1.1}\n"
+          "  mass_scale: {min: 0.95, max: 1.05}\n"
+          "  disturbance_amplitude_scale: {min: 0.5, max: 1.5}\n"
+          "  disturbance_phase_rad: {min: -3.14, max: 3.14}\n"
+          "  initial_state: {min: [-0.1, 0, -0.1, 0, 0, 0], max: [0.1, 0, 0.1, 0, 0, 0]}\n",
+      "mc.yaml");
   EXPECT_EQ(s.monte_carlo.draws, 7);
   EXPECT_EQ(s.monte_carlo.inertia_scale, (UniformRange{0.9, 1.1}));
   EXPECT_EQ(s.monte_carlo.mass_scale, (UniformRange{0.95, 1.05}));
@@ -239,7 +241,8 @@ TEST(MonteCarloScenarioFile, BlockIsReadAsWrittenAndRoundTrips) {
   const Scenario none = io::parse_scenario(kBase, "t.yaml");
   EXPECT_TRUE(none.monte_carlo.empty());
   EXPECT_EQ(io::scenario_to_yaml(none).find("monte_carlo"), std::string::npos);
-  const Scenario partial = io::parse_scenario(kBase + "monte_carlo: {mass_scale: {min: 1, max: 2}}\n", "t.yaml");
+  const Scenario partial =
+      io::parse_scenario(kBase + "monte_carlo: {mass_scale: {min: 1, max: 2}}\n", "t.yaml");
   EXPECT_EQ(partial.monte_carlo.draws, 0);
   EXPECT_FALSE(partial.monte_carlo.inertia_scale.has_value());
   EXPECT_EQ(io::scenario_to_yaml(io::parse_scenario(io::scenario_to_yaml(partial), "r.yaml")),

@@ -22,11 +22,11 @@ namespace afmpc {
 
 /// What to run. Unset values come from the scenario.
 struct MonteCarloOptions {
-  long draws = 0;                        ///< 0: the scenario's monte_carlo.draws (then it must be set)
-  bool seed_given = false;               ///< use `seed` instead of the scenario's seed
+  long draws = 0;           ///< 0: the scenario's monte_carlo.draws (then it must be set)
+  bool seed_given = false;  ///< use `seed` instead of the scenario's seed
   std::uint64_t seed = 0;
-  int jobs = 0;                          ///< worker threads; 0: every core
-  int shard_index = 0;                   ///< run only the draws with index % shard_count == shard_index
+  int jobs = 0;         ///< worker threads; 0: every core
+  int shard_index = 0;  ///< run only the draws with index % shard_count == shard_index
   int shard_count = 1;
   std::vector<std::string> controllers;  ///< labels to run (all when empty), in the scenario's order
   /// Called after each draw with (draws done, draws of this shard); never concurrently.
@@ -45,7 +45,7 @@ struct MonteCarloPartial {
   std::string scenario_name;
   std::uint64_t scenario_hash = 0;  ///< FNV-1a 64 of the resolved scenario (effective seed and draws)
   std::uint64_t seed = 0;
-  long draws = 0;                   ///< draws of the whole campaign
+  long draws = 0;  ///< draws of the whole campaign
   int shard_index = 0;
   int shard_count = 1;
   std::vector<std::string> controllers;
@@ -66,8 +66,8 @@ ChannelStats channel_stats(const std::vector<double>& values);
 
 struct ControllerMonteCarlo {
   std::string label;
-  std::array<ChannelStats, 3> rmse;    ///< phi, theta, psi
-  std::vector<Output> per_draw_rmse;   ///< indexed by draw (for distribution plots)
+  std::array<ChannelStats, 3> rmse;   ///< phi, theta, psi
+  std::vector<Output> per_draw_rmse;  ///< indexed by draw (for distribution plots)
 };
 
 /// A whole campaign: per controller statistics, and every draw's parameters and results.

@@ -30,7 +30,9 @@ struct UniformRange {
 struct StateRange {
   State min = State::Zero();
   State max = State::Zero();
-  friend bool operator==(const StateRange& a, const StateRange& b) { return a.min == b.min && a.max == b.max; }
+  friend bool operator==(const StateRange& a, const StateRange& b) {
+    return a.min == b.min && a.max == b.max;
+  }
 };
 
 /// The scenario's `monte_carlo:` block. Each range is optional: an unset range keeps the
@@ -58,7 +60,7 @@ struct MonteCarloConfig {
 /// The parameters of one draw (multipliers are 1 and offsets 0 for unset ranges).
 struct MonteCarloDraw {
   long index = 0;
-  std::uint64_t seed = 0;                                 ///< draw_seed(base seed, index)
+  std::uint64_t seed = 0;                                   ///< draw_seed(base seed, index)
   Eigen::Vector3d inertia_scale = Eigen::Vector3d::Ones();  ///< (Jxx, Jyy, Jzz) multipliers
   double mass_scale = 1.0;
   double disturbance_amplitude_scale = 1.0;
