@@ -125,6 +125,55 @@ std::string timing_table(const ExperimentResult& e) {
   return out;
 }
 
+/// E4's Monte Carlo: mean and 95th percentile of each RMSE, the paper's E4 figure beside the mean.
+std::string monte_carlo_section(const ExperimentResult& e) {
+  const MonteCarloSummary& mc = *e.monte_carlo;
+  std::string out = fmt::format(
+      "{} draws, seed {}; 95th percentile = nearest rank. The paper reports one figure per controller (its "
+      "E4 "
+      "table); ratio = our mean / paper.\n\n"
+      "| controller | phi mean | p95 | paper | ratio | theta mean | p95 | paper | ratio | psi mean | p95 | "
+      "paper | "
+      "ratio |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      mc.draws, mc.seed);
+  for (const ControllerMonteCarlo& c : mc.controllers) {
+    const auto paper = paper_rmse("E4", c.label);
+    out += "| " + c.label;
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      const ChannelStats& s = c.rmse[ch];
+      out += paper ? fmt::format(" | {:.4f} | {:.4f} | {:.4f} | {:.2f}", s.mean, s.p95, paper->rmse[ch],
+                                 s.mean / paper->rmse[ch])
+                   : fmt::format(" | {:.4f} | {:.4f} | – | –", s.mean, s.p95);
+    }
+    out += " |\n";
+  }
+  const ControllerMonteCarlo* best = nullptr;
+  for (const ControllerMonteCarlo& c : mc.controllers) {
+    if (c.label == "do-afmpc") best = &c;
+  }
+  if (best != nullptr) {
+    bool lowest = true;
+    for (const ControllerMonteCarlo& c : mc.controllers) {
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        if (&c != best && c.rmse[ch].mean < best->rmse[ch].mean) lowest = false;
+      }
+    }
+    out += fmt::format(
+        "\n- \"DO-AFMPC maintains the lowest errors under model mismatch\" (mean over the draws): **{}**.\n",
+        lowest ? "confirmed" : "not confirmed");
+  }
+  return out + "\n";
+}
+
+/// Per-draw RMSE rows "controller,phi,theta,psi" for the distribution plot.
+std::string rmse_samples_csv(const MonteCarloSummary& mc) {
+  std::string out = "controller,phi,theta,psi\n";
+  for (const ControllerMonteCarlo& c : mc.controllers) {
+    for (const Output& r : c.per_draw_rmse) out += fmt::format("{},{},{},{}\n", c.label, r(0), r(1), r(2));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options) {
@@ -145,6 +194,16 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
     experiments.push_back(std::move(e));
   }
   for (ExperimentResult& e : experiments) {
+    if (!e.scenario.monte_carlo.empty()) {
+      MonteCarloOptions mc;
+      if (options.progress) {
+        mc.progress = [&](long done, long total) {
+          options.progress(fmt::format("{} Monte Carlo draw {}/{}", e.id, done, total));
+        };
+      }
+      e.monte_carlo = run_monte_carlo(e.scenario, mc);
+      continue;
+    }
     for (const ControllerSpec& spec : e.scenario.controllers) {
       if (options.progress) options.progress(e.id + " " + spec.label);
       auto runs = run_scenario(e.scenario, {spec.label});
@@ -173,8 +232,12 @@ std::string reproduction_report(const std::vector<ExperimentResult>& experiments
         e.id, e.scenario.name, e.scenario.description, e.file.filename().string(), e.scenario.seed,
         e.scenario.sample_time_s, e.scenario.duration_s, n.inertia_xx, n.inertia_yy, n.inertia_zz,
         p.inertia_xx, p.inertia_yy, p.inertia_zz);
-    out += e.id == "E1" ? settling_table(e) : rmse_table(e);
-    out += fmt::format("\n{}\n### Step time\n\n{}\n", claims(e), timing_table(e));
+    if (e.monte_carlo) {
+      out += monte_carlo_section(e);
+    } else {
+      out += e.id == "E1" ? settling_table(e) : rmse_table(e);
+      out += fmt::format("\n{}\n### Step time\n\n{}\n", claims(e), timing_table(e));
+    }
     if (const auto it = figures.by_experiment.find(e.id); it != figures.by_experiment.end()) {
       out += "### Figures\n\n";
       for (const ReportFigure& f : it->second)
@@ -199,7 +262,14 @@ void write_reproduction(const ReproductionOptions& options,
       io::write_file_atomically(dir / (run.spec->label + ".csv"), csv.str());
     }
     io::write_file_atomically(dir / "scenario.resolved.yaml", io::scenario_to_yaml(e.scenario));
-    summary["experiments"][e.id] = nlohmann::json::parse(io::scenario_metrics_json(e.scenario, e.runs));
+    if (e.monte_carlo) {
+      io::write_file_atomically(dir / "montecarlo.json", summary_json(*e.monte_carlo));
+      io::write_file_atomically(dir / "draws.csv", draws_csv(*e.monte_carlo));
+      io::write_file_atomically(dir / "rmse_samples.csv", rmse_samples_csv(*e.monte_carlo));
+      summary["experiments"][e.id] = nlohmann::json::parse(summary_json(*e.monte_carlo));
+    } else {
+      summary["experiments"][e.id] = nlohmann::json::parse(io::scenario_metrics_json(e.scenario, e.runs));
+    }
   }
   io::write_file_atomically(options.out_dir / "summary.json", summary.dump(2) + "\n");
 
@@ -209,8 +279,18 @@ void write_reproduction(const ReproductionOptions& options,
         "gnuplot was not found on this machine, so no plots were drawn; the tables above are complete.";
   } else {
     for (const ExperimentResult& e : experiments) {
-      const InputBounds bounds = input_bounds(e.scenario.nominal);
-      for (const PlotScript& p : experiment_plot_scripts(e, e.id, bounds)) {
+      std::vector<PlotScript> scripts;
+      if (e.monte_carlo) {
+        std::vector<std::string> labels;
+        for (const ControllerMonteCarlo& c : e.monte_carlo->controllers) labels.push_back(c.label);
+        const std::string svg = e.id + "/rmse_distribution.svg";
+        scripts.push_back(
+            {{svg, e.id + ": distribution of each RMSE over the Monte Carlo draws (box: quartiles) [rad]."},
+             rmse_distribution_script(e.id + "/rmse_samples.csv", svg, labels)});
+      } else {
+        scripts = experiment_plot_scripts(e, e.id, input_bounds(e.scenario.nominal));
+      }
+      for (const PlotScript& p : scripts) {
         const std::filesystem::path script =
             options.out_dir / (p.plot.svg.substr(0, p.plot.svg.size() - 4) + ".gp");
         const std::string error = run_gnuplot(options.out_dir, script, p.script);

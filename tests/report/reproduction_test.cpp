@@ -20,10 +20,17 @@ std::vector<ExperimentResult> all_experiments() {
 
 TEST(Reproduction, RunsEveryExperimentScenarioWithAllItsControllers) {
   const auto experiments = all_experiments();
-  ASSERT_EQ(experiments.size(), 4u);
+  ASSERT_EQ(experiments.size(), 5u);
   EXPECT_EQ(experiments[0].id, "E1");
   EXPECT_EQ(experiments[3].id, "E4");
+  EXPECT_EQ(experiments[4].id, "E4MC");
+  // The Monte Carlo scenario runs as a campaign: 200 draws of every controller, no single runs.
+  ASSERT_TRUE(experiments[4].monte_carlo.has_value());
+  EXPECT_TRUE(experiments[4].runs.empty());
+  EXPECT_EQ(experiments[4].monte_carlo->draws, 200);
+  EXPECT_EQ(experiments[4].monte_carlo->controllers.size(), 4u);
   for (const ExperimentResult& e : experiments) {
+    if (e.monte_carlo) continue;
     EXPECT_EQ(e.runs.size(), e.scenario.controllers.size()) << e.id;
     for (const io::RunRecord& r : e.runs) {
       // N + 1 samples, t_N = duration (SCENARIOS.md).
@@ -36,7 +43,8 @@ TEST(Reproduction, RunsEveryExperimentScenarioWithAllItsControllers) {
 TEST(Reproduction, ReportPutsThePapersFiguresBesideOursWithTheRatio) {
   const auto experiments = all_experiments();
   const std::string report = reproduction_report(experiments);
-  for (const char* heading : {"## E1", "## E2", "## E3", "## E4"})
+  EXPECT_NE(report.find("\"DO-AFMPC maintains the lowest errors under model mismatch\""), std::string::npos);
+  for (const char* heading : {"## E1", "## E2", "## E3", "## E4", "## E4MC"})
     EXPECT_NE(report.find(heading), std::string::npos);
   // The E2 row of the paper's DO-AFMPC (0.0251 0.0242 0.0332) and our ratio next to it.
   const io::RunRecord* ours = nullptr;

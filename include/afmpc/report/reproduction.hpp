@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "afmpc/io/run_output.hpp"
+#include "afmpc/report/monte_carlo_run.hpp"
 #include "afmpc/sim/scenario.hpp"
 
 namespace afmpc {
@@ -17,7 +19,8 @@ struct ExperimentResult {
   std::string id;  ///< "E1" .. "E4": the scenario name up to its first '-'
   std::filesystem::path file;
   Scenario scenario;
-  std::vector<io::RunRecord> runs;
+  std::vector<io::RunRecord> runs;               ///< one run per controller (not for Monte Carlo)
+  std::optional<MonteCarloSummary> monte_carlo;  ///< a scenario with a monte_carlo block
 };
 
 struct ReproductionOptions {
@@ -26,7 +29,8 @@ struct ReproductionOptions {
   std::function<void(std::string_view)> progress;  ///< called before each run (may be empty)
 };
 
-/// Loads every `e*.yaml` of the scenario folder (sorted by name) and runs all its controllers.
+/// Loads every `e*.yaml` of the scenario folder (sorted by name) and runs all its controllers;
+/// a scenario with a `monte_carlo` block runs as a Monte Carlo campaign on every core instead.
 /// Throws io::ConfigError for a bad file, before any run starts.
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options);
 

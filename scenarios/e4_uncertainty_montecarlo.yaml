@@ -1,7 +1,7 @@
 # E4 - robustness to model uncertainty, Monte Carlo (paper 5.4; SCENARIOS.md "E4").
 # Each of Jxx, Jyy, Jzz of the plant drawn uniformly in [0.9, 1.1] x nominal, independently,
 # 200 draws, fixed seed; every controller keeps the nominal values and sees the same draws.
-# Run with `afmpc montecarlo scenarios/e4_montecarlo.yaml` (docs/scaling.md). The name's id
+# Run with `afmpc montecarlo scenarios/e4_uncertainty_montecarlo.yaml` (docs/scaling.md). The name's id
 # "E4MC" keeps `afmpc reproduce` (which loads every e*.yaml) from mixing it with the E4 corner.
 name: E4MC-uncertainty-montecarlo
 description: E2 references; plant Jxx, Jyy, Jzz each uniform in [0.9, 1.1] x nominal (200 draws, fixed seed); controllers keep the nominal values.
