@@ -80,11 +80,14 @@ Condenser::Condenser(const CondenserConfig& config) : config_(config) {
     }
     problems_.push_back(std::move(p));
   }
-  markov_.assign(np, Eigen::Matrix3d::Zero());
-  markov_sum_.assign(np, Eigen::Matrix3d::Zero());
+  markov_ = Stack::Zero(kOutputDim * np, kInputDim);
+  markov_sum_ = Stack::Zero(kOutputDim * np, kInputDim);
+  q_markov_ = Stack::Zero(kOutputDim * np, kInputDim);
+  q_markov_sum_ = Stack::Zero(kOutputDim * np, kInputDim);
   free_response_ = Eigen::VectorXd::Zero(kOutputDim * np);
   reference_ = Eigen::VectorXd::Zero(kOutputDim * np);
-  q_ = config_.output_weight.asDiagonal();
+  error_ = Eigen::VectorXd::Zero(kOutputDim * np);
+  q_diag_ = config_.output_weight;
   w_ = config_.input_weight.asDiagonal();
   w_move_ = config_.move_weight.asDiagonal();
 }
@@ -92,46 +95,83 @@ Condenser::Condenser(const CondenserConfig& config) : config_(config) {
 Eigen::Matrix3d Condenser::prediction_block(int j, int i) const noexcept {
   const int lag = j - 1 - i;  // y_{k+j} sees u_i through C A^{j-1-i} B
   if (lag < 0) return Eigen::Matrix3d::Zero();
-  return i < control_horizon_ - 1 ? markov_[lag] : markov_sum_[lag];
+  return i < control_horizon_ - 1 ? Eigen::Matrix3d(markov_.middleRows<3>(3 * lag))
+                                  : Eigen::Matrix3d(markov_sum_.middleRows<3>(3 * lag));
 }
 
 void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon) noexcept {
   prediction_horizon_ = std::clamp(prediction_horizon, 1, config_.max_prediction_horizon);
   control_horizon_ = std::min(config_.control_horizon, prediction_horizon_);
+  r_ = model.r;  // enters update() only
+  // Markov parameters and E depend on (A, B, Np) only: nothing to do when they are those of the
+  // last prepare() (e.g. the hover model at a fixed horizon). Exact comparison, so the problem
+  // is bit-for-bit the one a full prepare() would write.
+  const int np = prediction_horizon_;
+  if (np == prepared_horizon_ && std::equal(a_.data(), a_.data() + a_.size(), model.a.data()) &&
+      std::equal(b_.data(), b_.data() + b_.size(), model.b.data())) {
+    return;
+  }
   a_ = model.a;
-  r_ = model.r;
-  const OutputMatrix c = output_matrix();
+  b_ = model.b;
+  prepared_horizon_ = np;
 
-  // Markov parameters by recursion: T_0 = B, T_{l+1} = A T_l, M_l = C T_l, S_l = S_{l-1} + M_l.
+  // Markov parameters by recursion: T_0 = B, T_{l+1} = A T_l; M_l = C T_l picks the angle rows
+  // (y = [phi, theta, psi]), S_l = S_{l-1} + M_l; the Q-scaled copies for E and F.
   InputMatrix t = model.b;
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-  for (int l = 0; l < prediction_horizon_; ++l) {
-    markov_[l] = c * t;
-    sum += markov_[l];
-    markov_sum_[l] = sum;
-    t = (model.a * t).eval();
+  for (int l = 0; l < np; ++l) {
+    Eigen::Matrix3d m;
+    m.row(0) = t.row(state_index::kPhi);
+    m.row(1) = t.row(state_index::kTheta);
+    m.row(2) = t.row(state_index::kPsi);
+    sum += m;
+    markov_.middleRows<3>(3 * l) = m;
+    markov_sum_.middleRows<3>(3 * l) = sum;
+    q_markov_.middleRows<3>(3 * l) = q_diag_.asDiagonal() * m;
+    q_markov_sum_.middleRows<3>(3 * l) = q_diag_.asDiagonal() * sum;
+    if (l + 1 < np) t = (model.a * t).eval();
   }
 
-  // E = 2 (H'QH + W + D'W_d D), block by block (a, b), symmetric.
+  // E = 2 (H'QH + W + D'W_d D), block by block (a, b), a <= b, mirrored.
+  // H(j, i) = M_{j-1-i} for i < Nu-1 and S_{j-Nu} for the held i = Nu-1, so with d = b - a:
+  //   a <= b < Nu-1:  sum_{t=0}^{Np-1-b} M_{t+d}' Q M_t
+  //   b = Nu-1:       sum_{t=0}^{Np-Nu} X_{t+d}' Q S_t, X = M (a < Nu-1) or S (a = Nu-1)
+  // Each is one product of stacked columns (3 x 3L times 3L x 3); blocks of the same d differ by
+  // their last terms, so block (a, b) is block (a+1, b+1) plus one 3x3 product.
   const int nu = control_horizon_;
   qp::Problem& p = problems_[nu - 1];
+  const auto write = [&](int a, int b, Eigen::Matrix3d block) {
+    if (a == b) {
+      block = (0.5 * (block + block.transpose())).eval();  // exactly symmetric, not to rounding
+      block += w_;
+      // dU_a involves U_a; dU_{a+1} too when a + 1 < Nu.
+      block += (a + 1 < nu ? 2.0 : 1.0) * w_move_;
+    } else if (b == a + 1) {
+      block -= w_move_;
+    }
+    p.hessian.block<3, 3>(3 * a, 3 * b) = 2.0 * block;
+    if (a != b) p.hessian.block<3, 3>(3 * b, 3 * a) = 2.0 * block.transpose();
+  };
+  // Held column: all blocks have Np - Nu + 1 terms.
+  const int held_rows = 3 * (np - nu + 1);
   for (int a = 0; a < nu; ++a) {
-    for (int b = a; b < nu; ++b) {
-      Eigen::Matrix3d block = Eigen::Matrix3d::Zero();
-      // H(j, a) and H(j, b) are both non-zero only for j - 1 >= max(a, b) = b.
-      for (int j = b + 1; j <= prediction_horizon_; ++j) {
-        block.noalias() += prediction_block(j, a).transpose() * q_ * prediction_block(j, b);
-      }
-      if (a == b) {
-        block = (0.5 * (block + block.transpose())).eval();  // exactly symmetric, not to rounding
-        block += w_;
-        // dU_a involves U_a; dU_{a+1} too when a + 1 < Nu.
-        block += (a + 1 < nu ? 2.0 : 1.0) * w_move_;
-      } else if (b == a + 1) {
-        block -= w_move_;
-      }
-      p.hessian.block<3, 3>(3 * a, 3 * b) = 2.0 * block;
-      if (a != b) p.hessian.block<3, 3>(3 * b, 3 * a) = 2.0 * block.transpose();
+    const int d = nu - 1 - a;
+    const Stack& x = a < nu - 1 ? markov_ : markov_sum_;
+    const Eigen::Matrix3d block =
+        x.middleRows(3 * d, held_rows).transpose().lazyProduct(q_markov_sum_.topRows(held_rows));
+    write(a, nu - 1, block);
+  }
+  // Moving columns b < Nu-1, per diagonal d: the last block (a, b) = (Nu-2-d, Nu-2) has the fewest
+  // terms (L + 1 = Np - Nu + 2); each step up-left adds the term t = L + 1.
+  for (int d = 0; d + 1 < nu; ++d) {
+    int terms = np - nu + 2;
+    Eigen::Matrix3d block =
+        markov_.middleRows(3 * d, 3 * terms).transpose().lazyProduct(q_markov_.topRows(3 * terms));
+    for (int b = nu - 2;; --b) {
+      write(b - d, b, block);
+      if (b - d == 0) break;
+      block.noalias() += markov_.middleRows<3>(3 * (terms + d)).transpose() * q_markov_.middleRows<3>(3 * terms);
+      ++terms;
     }
   }
 }
@@ -143,22 +183,23 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   qp::Problem& p = problems_[nu - 1];
   previous_input_ = inputs.previous_input;
 
-  // Free response: x_j = A x_{j-1} + c with U = 0, c = R + offset.
+  // Free response: x_j = A x_{j-1} + c with U = 0, c = R + offset; e = Y_free - Rref.
   const State c = r_ + inputs.offset;
   State x = inputs.state;
   for (int j = 1; j <= np; ++j) {
     x = (a_ * x + c).eval();
-    free_response_.segment<3>(3 * (j - 1)) = output_of(x);
-    reference_.segment<3>(3 * (j - 1)) = reference.at(static_cast<std::size_t>(j));
+    const Output y = output_of(x);
+    const Output r = reference.at(static_cast<std::size_t>(j));
+    free_response_.segment<3>(3 * (j - 1)) = y;
+    reference_.segment<3>(3 * (j - 1)) = r;
+    error_.segment<3>(3 * (j - 1)) = y - r;
   }
 
-  // F = 2 (H'Q (Y_free - Rref) - D'W_d e_1 u_prev).
+  // F = 2 (H'Q (Y_free - Rref) - D'W_d e_1 u_prev); column i of H starts at row block i.
   for (int i = 0; i < nu; ++i) {
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    for (int j = i + 1; j <= np; ++j) {
-      const Eigen::Vector3d e = free_response_.segment<3>(3 * (j - 1)) - reference_.segment<3>(3 * (j - 1));
-      g.noalias() += prediction_block(j, i).transpose() * (q_ * e);
-    }
+    const int rows = 3 * (np - i);
+    const Stack& qh = i < nu - 1 ? q_markov_ : q_markov_sum_;
+    Eigen::Vector3d g = qh.topRows(rows).transpose().lazyProduct(error_.segment(3 * i, rows));
     if (i == 0) g -= w_move_ * inputs.previous_input;
     p.gradient.segment<3>(3 * i) = 2.0 * g;
   }
@@ -199,7 +240,7 @@ double Condenser::cost(const Eigen::Ref<const Eigen::VectorXd>& moves) const noe
       y.noalias() += prediction_block(j, i) * moves.segment<3>(3 * i);
     }
     const Eigen::Vector3d e = y - reference_.segment<3>(3 * (j - 1));
-    j_total += e.dot(q_ * e);
+    j_total += e.dot(q_diag_.cwiseProduct(e));
   }
   for (int i = 0; i < control_horizon_; ++i) {
     const Eigen::Vector3d u = moves.segment<3>(3 * i);

@@ -1,6 +1,7 @@
 #pragma once
 /// Condensing of the MPC problem of paper §3.1 into a dense QP (qp::Problem), for any Np and Nc.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "afmpc/control/reference_preview.hpp"
@@ -104,15 +105,23 @@ class Condenser {
  private:
   CondenserConfig config_;
   std::vector<qp::Problem> problems_;        // index Nu - 1
-  std::vector<Eigen::Matrix3d> markov_;      // C A^l B, l = 0 .. Np-1
-  std::vector<Eigen::Matrix3d> markov_sum_;  // sum_{s<=l} C A^s B
+  // Markov parameters stacked by rows (3 Np x 3): block l is M_l = C A^l B, and the cumulative
+  // sums S_l = sum_{s<=l} M_s; q_markov_ / q_markov_sum_ are the same scaled by Q (diagonal).
+  using Stack = Eigen::Matrix<double, Eigen::Dynamic, kInputDim>;
+  Stack markov_;
+  Stack markov_sum_;
+  Stack q_markov_;
+  Stack q_markov_sum_;
   Eigen::VectorXd free_response_;            // 3 Npmax
   Eigen::VectorXd reference_;                // 3 Npmax: r_1 .. r_Np
-  StateMatrix a_ = StateMatrix::Identity();
+  Eigen::VectorXd error_;                    // 3 Npmax: Y_free - Rref
+  StateMatrix a_ = StateMatrix::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN: none yet
+  InputMatrix b_ = InputMatrix::Constant(std::numeric_limits<double>::quiet_NaN());
   State r_ = State::Zero();
-  Eigen::Matrix3d q_ = Eigen::Matrix3d::Identity();
+  Output q_diag_ = Output::Ones();
   Eigen::Matrix3d w_ = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d w_move_ = Eigen::Matrix3d::Zero();
+  int prepared_horizon_ = 0;                 // Np of the last full prepare() (0: none)
   Input previous_input_ = Input::Zero();
   int prediction_horizon_ = 1;
   int control_horizon_ = 1;
