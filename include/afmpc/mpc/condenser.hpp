@@ -1,6 +1,7 @@
 #pragma once
 /// Condensing of the MPC problem of paper §3.1 into a dense QP (qp::Problem), for any Np and Nc.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "afmpc/control/reference_preview.hpp"
@@ -56,9 +57,12 @@ struct StepInputs {
 /// The QP has n = m = 3 Nu; one qp::Problem per Nu in 1..Nc is preallocated (so the solver's
 /// warm start sees a constant size while Nu is constant), its constraint matrix filled once.
 ///
-/// Cost of a step: prepare() O(Np (36 + 27 Nu^2)) flops — Markov parameters by the recursion
-/// T_{l+1} = A T_l, no powers or big products; update() O(Np (36 + 9 Nu)). Both are noexcept and
-/// allocation-free for Np <= max_prediction_horizon.
+/// Cost of a step: prepare() O(Np (108 + 27 (2 Nu - 1))) multiply-adds — Markov parameters by the
+/// recursion T_{l+1} = A T_l (6x6 by 6x3, no powers), M_l the angle rows of T_l; Q is diagonal, and
+/// the blocks of E along one block diagonal share their sums, so E takes 2 Nu - 1 stacked column
+/// products plus O(Nu^2) 3x3 terms. prepare() returns at once when A, B and Np are exactly those of
+/// the last prepare() (e.g. the hover model at a fixed horizon; R is still taken). update()
+/// O(Np (36 + 9 Nu)). Both are noexcept and allocation-free for Np <= max_prediction_horizon.
 class Condenser {
  public:
   explicit Condenser(const CondenserConfig& config);  ///< validates; allocates all workspace
@@ -104,15 +108,23 @@ class Condenser {
  private:
   CondenserConfig config_;
   std::vector<qp::Problem> problems_;        // index Nu - 1
-  std::vector<Eigen::Matrix3d> markov_;      // C A^l B, l = 0 .. Np-1
-  std::vector<Eigen::Matrix3d> markov_sum_;  // sum_{s<=l} C A^s B
+  // Markov parameters stacked by rows (3 Np x 3): block l is M_l = C A^l B, and the cumulative
+  // sums S_l = sum_{s<=l} M_s; q_markov_ / q_markov_sum_ are the same scaled by Q (diagonal).
+  using Stack = Eigen::Matrix<double, Eigen::Dynamic, kInputDim>;
+  Stack markov_;
+  Stack markov_sum_;
+  Stack q_markov_;
+  Stack q_markov_sum_;
   Eigen::VectorXd free_response_;            // 3 Npmax
   Eigen::VectorXd reference_;                // 3 Npmax: r_1 .. r_Np
-  StateMatrix a_ = StateMatrix::Identity();
+  Eigen::VectorXd error_;                    // 3 Npmax: Y_free - Rref
+  StateMatrix a_ = StateMatrix::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN: none yet
+  InputMatrix b_ = InputMatrix::Constant(std::numeric_limits<double>::quiet_NaN());
   State r_ = State::Zero();
-  Eigen::Matrix3d q_ = Eigen::Matrix3d::Identity();
+  Output q_diag_ = Output::Ones();
   Eigen::Matrix3d w_ = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d w_move_ = Eigen::Matrix3d::Zero();
+  int prepared_horizon_ = 0;                 // Np of the last full prepare() (0: none)
   Input previous_input_ = Input::Zero();
   int prediction_horizon_ = 1;
   int control_horizon_ = 1;
