@@ -250,7 +250,8 @@ TEST(MonteCarloScenarioFile, BlockIsReadAsWrittenAndRoundTrips) {
 }
 
 TEST(MonteCarloScenarioFile, E4MonteCarloFileMatchesScenariosMd) {
-  const Scenario s = io::load_scenario(std::string(AFMPC_SOURCE_DIR) + "/scenarios/e4_uncertainty_montecarlo.yaml");
+  const Scenario s =
+      io::load_scenario(std::string(AFMPC_SOURCE_DIR) + "/scenarios/e4_uncertainty_montecarlo.yaml");
   EXPECT_EQ(s.monte_carlo.draws, 200);
   EXPECT_EQ(s.monte_carlo.inertia_scale, (UniformRange{0.9, 1.1}));
   EXPECT_FALSE(s.monte_carlo.mass_scale || s.monte_carlo.disturbance_amplitude_scale ||
