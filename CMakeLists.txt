@@ -24,6 +24,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(SDPA REQUIRED)  # LMI solves of the stability certificate (analysis module)
 
 # Warning flags for the project's own targets only.
 add_library(afmpc_warnings INTERFACE)
@@ -41,7 +43,7 @@ target_include_directories(afmpc PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(afmpc PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt TBB::tbb
+target_link_libraries(afmpc PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt TBB::tbb SDPA::SDPA
                       $<BUILD_INTERFACE:afmpc_warnings>)
 target_compile_features(afmpc PUBLIC cxx_std_20)
 set_target_properties(afmpc PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -79,4 +81,5 @@ configure_package_config_file(cmake/afmpcConfig.cmake.in ${PROJECT_BINARY_DIR}/a
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/afmpcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/afmpcConfig.cmake ${PROJECT_BINARY_DIR}/afmpcConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindSDPA.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev libsdpa-dev
+  libmumps-seq-dev liblapack-dev libblas-dev
   gnuplot-nox clang-14 libclang-rt-14-dev clang-format clang-tidy
 )
 
