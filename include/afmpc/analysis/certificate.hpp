@@ -1,0 +1,119 @@
+#pragma once
+/// The stability certificate of an MPC-family controller: paper §4's Lyapunov analysis evaluated
+/// on the real gains, plus common-Lyapunov LMIs for switching horizons and the T-S blend
+/// (docs/stability.md explains every quantity and what is not covered).
+#include <string>
+#include <vector>
+
+#include "afmpc/analysis/common_lyapunov.hpp"
+#include "afmpc/fuzzy/fuzzy_model.hpp"
+#include "afmpc/model/quadrotor_params.hpp"
+#include "afmpc/model/types.hpp"
+#include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/mpc/unconstrained_feedback.hpp"
+#include "afmpc/sim/signal.hpp"
+
+namespace afmpc {
+
+/// What is certified: one MPC controller designed on `nominal`, optionally checked on `plant`.
+struct CertificateProblem {
+  std::string label;          ///< the controller's label (for reports)
+  QuadrotorParams nominal;    ///< the controller's model parameters
+  QuadrotorParams plant;      ///< the "true" plant; robustness loops are built when it differs
+  double sample_time_s = 0.2; ///< ts [s]
+  MpcConfig mpc;
+};
+
+struct CertificateOptions {
+  double q_weight = 1.0;          ///< Q = q_weight I of the Lyapunov equation, > 0
+  double disturbance_rate = 0.0;  ///< d̄ >= ||d_{k+1} - d_k|| [N m per sample], observer case
+  double disturbance_bound = 0.0; ///< >= ||d_k|| [N m], controllers without observer
+  int blend_samples_per_axis = 9; ///< grid of the sampled blend check, >= 2
+  CommonLyapunovOptions lmi;
+  /// Throws std::invalid_argument naming the option ("--q-weight", "--disturbance-rate", ...).
+  void validate() const;
+};
+
+/// Paper §4 for one frozen closed loop M = A_i + B_i K (rule i, horizon Np), with the estimation
+/// error entering as x_{k+1} = M x_k + E e_k (matched reading E = B, see docs/stability.md).
+struct VertexCertificate {
+  int rule = 0;
+  OperatingPoint point;
+  int prediction_horizon = 0;
+  FeedbackGain k = FeedbackGain::Zero();
+  StateMatrix closed_loop = StateMatrix::Zero();
+  double spectral_radius = 0.0;  ///< rho(M), < 1 required
+  bool lyapunov_solved = false;  ///< P exists, P > 0 and residual < 1e-10
+  StateMatrix p = StateMatrix::Zero();
+  double p_min_eigenvalue = 0.0, p_max_eigenvalue = 0.0;
+  double lyapunov_residual = 0.0;
+  double eta = 0.0;              ///< Young's parameter, eta = 2 / lambda_min(Q)
+  double cross_norm = 0.0;       ///< ||M' P E||_2
+  double error_norm = 0.0;       ///< ||E' P E||_2
+  double gamma_min = 0.0;        ///< (eta ||M'PE||^2 + ||E'PE||) / (1 - rho_obs^2) (observer case)
+  double gamma = 0.0;            ///< the gamma used: 2 gamma_min
+  double gamma_min_paper_literal = 0.0;  ///< the same with E = B K, as printed in the paper
+  double ultimate_bound = 0.0;   ///< bound on lim sup ||x_k|| [rad, rad/s] for the configured d̄ / d_max
+  bool certified = false;
+};
+
+/// The sampled check of the blended controller x+ = A(mu) x + B(mu) K(mu) x, where K(mu) is the
+/// MPC gain of the blended model (not the PDC sum of K_j), against the LMI's P.
+struct BlendCheck {
+  int samples = 0;                         ///< premise points x Np values checked
+  double max_decrease_eigenvalue = 0.0;    ///< max lambda_max(M(mu)' P M(mu) - P), < 0 required
+  double max_spectral_radius = 0.0;        ///< max rho(M(mu))
+  double max_gain_mismatch = 0.0;          ///< max ||K(mu) - sum_j mu_j K_j||_2 (PDC mismatch)
+  bool holds = false;
+};
+
+/// All checks of one set of closed loops (nominal model, or the true plant with nominal gains).
+struct LoopCertificate {
+  std::string name;  ///< "nominal" or "true plant"
+  std::vector<VertexCertificate> vertices;
+  double observer_contraction = 0.0;  ///< rho of this loop's estimation error (0 without observer)
+  CommonLyapunovResult common;        ///< one P for every vertex (switching Np and rules)
+  bool has_pairwise = false;          ///< fuzzy models only
+  CommonLyapunovResult pairwise;      ///< Tanaka-Ikeda-Wang relaxed condition, every Np
+  bool has_blend = false;
+  BlendCheck blend;
+};
+
+/// One statement of the report and whether it holds.
+struct Claim {
+  std::string name;
+  bool holds = false;
+  std::string detail;
+};
+
+struct StabilityCertificate {
+  std::string label;
+  bool fuzzy = false;
+  bool has_observer = false;
+  std::vector<int> horizons;  ///< the Np values covered
+  double q_weight = 1.0;
+  double disturbance_rate = 0.0;
+  double disturbance_bound = 0.0;
+  /// Observer error e_{k+1} = Lambda e_k + Delta d_k: rho = max |lambda_i|; the paper's form
+  /// rho = |1 - alpha C B| read as ||I - K_obs G||_2 with K_obs = (I - Lambda) G^+ (max over rules).
+  double observer_rho = 0.0;
+  double observer_rho_paper = 0.0;
+  LoopCertificate nominal;
+  bool has_true_plant = false;
+  LoopCertificate true_plant;
+  std::vector<Claim> claims;
+  std::vector<std::string> not_covered;
+  [[nodiscard]] bool certified() const;  ///< every claim holds
+};
+
+/// Evaluates the certificate (design-time; allocates; SDPA solves).
+/// Throws ParameterError for an invalid problem, std::invalid_argument for invalid options.
+StabilityCertificate certify(const CertificateProblem& problem, const CertificateOptions& options);
+
+/// max over sampled t in [0, duration] (step ts / 20) of ||d(t + ts) - d(t)||_2 [N m]:
+/// the default d̄ of the certificate for a scenario's disturbance signal.
+double disturbance_rate_bound(const VectorSignal& disturbance, double ts_s, double duration_s);
+/// max over the same samples of ||d(t)||_2 [N m].
+double disturbance_magnitude_bound(const VectorSignal& disturbance, double ts_s, double duration_s);
+
+}  // namespace afmpc

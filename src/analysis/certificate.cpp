@@ -1,0 +1,355 @@
+#include "afmpc/analysis/certificate.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <tuple>
+
+#include "afmpc/analysis/lyapunov.hpp"
+#include "afmpc/fuzzy/discrete_affine_model.hpp"
+#include "afmpc/model/dynamics.hpp"
+#include "afmpc/mpc/condenser.hpp"
+#include "afmpc/observer/disturbance_observer.hpp"
+
+namespace afmpc {
+namespace {
+
+constexpr double kResidualLimit = 1e-10;
+
+double norm2(const Eigen::MatrixXd& m) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
+  return svd.singularValues()(0);
+}
+
+bool same_params(const QuadrotorParams& a, const QuadrotorParams& b) {
+  auto tie = [](const QuadrotorParams& p) {
+    return std::tie(p.mass_kg, p.arm_length_m, p.thrust_coefficient, p.drag_coefficient, p.inertia_xx,
+                    p.inertia_yy, p.inertia_zz, p.omega_min, p.omega_max, p.gravity);
+  };
+  return tie(a) == tie(b);
+}
+
+std::vector<int> horizons_of(const HorizonConfig& h) {
+  std::vector<int> out;
+  switch (h.rule) {
+    case HorizonRule::fixed: out.push_back(h.initial); break;
+    case HorizonRule::adaptive:
+      for (int np = h.minimum; np <= h.maximum; ++np) out.push_back(np);
+      break;
+    case HorizonRule::adaptive_unbounded:
+      for (int np = 1; np <= h.allocation_cap; ++np) out.push_back(np);
+      break;
+  }
+  return out;
+}
+
+/// One plant's linear parts for rule i: A, B.
+struct LinearPart {
+  StateMatrix a;
+  InputMatrix b;
+};
+
+State operating_state(const OperatingPoint& p) {
+  State x = State::Zero();
+  x(state_index::kPhi) = p.phi_rad;
+  x(state_index::kTheta) = p.theta_rad;
+  return x;
+}
+
+/// Paper §4 for one vertex; `rho_obs` < 1 with observer, ignored without.
+void evaluate_vertex(VertexCertificate& v, const LinearPart& plant, const CertificateOptions& o, bool observer,
+                     double rho_obs) {
+  v.closed_loop = plant.a + plant.b * v.k;
+  v.spectral_radius = spectral_radius(v.closed_loop);
+  const Eigen::MatrixXd q = o.q_weight * Eigen::MatrixXd::Identity(kStateDim, kStateDim);
+  if (!(v.spectral_radius < 1.0)) return;
+  try {
+    v.p = solve_discrete_lyapunov(v.closed_loop, q);
+  } catch (const std::invalid_argument&) {
+    return;
+  }
+  v.lyapunov_residual = discrete_lyapunov_residual(v.closed_loop, v.p, q);
+  v.p_min_eigenvalue = min_symmetric_eigenvalue(v.p);
+  v.p_max_eigenvalue = max_symmetric_eigenvalue(v.p);
+  v.lyapunov_solved = v.p_min_eigenvalue > 0.0 && v.lyapunov_residual < kResidualLimit;
+  if (!v.lyapunov_solved) return;
+  const StateMatrix& m = v.closed_loop;
+  const InputMatrix& e = plant.b;  // matched reading: x+ = M x + B e
+  v.eta = 2.0 / o.q_weight;
+  const double c_x = o.q_weight - 1.0 / v.eta;  // lambda_min(Q) - 1/eta > 0
+  v.cross_norm = norm2(m.transpose() * v.p * e);
+  v.error_norm = norm2(e.transpose() * v.p * e);
+  const double coupling = v.eta * v.cross_norm * v.cross_norm + v.error_norm;
+  const StateMatrix bk = plant.b * v.k;
+  const double literal_cross = norm2(m.transpose() * v.p * bk);
+  const double literal_coupling = v.eta * literal_cross * literal_cross + norm2(bk.transpose() * v.p * bk);
+  if (observer) {
+    if (!(rho_obs < 1.0)) return;
+    const double one_minus = 1.0 - rho_obs * rho_obs;
+    v.gamma_min = coupling / one_minus;
+    v.gamma_min_paper_literal = literal_coupling / one_minus;
+    v.gamma = 2.0 * v.gamma_min;
+    // dV <= -c_x |x|^2 - c_e |e|^2 + 2 gamma rho dbar |e| + gamma dbar^2, c_e = gamma(1-rho^2) - coupling.
+    const double c_e = v.gamma * one_minus - coupling;
+    const double d = o.disturbance_rate;
+    const double shift = v.gamma * rho_obs * d / c_e;
+    const double r2 = v.gamma * d * d + (v.gamma * rho_obs * d) * (v.gamma * rho_obs * d) / c_e;
+    const double e_max = shift + std::sqrt(r2 / c_e);
+    const double v_max = v.p_max_eigenvalue * r2 / c_x + v.gamma * e_max * e_max;
+    v.ultimate_bound = std::sqrt((v_max + r2) / v.p_min_eigenvalue);
+  } else {
+    // No estimate: e = d itself, dV <= -c_x |x|^2 + coupling |d|^2.
+    const double r2 = coupling * o.disturbance_bound * o.disturbance_bound;
+    v.ultimate_bound = std::sqrt((v.p_max_eigenvalue * r2 / c_x + r2) / v.p_min_eigenvalue);
+  }
+  v.certified = std::isfinite(v.ultimate_bound);
+}
+
+struct Design {
+  const FuzzyModel* model;
+  Condenser* condenser;
+  const std::vector<int>* horizons;
+  /// gains[h][i]: K of rule i at horizons[h].
+  std::vector<std::vector<FeedbackGain>> gains;
+};
+
+LoopCertificate evaluate_loop(const std::string& name, const Design& design, const std::vector<LinearPart>& parts,
+                              const CertificateOptions& o, bool observer, double rho_obs, bool fuzzy) {
+  LoopCertificate loop;
+  loop.name = name;
+  loop.observer_contraction = observer ? rho_obs : 0.0;
+  const int rules = design.model->rule_count();
+  const std::vector<int>& horizons = *design.horizons;
+  std::vector<Eigen::MatrixXd> all;
+  for (std::size_t h = 0; h < horizons.size(); ++h) {
+    for (int i = 0; i < rules; ++i) {
+      VertexCertificate v;
+      v.rule = i;
+      v.point = design.model->operating_point(i);
+      v.prediction_horizon = horizons[h];
+      v.k = design.gains[h][static_cast<std::size_t>(i)];
+      evaluate_vertex(v, parts[static_cast<std::size_t>(i)], o, observer, rho_obs);
+      all.emplace_back(v.closed_loop);
+      loop.vertices.push_back(std::move(v));
+    }
+  }
+  loop.common = common_lyapunov(all, o.lmi);
+  if (fuzzy && rules > 1) {
+    loop.has_pairwise = true;
+    std::vector<Eigen::MatrixXd> pairs;
+    for (std::size_t h = 0; h < horizons.size(); ++h) {
+      std::vector<std::vector<Eigen::MatrixXd>> g(static_cast<std::size_t>(rules));
+      for (int i = 0; i < rules; ++i)
+        for (int j = 0; j < rules; ++j)
+          g[static_cast<std::size_t>(i)].emplace_back(parts[static_cast<std::size_t>(i)].a +
+                                                      parts[static_cast<std::size_t>(i)].b *
+                                                          design.gains[h][static_cast<std::size_t>(j)]);
+      for (Eigen::MatrixXd& m : pairwise_vertices(g)) pairs.push_back(std::move(m));
+    }
+    loop.pairwise = common_lyapunov(pairs, o.lmi);
+
+    // Sampled blend: premise grid over the operating-point range, the controller's own K(mu).
+    loop.has_blend = true;
+    const Eigen::MatrixXd& p = loop.pairwise.feasible() ? loop.pairwise.p : loop.common.p;
+    double phi_lo = 0, phi_hi = 0, th_lo = 0, th_hi = 0;
+    for (int i = 0; i < rules; ++i) {
+      const OperatingPoint& op = design.model->operating_point(i);
+      phi_lo = std::min(phi_lo, op.phi_rad);
+      phi_hi = std::max(phi_hi, op.phi_rad);
+      th_lo = std::min(th_lo, op.theta_rad);
+      th_hi = std::max(th_hi, op.theta_rad);
+    }
+    BlendCheck& b = loop.blend;
+    b.max_decrease_eigenvalue = -std::numeric_limits<double>::infinity();
+    const int n = o.blend_samples_per_axis;
+    std::vector<double> mu(static_cast<std::size_t>(rules));
+    for (int ia = 0; ia < n; ++ia) {
+      for (int ib = 0; ib < n; ++ib) {
+        OperatingPoint op{phi_lo + (phi_hi - phi_lo) * ia / (n - 1), th_lo + (th_hi - th_lo) * ib / (n - 1)};
+        DiscreteAffineModel blended;
+        design.model->blend(operating_state(op), blended, mu);
+        LinearPart plant{StateMatrix::Zero(), InputMatrix::Zero()};
+        for (int i = 0; i < rules; ++i) {
+          plant.a += mu[static_cast<std::size_t>(i)] * parts[static_cast<std::size_t>(i)].a;
+          plant.b += mu[static_cast<std::size_t>(i)] * parts[static_cast<std::size_t>(i)].b;
+        }
+        for (std::size_t h = 0; h < horizons.size(); ++h) {
+          const FeedbackGain k = unconstrained_feedback(*design.condenser, blended, horizons[h]);
+          FeedbackGain pdc = FeedbackGain::Zero();
+          for (int j = 0; j < rules; ++j) pdc += mu[static_cast<std::size_t>(j)] * design.gains[h][static_cast<std::size_t>(j)];
+          const StateMatrix m = plant.a + plant.b * k;
+          b.max_gain_mismatch = std::max(b.max_gain_mismatch, norm2(k - pdc));
+          b.max_spectral_radius = std::max(b.max_spectral_radius, spectral_radius(m));
+          b.max_decrease_eigenvalue =
+              std::max(b.max_decrease_eigenvalue, max_symmetric_eigenvalue(m.transpose() * p * m - p));
+          ++b.samples;
+        }
+      }
+    }
+    b.holds = (loop.pairwise.feasible() || loop.common.feasible()) && b.max_decrease_eigenvalue < 0.0;
+  }
+  return loop;
+}
+
+std::string fmt_g(double v) { return fmt::format("{:.4g}", v); }
+
+void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool observer) {
+  const std::string on = " [" + loop.name + "]";
+  double worst_rho = 0.0, worst_bound = 0.0, worst_gamma = 0.0;
+  int stable = 0, certified = 0;
+  for (const VertexCertificate& v : loop.vertices) {
+    worst_rho = std::max(worst_rho, v.spectral_radius);
+    if (v.spectral_radius < 1.0) ++stable;
+    if (v.certified) {
+      ++certified;
+      worst_bound = std::max(worst_bound, v.ultimate_bound);
+      worst_gamma = std::max(worst_gamma, v.gamma_min);
+    }
+  }
+  const int n = static_cast<int>(loop.vertices.size());
+  c.claims.push_back({"every frozen closed loop A_i + B_i K is Schur stable" + on, stable == n,
+                      fmt::format("{}/{} vertices, max spectral radius {}", stable, n, fmt_g(worst_rho))});
+  if (observer)
+    c.claims.push_back({"observer error contracts (rho < 1)" + on, loop.observer_contraction < 1.0,
+                        fmt::format("rho = {}", fmt_g(loop.observer_contraction))});
+  std::string bound_detail = fmt::format("{}/{} vertices", certified, n);
+  if (certified > 0)
+    bound_detail += observer ? fmt::format(", max gamma_min {}, ultimate bound ||x|| <= {} for d_rate = {}",
+                                           fmt_g(worst_gamma), fmt_g(worst_bound), fmt_g(c.disturbance_rate))
+                             : fmt::format(", ultimate bound ||x|| <= {} for ||d|| <= {}", fmt_g(worst_bound),
+                                           fmt_g(c.disturbance_bound));
+  c.claims.push_back({"paper §4 bound (P > 0, gamma, Delta V < 0 outside a bounded set) per frozen vertex" + on,
+                      certified == n, bound_detail});
+  if (n > 1)
+    c.claims.push_back({"common quadratic Lyapunov function over all vertices (arbitrary switching of Np and rule)" +
+                            on,
+                        loop.common.feasible(),
+                        fmt::format("{}, margin {}, max eig(M'PM - P) {}", to_string(loop.common.status),
+                                    fmt_g(loop.common.margin), fmt_g(loop.common.max_decrease_eigenvalue))});
+  if (loop.has_pairwise)
+    c.claims.push_back({"T-S pairwise condition (Tanaka-Ikeda-Wang 1998) for the PDC blend, every Np" + on,
+                        loop.pairwise.feasible(),
+                        fmt::format("{}, margin {}, max eig {}", to_string(loop.pairwise.status),
+                                    fmt_g(loop.pairwise.margin), fmt_g(loop.pairwise.max_decrease_eigenvalue))});
+  if (loop.has_blend)
+    c.claims.push_back(
+        {"sampled blended MPC law K(mu) decreases the LMI's V (evidence, not proof)" + on, loop.blend.holds,
+         fmt::format("{} samples, max eig(M'PM - P) {}, max rho {}, max ||K(mu) - sum mu_j K_j|| {}",
+                     loop.blend.samples, fmt_g(loop.blend.max_decrease_eigenvalue),
+                     fmt_g(loop.blend.max_spectral_radius), fmt_g(loop.blend.max_gain_mismatch))});
+}
+
+}  // namespace
+
+void CertificateOptions::validate() const {
+  if (!(q_weight > 0.0) || !std::isfinite(q_weight))
+    throw std::invalid_argument("--q-weight: must be finite and > 0, got " + fmt_g(q_weight));
+  if (!(disturbance_rate >= 0.0) || !std::isfinite(disturbance_rate))
+    throw std::invalid_argument("--disturbance-rate: must be finite and >= 0, got " + fmt_g(disturbance_rate));
+  if (!(disturbance_bound >= 0.0) || !std::isfinite(disturbance_bound))
+    throw std::invalid_argument("disturbance_bound: must be finite and >= 0, got " + fmt_g(disturbance_bound));
+  if (blend_samples_per_axis < 2) throw std::invalid_argument("blend_samples_per_axis: must be >= 2");
+}
+
+bool StabilityCertificate::certified() const {
+  return std::all_of(claims.begin(), claims.end(), [](const Claim& c) { return c.holds; });
+}
+
+StabilityCertificate certify(const CertificateProblem& problem, const CertificateOptions& options) {
+  options.validate();
+  problem.nominal.validate();
+  problem.plant.validate();
+  problem.mpc.validate();
+  StabilityCertificate c;
+  c.label = problem.label;
+  c.fuzzy = problem.mpc.model == PredictionModel::fuzzy;
+  c.has_observer = problem.mpc.observer.has_value();
+  c.horizons = horizons_of(problem.mpc.horizon);
+  c.q_weight = options.q_weight;
+  c.disturbance_rate = options.disturbance_rate;
+  c.disturbance_bound = options.disturbance_bound;
+
+  const FuzzyModel model = c.fuzzy ? FuzzyModel(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy)
+                                   : FuzzyModel::hover(problem.nominal, problem.sample_time_s,
+                                                       problem.mpc.fuzzy.discretisation);
+  Condenser condenser(CondenserConfig::from(problem.mpc));
+  Design design{&model, &condenser, &c.horizons, {}};
+  for (const int np : c.horizons) {
+    std::vector<FeedbackGain> row;
+    for (int i = 0; i < model.rule_count(); ++i) row.push_back(unconstrained_feedback(condenser, model.local_model(i), np));
+    design.gains.push_back(std::move(row));
+  }
+  std::vector<LinearPart> nominal_parts, true_parts;
+  for (int i = 0; i < model.rule_count(); ++i) {
+    nominal_parts.push_back({model.local_model(i).a, model.local_model(i).b});
+    const DiscreteAffineModel t = discretise(
+        linearise(problem.plant, operating_state(model.operating_point(i)), Input::Zero()), problem.sample_time_s,
+        Discretisation::zoh);
+    true_parts.push_back({t.a, t.b});
+  }
+  c.has_true_plant = !same_params(problem.nominal, problem.plant);
+
+  double rho_true = 0.0;
+  if (c.has_observer) {
+    const Input& lambda = problem.mpc.observer->lambda;
+    c.observer_rho = lambda.cwiseAbs().maxCoeff();
+    for (int i = 0; i < model.rule_count(); ++i) {
+      ObserverGain k;
+      if (!observer_gain(lambda, nominal_parts[static_cast<std::size_t>(i)].b, k)) {
+        c.observer_rho_paper = std::numeric_limits<double>::infinity();
+        rho_true = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const Eigen::Matrix3d eye = Eigen::Matrix3d::Identity();
+      c.observer_rho_paper = std::max(c.observer_rho_paper, norm2(eye - k * nominal_parts[static_cast<std::size_t>(i)].b));
+      // True plant: the estimate inverts the nominal B, the error enters through the true B.
+      rho_true = std::max(rho_true, spectral_radius(eye - k * true_parts[static_cast<std::size_t>(i)].b));
+    }
+  }
+  c.nominal = evaluate_loop("nominal", design, nominal_parts, options, c.has_observer, c.observer_rho_paper, c.fuzzy);
+  add_loop_claims(c, c.nominal, c.has_observer);
+  if (c.has_true_plant) {
+    c.true_plant = evaluate_loop("true plant", design, true_parts, options, c.has_observer, rho_true, c.fuzzy);
+    add_loop_claims(c, c.true_plant, c.has_observer);
+  }
+  if ((problem.mpc.move_weight.array() > 0.0).any())
+    c.claims.push_back({"the first move is a static state feedback", false,
+                        "move_weight > 0: the law depends on u_prev, so A + B K does not describe the loop"});
+
+  c.not_covered = {
+      "active constraints: amplitude and rate limits (the certificate is for the unconstrained law; "
+      "saturation makes the loop nonlinear)",
+      "tracking: non-zero references and the affine terms R_i (the loops are regulation about each operating "
+      "point, reference zero)",
+      "the nonlinear plant beyond the T-S model: approximation error between and beyond the operating points",
+      "time variation of the blend beyond the pairwise PDC condition: the real law K(mu) is only sampled",
+  };
+  if (c.has_observer && problem.mpc.observer->form == ObserverForm::literal && c.fuzzy)
+    c.not_covered.emplace_back("the literal observer form with a changing blended G: its error law has an extra "
+                               "(K_{k+1} - K_k) x term");
+  if (c.has_true_plant)
+    c.not_covered.emplace_back("true plant: the model mismatch terms (A_true - A) x + (B_true - B) u lumped into d "
+                               "are not bounded by the disturbance rate");
+  return c;
+}
+
+double disturbance_rate_bound(const VectorSignal& disturbance, double ts_s, double duration_s) {
+  double worst = 0.0;
+  const double dt = ts_s / 20.0;
+  for (double t = 0.0; t <= duration_s + 1e-12; t += dt)
+    worst = std::max(worst, (disturbance.evaluate(t + ts_s) - disturbance.evaluate(t)).norm());
+  return worst;
+}
+
+double disturbance_magnitude_bound(const VectorSignal& disturbance, double ts_s, double duration_s) {
+  double worst = 0.0;
+  const double dt = ts_s / 20.0;
+  for (double t = 0.0; t <= duration_s + 1e-12; t += dt) worst = std::max(worst, disturbance.evaluate(t).norm());
+  return worst;
+}
+
+}  // namespace afmpc
