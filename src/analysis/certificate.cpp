@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -60,53 +61,13 @@ State operating_state(const OperatingPoint& p) {
   return x;
 }
 
-/// Paper §4 for one vertex; `rho_obs` < 1 with observer, ignored without.
 void evaluate_vertex(VertexCertificate& v, const LinearPart& plant, const CertificateOptions& o, bool observer,
                      double rho_obs) {
-  v.closed_loop = plant.a + plant.b * v.k;
-  v.spectral_radius = spectral_radius(v.closed_loop);
-  const Eigen::MatrixXd q = o.q_weight * Eigen::MatrixXd::Identity(kStateDim, kStateDim);
-  if (!(v.spectral_radius < 1.0)) return;
-  try {
-    v.p = solve_discrete_lyapunov(v.closed_loop, q);
-  } catch (const std::invalid_argument&) {
-    return;
-  }
-  v.lyapunov_residual = discrete_lyapunov_residual(v.closed_loop, v.p, q);
-  v.p_min_eigenvalue = min_symmetric_eigenvalue(v.p);
-  v.p_max_eigenvalue = max_symmetric_eigenvalue(v.p);
-  v.lyapunov_solved = v.p_min_eigenvalue > 0.0 && v.lyapunov_residual < kResidualLimit;
-  if (!v.lyapunov_solved) return;
-  const StateMatrix& m = v.closed_loop;
-  const InputMatrix& e = plant.b;  // matched reading: x+ = M x + B e
-  v.eta = 2.0 / o.q_weight;
-  const double c_x = o.q_weight - 1.0 / v.eta;  // lambda_min(Q) - 1/eta > 0
-  v.cross_norm = norm2(m.transpose() * v.p * e);
-  v.error_norm = norm2(e.transpose() * v.p * e);
-  const double coupling = v.eta * v.cross_norm * v.cross_norm + v.error_norm;
-  const StateMatrix bk = plant.b * v.k;
-  const double literal_cross = norm2(m.transpose() * v.p * bk);
-  const double literal_coupling = v.eta * literal_cross * literal_cross + norm2(bk.transpose() * v.p * bk);
-  if (observer) {
-    if (!(rho_obs < 1.0)) return;
-    const double one_minus = 1.0 - rho_obs * rho_obs;
-    v.gamma_min = coupling / one_minus;
-    v.gamma_min_paper_literal = literal_coupling / one_minus;
-    v.gamma = 2.0 * v.gamma_min;
-    // dV <= -c_x |x|^2 - c_e |e|^2 + 2 gamma rho dbar |e| + gamma dbar^2, c_e = gamma(1-rho^2) - coupling.
-    const double c_e = v.gamma * one_minus - coupling;
-    const double d = o.disturbance_rate;
-    const double shift = v.gamma * rho_obs * d / c_e;
-    const double r2 = v.gamma * d * d + (v.gamma * rho_obs * d) * (v.gamma * rho_obs * d) / c_e;
-    const double e_max = shift + std::sqrt(r2 / c_e);
-    const double v_max = v.p_max_eigenvalue * r2 / c_x + v.gamma * e_max * e_max;
-    v.ultimate_bound = std::sqrt((v_max + r2) / v.p_min_eigenvalue);
-  } else {
-    // No estimate: e = d itself, dV <= -c_x |x|^2 + coupling |d|^2.
-    const double r2 = coupling * o.disturbance_bound * o.disturbance_bound;
-    v.ultimate_bound = std::sqrt((v.p_max_eigenvalue * r2 / c_x + r2) / v.p_min_eigenvalue);
-  }
-  v.certified = std::isfinite(v.ultimate_bound);
+  VertexCertificate out = certify_vertex(plant.a, plant.b, v.k, o, observer ? std::optional<double>(rho_obs) : std::nullopt);
+  out.rule = v.rule;
+  out.point = v.point;
+  out.prediction_horizon = v.prediction_horizon;
+  v = std::move(out);
 }
 
 struct Design {
@@ -255,6 +216,70 @@ void CertificateOptions::validate() const {
   if (blend_samples_per_axis < 2) throw std::invalid_argument("blend_samples_per_axis: must be >= 2");
 }
 
+VertexCertificate certify_vertex(const StateMatrix& a, const InputMatrix& b, const FeedbackGain& k,
+                                 const CertificateOptions& o, std::optional<double> observer_rho) {
+  o.validate();
+  VertexCertificate v;
+  v.k = k;
+  v.closed_loop = a + b * k;
+  v.spectral_radius = spectral_radius(v.closed_loop);
+  const Eigen::MatrixXd q = o.q_weight * Eigen::MatrixXd::Identity(kStateDim, kStateDim);
+  if (!(v.spectral_radius < 1.0)) return v;
+  try {
+    v.p = solve_discrete_lyapunov(v.closed_loop, q);
+  } catch (const std::invalid_argument&) {
+    return v;
+  }
+  v.lyapunov_residual = discrete_lyapunov_residual(v.closed_loop, v.p, q);
+  v.p_min_eigenvalue = min_symmetric_eigenvalue(v.p);
+  v.p_max_eigenvalue = max_symmetric_eigenvalue(v.p);
+  v.lyapunov_solved = v.p_min_eigenvalue > 0.0 && v.lyapunov_residual < kResidualLimit;
+  if (!v.lyapunov_solved) return v;
+  const StateMatrix& m = v.closed_loop;
+  const InputMatrix& e = b;  // matched reading: x+ = M x + B e
+  v.eta = 2.0 / o.q_weight;
+  const double c_x = o.q_weight - 1.0 / v.eta;  // lambda_min(Q) - 1/eta > 0
+  v.cross_norm = norm2(m.transpose() * v.p * e);
+  v.error_norm = norm2(e.transpose() * v.p * e);
+  const double coupling = v.eta * v.cross_norm * v.cross_norm + v.error_norm;
+  const StateMatrix bk = b * v.k;
+  const double literal_cross = norm2(m.transpose() * v.p * bk);
+  const double literal_coupling = v.eta * literal_cross * literal_cross + norm2(bk.transpose() * v.p * bk);
+  if (observer_rho.has_value()) {
+    const double rho_obs = *observer_rho;
+    if (!(rho_obs < 1.0)) return v;
+    const double one_minus = 1.0 - rho_obs * rho_obs;
+    v.gamma_min = coupling / one_minus;
+    v.gamma_min_paper_literal = literal_coupling / one_minus;
+    // dV <= -c_x |x|^2 - c_e |e|^2 + 2 gamma rho dbar |e| + gamma dbar^2, c_e = gamma(1-rho^2) - coupling
+    // > 0 for gamma > gamma_min. Outside S = {c_x |x|^2 + c_e (|e| - s)^2 <= R^2} (s = gamma rho dbar / c_e,
+    // R^2 = gamma dbar^2 + c_e s^2) dV < 0, and dV <= R^2 on S, so {V <= max_S V + R^2} is invariant and
+    // attracts. gamma = f gamma_min, with the f of a small grid that gives the smallest bound.
+    const double d = o.disturbance_rate;
+    v.ultimate_bound = std::numeric_limits<double>::infinity();
+    for (const double f : {1.05, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0}) {
+      const double gamma = f * v.gamma_min;
+      const double c_e = gamma * one_minus - coupling;
+      const double shift = gamma * rho_obs * d / c_e;
+      const double r2 = gamma * d * d + c_e * shift * shift;
+      const double e_max = shift + std::sqrt(r2 / c_e);
+      const double v_max = v.p_max_eigenvalue * r2 / c_x + gamma * e_max * e_max;
+      const double bound = std::sqrt((v_max + r2) / v.p_min_eigenvalue);
+      if (bound < v.ultimate_bound) {
+        v.ultimate_bound = bound;
+        v.gamma = gamma;
+      }
+    }
+  } else {
+    // No estimate: e = d itself, dV <= -c_x |x|^2 + coupling |d|^2.
+    const double r2 = coupling * o.disturbance_bound * o.disturbance_bound;
+    v.ultimate_bound = std::sqrt((v.p_max_eigenvalue * r2 / c_x + r2) / v.p_min_eigenvalue);
+  }
+  v.certified = std::isfinite(v.ultimate_bound);
+  return v;
+}
+
+
 bool StabilityCertificate::certified() const {
   return std::all_of(claims.begin(), claims.end(), [](const Claim& c) { return c.holds; });
 }
@@ -331,6 +356,17 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
   if (c.has_observer && problem.mpc.observer->form == ObserverForm::literal && c.fuzzy)
     c.not_covered.emplace_back("the literal observer form with a changing blended G: its error law has an extra "
                                "(K_{k+1} - K_k) x term");
+  double range = 0.0, worst = 0.0;
+  for (int i = 0; i < model.rule_count(); ++i)
+    range = std::max({range, std::abs(model.operating_point(i).phi_rad), std::abs(model.operating_point(i).theta_rad)});
+  for (const LoopCertificate* loop : {&c.nominal, &c.true_plant})
+    for (const VertexCertificate& v : loop->vertices)
+      if (v.certified) worst = std::max(worst, v.ultimate_bound);
+  if (worst > std::max(range, 0.5))
+    c.not_covered.emplace_back(fmt::format(
+        "the ultimate bound ||x|| <= {} exceeds the model's range ({} rad): the paper's bound proves "
+        "boundedness but is vacuous as a precision statement here",
+        fmt_g(worst), fmt_g(std::max(range, 0.5))));
   if (c.has_true_plant)
     c.not_covered.emplace_back("true plant: the model mismatch terms (A_true - A) x + (B_true - B) u lumped into d "
                                "are not bounded by the disturbance rate");

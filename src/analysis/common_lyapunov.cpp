@@ -3,6 +3,9 @@
 #include <sdpa_call.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <streambuf>
 #include <limits>
 #include <stdexcept>
 
@@ -35,6 +38,23 @@ void input_block(SDPA& sdpa, int k, int block, const Eigen::MatrixXd& f) {
       if (f(i, j) != 0.0) sdpa.inputElement(k, block, i + 1, j + 1, f(i, j));
 }
 
+/// SDPA reports oddities (e.g. "Strange behavior : primal < dual") on std::cout; the library
+/// prints nothing, so std::cout's buffer is swapped for a null one while SDPA runs (not
+/// thread-safe with concurrent writers to std::cout).
+class SilenceStdout {
+ public:
+  SilenceStdout() : saved_(std::cout.rdbuf(&null_)) {}
+  ~SilenceStdout() { std::cout.rdbuf(saved_); }
+  SilenceStdout(const SilenceStdout&) = delete;
+  SilenceStdout& operator=(const SilenceStdout&) = delete;
+
+ private:
+  struct NullBuffer : std::streambuf {
+    int overflow(int c) override { return traits_type::not_eof(c); }
+  } null_;
+  std::streambuf* saved_;
+};
+
 }  // namespace
 
 const char* to_string(CommonLyapunovResult::Status status) {
@@ -63,6 +83,7 @@ CommonLyapunovResult common_lyapunov(const std::vector<Eigen::MatrixXd>& vertice
   const int n_blocks = n_vertices + 2;
 
   // SDPA primal form: minimise c'x s.t. X = sum_k F_k x_k - F_0 >= 0 (block diagonal).
+  const SilenceStdout silence;
   SDPA sdpa;
   sdpa.setDisplay(nullptr);
   sdpa.setResultFile(nullptr);

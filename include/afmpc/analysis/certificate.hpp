@@ -2,6 +2,7 @@
 /// The stability certificate of an MPC-family controller: paper §4's Lyapunov analysis evaluated
 /// on the real gains, plus common-Lyapunov LMIs for switching horizons and the T-S blend
 /// (docs/stability.md explains every quantity and what is not covered).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,7 @@ struct VertexCertificate {
   double cross_norm = 0.0;       ///< ||M' P E||_2
   double error_norm = 0.0;       ///< ||E' P E||_2
   double gamma_min = 0.0;        ///< (eta ||M'PE||^2 + ||E'PE||) / (1 - rho_obs^2) (observer case)
-  double gamma = 0.0;            ///< the gamma used: 2 gamma_min
+  double gamma = 0.0;            ///< the gamma used (> gamma_min, chosen for the smallest bound)
   double gamma_min_paper_literal = 0.0;  ///< the same with E = B K, as printed in the paper
   double ultimate_bound = 0.0;   ///< bound on lim sup ||x_k|| [rad, rad/s] for the configured d̄ / d_max
   bool certified = false;
@@ -105,6 +106,13 @@ struct StabilityCertificate {
   std::vector<std::string> not_covered;
   [[nodiscard]] bool certified() const;  ///< every claim holds
 };
+
+/// Paper §4 for one closed loop M = a + b k with the error entering through b (matched reading):
+/// rho(M), P of M'PM - P = -Q, eta = 2 / q, gamma_min, gamma and the ultimate bound on ||x||
+/// (observer_rho: the observer's contraction; nullopt: no observer, the error is d itself,
+/// bounded by options.disturbance_bound). rule, point and prediction_horizon are left 0.
+VertexCertificate certify_vertex(const StateMatrix& a, const InputMatrix& b, const FeedbackGain& k,
+                                 const CertificateOptions& options, std::optional<double> observer_rho);
 
 /// Evaluates the certificate (design-time; allocates; SDPA solves).
 /// Throws ParameterError for an invalid problem, std::invalid_argument for invalid options.
