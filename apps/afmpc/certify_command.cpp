@@ -92,6 +92,7 @@ nlohmann::json certificate_json(const StabilityCertificate& c) {
   j["certified"] = c.certified();
   j["fuzzy"] = c.fuzzy;
   j["observer"] = c.has_observer;
+  j["true_plant_checked"] = c.has_true_plant;
   j["prediction_horizons"] = c.horizons;
   j["q_weight"] = c.q_weight;
   j["disturbance_rate"] = c.disturbance_rate;
@@ -166,13 +167,11 @@ int certify_scenario(const CertifyOptions& options) {
   out["afmpc_version"] = kVersion;
   out["scenario"] = scenario.name;
   out["scenario_file"] = options.scenario;
-  out["plant_differs_from_nominal"] = false;
   out["certificates"] = nlohmann::json::array();
   bool all = true;
   for (const ControllerSpec* spec : specs) {
     const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s, spec->mpc};
     const StabilityCertificate c = certify(problem, copt);
-    out["plant_differs_from_nominal"] = c.has_true_plant;
     print_certificate(c);
     std::cout << "\n";
     out["certificates"].push_back(certificate_json(c));

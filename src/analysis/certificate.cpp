@@ -316,7 +316,9 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         Discretisation::zoh);
     true_parts.push_back({t.a, t.b});
   }
-  c.has_true_plant = !same_params(problem.nominal, problem.plant);
+  // The real loop differs from the model when the parameters differ or the controller's model is
+  // not the exact ZOH discretisation (Euler variant): then the true plant is checked too.
+  c.has_true_plant = !same_params(problem.nominal, problem.plant) || model.discretisation() != Discretisation::zoh;
 
   double rho_true = 0.0;
   if (c.has_observer) {
@@ -368,7 +370,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         "boundedness but is vacuous as a precision statement here",
         fmt_g(worst), fmt_g(std::max(range, 0.5))));
   if (c.has_true_plant)
-    c.not_covered.emplace_back("true plant: the model mismatch terms (A_true - A) x + (B_true - B) u lumped into d "
+    c.not_covered.emplace_back("true plant (exact ZOH of the plant's parameters): the model mismatch terms (A_true - A) x + (B_true - B) u lumped into d "
                                "are not bounded by the disturbance rate");
   return c;
 }

@@ -100,6 +100,8 @@ struct StabilityCertificate {
   double observer_rho = 0.0;
   double observer_rho_paper = 0.0;
   LoopCertificate nominal;
+  /// The true-plant loops (exact ZOH of `plant`, nominal gains) are evaluated when the plant's
+  /// parameters differ from the nominal ones or the controller's model is not ZOH (Euler variant).
   bool has_true_plant = false;
   LoopCertificate true_plant;
   std::vector<Claim> claims;

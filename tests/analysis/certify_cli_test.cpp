@@ -1,0 +1,77 @@
+// End-to-end checks of `afmpc certify`: exit codes, messages and the JSON file.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run_cli(const std::string& args) {
+  const std::string command = std::string(AFMPC_CLI_PATH) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string scenario(const char* name) { return std::string(AFMPC_SOURCE_DIR) + "/scenarios/" + name; }
+
+class CertifyCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::string(AFMPC_CLI_PATH).empty()) GTEST_SKIP() << "afmpc_cli not built";
+  }
+};
+
+TEST_F(CertifyCli, DefaultMpcIsCertifiedAndWritesJson) {
+  const std::filesystem::path json = std::filesystem::temp_directory_path() / "afmpc_certify_test.json";
+  const Result r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller mpc --json " + json.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("mpc: CERTIFIED"), std::string::npos) << r.output;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("certified").get<bool>());
+  ASSERT_EQ(j.at("certificates").size(), 1u);
+  EXPECT_EQ(j.at("certificates")[0].at("controller"), "mpc");
+  EXPECT_LT(j.at("certificates")[0].at("nominal").at("vertices")[0].at("spectral_radius").get<double>(), 1.0);
+  std::filesystem::remove(json);
+}
+
+TEST_F(CertifyCli, DivergingTruePlantExitsThree) {
+  const Result r = run_cli("certify " + scenario("e4_uncertainty.yaml") +
+                           " --controller mpc --set plant.inertia_xx=0.0015");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("NOT CERTIFIED"), std::string::npos) << r.output;
+}
+
+TEST_F(CertifyCli, BadInputExitsTwoWithAPlainMessage) {
+  Result r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller pid");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("certify applies to the MPC family"), std::string::npos) << r.output;
+  r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller nope");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("pid, mpc, afmpc, do-afmpc"), std::string::npos) << r.output;
+  r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller mpc --q-weight 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--q-weight"), std::string::npos) << r.output;
+  r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller mpc --disturbance-rate -1");
+  EXPECT_EQ(r.code, 2);
+  r = run_cli("certify /nonexistent/scenario.yaml");
+  EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace
