@@ -355,6 +355,10 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
       "the nonlinear plant beyond the T-S model: approximation error between and beyond the operating points",
       "time variation of the blend beyond the pairwise PDC condition: the real law K(mu) is only sampled",
   };
+  if (c.has_observer && problem.mpc.observer->compensation == Compensation::integrated)
+    c.not_covered.emplace_back("integrated compensation: the error is read as entering through B (u = u_c - d̂ of "
+                               "the paper's mode); with d̂ inside the prediction the unconstrained law's gain on d̂ is "
+                               "the QP's, not exactly -I");
   if (c.has_observer && problem.mpc.observer->form == ObserverForm::literal && c.fuzzy)
     c.not_covered.emplace_back("the literal observer form with a changing blended G: its error law has an extra "
                                "(K_{k+1} - K_k) x term");
