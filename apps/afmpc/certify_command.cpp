@@ -102,7 +102,8 @@ nlohmann::json certificate_json(const StabilityCertificate& c) {
     j["observer_rho_paper"] = c.observer_rho_paper;
   }
   nlohmann::json claims = nlohmann::json::array();
-  for (const Claim& claim : c.claims) claims.push_back({{"claim", claim.name}, {"holds", claim.holds}, {"detail", claim.detail}});
+  for (const Claim& claim : c.claims)
+    claims.push_back({{"claim", claim.name}, {"holds", claim.holds}, {"detail", claim.detail}});
   j["claims"] = claims;
   j["not_covered"] = c.not_covered;
   j["nominal"] = loop_json(c.nominal);
@@ -111,18 +112,22 @@ nlohmann::json certificate_json(const StabilityCertificate& c) {
 }
 
 void print_certificate(const StabilityCertificate& c) {
-  std::cout << fmt::format("{}: {}\n", c.label, c.certified() ? "CERTIFIED (every claim below holds)"
-                                                               : "NOT CERTIFIED (see the claims marked 'no')");
-  std::cout << fmt::format("  model {}, {} vertex loops per plant (Np {}..{}), Q = {} I", c.fuzzy ? "T-S" : "hover",
-                           c.nominal.vertices.size(), c.horizons.front(), c.horizons.back(), c.q_weight);
+  std::cout << fmt::format(
+      "{}: {}\n", c.label,
+      c.certified() ? "CERTIFIED (every claim below holds)" : "NOT CERTIFIED (see the claims marked 'no')");
+  std::cout << fmt::format("  model {}, {} vertex loops per plant (Np {}..{}), Q = {} I",
+                           c.fuzzy ? "T-S" : "hover", c.nominal.vertices.size(), c.horizons.front(),
+                           c.horizons.back(), c.q_weight);
   if (c.has_observer)
-    std::cout << fmt::format(", observer rho = max|lambda| = {:.4g} (paper's |1 - alpha C B| read as "
-                             "||I - K_obs B||: {:.4g}), d_rate = {:.4g} N m/sample\n",
-                             c.observer_rho, c.observer_rho_paper, c.disturbance_rate);
+    std::cout << fmt::format(
+        ", observer rho = max|lambda| = {:.4g} (paper's |1 - alpha C B| read as "
+        "||I - K_obs B||: {:.4g}), d_rate = {:.4g} N m/sample\n",
+        c.observer_rho, c.observer_rho_paper, c.disturbance_rate);
   else
     std::cout << fmt::format(", no observer: ||d|| <= {:.4g} N m\n", c.disturbance_bound);
   for (const Claim& claim : c.claims)
-    std::cout << fmt::format("  [{}] {}\n        {}\n", claim.holds ? "yes" : " no", claim.name, claim.detail);
+    std::cout << fmt::format("  [{}] {}\n        {}\n", claim.holds ? "yes" : " no", claim.name,
+                             claim.detail);
   std::cout << "  not covered:\n";
   for (const std::string& s : c.not_covered) std::cout << "    - " << s << "\n";
 }
@@ -135,7 +140,9 @@ int certify_scenario(const CertifyOptions& options) {
   if (options.controllers.empty()) {
     for (const ControllerSpec& s : scenario.controllers)
       if (s.kind != ControllerKind::pid) specs.push_back(&s);
-    if (specs.empty()) throw io::ConfigError(options.scenario + ": no MPC controller to certify (certify applies to the MPC family)");
+    if (specs.empty())
+      throw io::ConfigError(options.scenario +
+                            ": no MPC controller to certify (certify applies to the MPC family)");
   } else {
     for (const std::string& label : options.controllers) {
       const ControllerSpec* spec = scenario.find_controller(label);
@@ -145,7 +152,8 @@ int certify_scenario(const CertifyOptions& options) {
         throw io::ConfigError("--controller: unknown label '" + label + "'; the scenario has: " + labels);
       }
       if (spec->kind == ControllerKind::pid)
-        throw io::ConfigError("--controller: '" + label + "' is a PID controller; certify applies to the MPC family");
+        throw io::ConfigError("--controller: '" + label +
+                              "' is a PID controller; certify applies to the MPC family");
       specs.push_back(spec);
     }
   }
@@ -170,7 +178,8 @@ int certify_scenario(const CertifyOptions& options) {
   out["certificates"] = nlohmann::json::array();
   bool all = true;
   for (const ControllerSpec* spec : specs) {
-    const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s, spec->mpc};
+    const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
+                                     spec->mpc};
     const StabilityCertificate c = certify(problem, copt);
     print_certificate(c);
     std::cout << "\n";
@@ -190,13 +199,15 @@ int certify_scenario(const CertifyOptions& options) {
 
 void add_certify_command(CLI::App& app) {
   auto options = std::make_shared<CertifyOptions>();
-  CLI::App* cmd = app.add_subcommand("certify", "Lyapunov stability certificate of a scenario's MPC controllers");
+  CLI::App* cmd =
+      app.add_subcommand("certify", "Lyapunov stability certificate of a scenario's MPC controllers");
   cmd->add_option("scenario", options->scenario, "Scenario file (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("--controller", options->controllers,
                   "Controller label to certify (repeatable; default: every MPC controller)");
   cmd->add_option("--q-weight", options->q_weight, "Q = X I in the Lyapunov equation (X > 0; default 1)");
-  cmd->add_option("--disturbance-rate", options->disturbance_rate,
-                  "Bound on ||d(t+ts) - d(t)|| [N m] (>= 0; default: sampled from the scenario's disturbance)");
+  cmd->add_option(
+      "--disturbance-rate", options->disturbance_rate,
+      "Bound on ||d(t+ts) - d(t)|| [N m] (>= 0; default: sampled from the scenario's disturbance)");
   cmd->add_option("--json", options->json, "Write the full certificate as JSON to FILE");
   cmd->add_option("--set", options->sets, "Override a scenario value: KEY=VALUE (repeatable)");
   cmd->callback([options]() { throw CLI::RuntimeError(certify_scenario(*options)); });

@@ -37,7 +37,9 @@ bool same_params(const QuadrotorParams& a, const QuadrotorParams& b) {
 std::vector<int> horizons_of(const HorizonConfig& h) {
   std::vector<int> out;
   switch (h.rule) {
-    case HorizonRule::fixed: out.push_back(h.initial); break;
+    case HorizonRule::fixed:
+      out.push_back(h.initial);
+      break;
     case HorizonRule::adaptive:
       for (int np = h.minimum; np <= h.maximum; ++np) out.push_back(np);
       break;
@@ -61,9 +63,10 @@ State operating_state(const OperatingPoint& p) {
   return x;
 }
 
-void evaluate_vertex(VertexCertificate& v, const LinearPart& plant, const CertificateOptions& o, bool observer,
-                     double rho_obs) {
-  VertexCertificate out = certify_vertex(plant.a, plant.b, v.k, o, observer ? std::optional<double>(rho_obs) : std::nullopt);
+void evaluate_vertex(VertexCertificate& v, const LinearPart& plant, const CertificateOptions& o,
+                     bool observer, double rho_obs) {
+  VertexCertificate out =
+      certify_vertex(plant.a, plant.b, v.k, o, observer ? std::optional<double>(rho_obs) : std::nullopt);
   out.rule = v.rule;
   out.point = v.point;
   out.prediction_horizon = v.prediction_horizon;
@@ -78,8 +81,9 @@ struct Design {
   std::vector<std::vector<FeedbackGain>> gains;
 };
 
-LoopCertificate evaluate_loop(const std::string& name, const Design& design, const std::vector<LinearPart>& parts,
-                              const CertificateOptions& o, bool observer, double rho_obs, bool fuzzy) {
+LoopCertificate evaluate_loop(const std::string& name, const Design& design,
+                              const std::vector<LinearPart>& parts, const CertificateOptions& o,
+                              bool observer, double rho_obs, bool fuzzy) {
   LoopCertificate loop;
   loop.name = name;
   loop.observer_contraction = observer ? rho_obs : 0.0;
@@ -141,7 +145,8 @@ LoopCertificate evaluate_loop(const std::string& name, const Design& design, con
         for (std::size_t h = 0; h < horizons.size(); ++h) {
           const FeedbackGain k = unconstrained_feedback(*design.condenser, blended, horizons[h]);
           FeedbackGain pdc = FeedbackGain::Zero();
-          for (int j = 0; j < rules; ++j) pdc += mu[static_cast<std::size_t>(j)] * design.gains[h][static_cast<std::size_t>(j)];
+          for (int j = 0; j < rules; ++j)
+            pdc += mu[static_cast<std::size_t>(j)] * design.gains[h][static_cast<std::size_t>(j)];
           const StateMatrix m = plant.a + plant.b * k;
           b.max_gain_mismatch = std::max(b.max_gain_mismatch, norm2(k - pdc));
           b.max_spectral_radius = std::max(b.max_spectral_radius, spectral_radius(m));
@@ -183,19 +188,21 @@ void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool 
                                            fmt_g(worst_gamma), fmt_g(worst_bound), fmt_g(c.disturbance_rate))
                              : fmt::format(", ultimate bound ||x|| <= {} for ||d|| <= {}", fmt_g(worst_bound),
                                            fmt_g(c.disturbance_bound));
-  c.claims.push_back({"paper §4 bound (P > 0, gamma, Delta V < 0 outside a bounded set) per frozen vertex" + on,
-                      certified == n, bound_detail});
+  c.claims.push_back(
+      {"paper §4 bound (P > 0, gamma, Delta V < 0 outside a bounded set) per frozen vertex" + on,
+       certified == n, bound_detail});
   if (n > 1)
-    c.claims.push_back({"common quadratic Lyapunov function over all vertices (arbitrary switching of Np and rule)" +
-                            on,
-                        loop.common.feasible(),
-                        fmt::format("{}, margin {}, max eig(M'PM - P) {}", to_string(loop.common.status),
-                                    fmt_g(loop.common.margin), fmt_g(loop.common.max_decrease_eigenvalue))});
+    c.claims.push_back(
+        {"common quadratic Lyapunov function over all vertices (arbitrary switching of Np and rule)" + on,
+         loop.common.feasible(),
+         fmt::format("{}, margin {}, max eig(M'PM - P) {}", to_string(loop.common.status),
+                     fmt_g(loop.common.margin), fmt_g(loop.common.max_decrease_eigenvalue))});
   if (loop.has_pairwise)
-    c.claims.push_back({"T-S pairwise condition (Tanaka-Ikeda-Wang 1998) for the PDC blend, every Np" + on,
-                        loop.pairwise.feasible(),
-                        fmt::format("{}, margin {}, max eig {}", to_string(loop.pairwise.status),
-                                    fmt_g(loop.pairwise.margin), fmt_g(loop.pairwise.max_decrease_eigenvalue))});
+    c.claims.push_back(
+        {"T-S pairwise condition (Tanaka-Ikeda-Wang 1998) for the PDC blend, every Np" + on,
+         loop.pairwise.feasible(),
+         fmt::format("{}, margin {}, max eig {}", to_string(loop.pairwise.status),
+                     fmt_g(loop.pairwise.margin), fmt_g(loop.pairwise.max_decrease_eigenvalue))});
   if (loop.has_blend)
     c.claims.push_back(
         {"sampled blended MPC law K(mu) decreases the LMI's V (evidence, not proof)" + on, loop.blend.holds,
@@ -210,9 +217,11 @@ void CertificateOptions::validate() const {
   if (!(q_weight > 0.0) || !std::isfinite(q_weight))
     throw std::invalid_argument("--q-weight: must be finite and > 0, got " + fmt_g(q_weight));
   if (!(disturbance_rate >= 0.0) || !std::isfinite(disturbance_rate))
-    throw std::invalid_argument("--disturbance-rate: must be finite and >= 0, got " + fmt_g(disturbance_rate));
+    throw std::invalid_argument("--disturbance-rate: must be finite and >= 0, got " +
+                                fmt_g(disturbance_rate));
   if (!(disturbance_bound >= 0.0) || !std::isfinite(disturbance_bound))
-    throw std::invalid_argument("disturbance_bound: must be finite and >= 0, got " + fmt_g(disturbance_bound));
+    throw std::invalid_argument("disturbance_bound: must be finite and >= 0, got " +
+                                fmt_g(disturbance_bound));
   if (blend_samples_per_axis < 2) throw std::invalid_argument("blend_samples_per_axis: must be >= 2");
 }
 
@@ -279,7 +288,6 @@ VertexCertificate certify_vertex(const StateMatrix& a, const InputMatrix& b, con
   return v;
 }
 
-
 bool StabilityCertificate::certified() const {
   return std::all_of(claims.begin(), claims.end(), [](const Claim& c) { return c.holds; });
 }
@@ -298,27 +306,29 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
   c.disturbance_rate = options.disturbance_rate;
   c.disturbance_bound = options.disturbance_bound;
 
-  const FuzzyModel model = c.fuzzy ? FuzzyModel(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy)
-                                   : FuzzyModel::hover(problem.nominal, problem.sample_time_s,
-                                                       problem.mpc.fuzzy.discretisation);
+  const FuzzyModel model =
+      c.fuzzy ? FuzzyModel(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy)
+              : FuzzyModel::hover(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy.discretisation);
   Condenser condenser(CondenserConfig::from(problem.mpc));
   Design design{&model, &condenser, &c.horizons, {}};
   for (const int np : c.horizons) {
     std::vector<FeedbackGain> row;
-    for (int i = 0; i < model.rule_count(); ++i) row.push_back(unconstrained_feedback(condenser, model.local_model(i), np));
+    for (int i = 0; i < model.rule_count(); ++i)
+      row.push_back(unconstrained_feedback(condenser, model.local_model(i), np));
     design.gains.push_back(std::move(row));
   }
   std::vector<LinearPart> nominal_parts, true_parts;
   for (int i = 0; i < model.rule_count(); ++i) {
     nominal_parts.push_back({model.local_model(i).a, model.local_model(i).b});
-    const DiscreteAffineModel t = discretise(
-        linearise(problem.plant, operating_state(model.operating_point(i)), Input::Zero()), problem.sample_time_s,
-        Discretisation::zoh);
+    const DiscreteAffineModel t =
+        discretise(linearise(problem.plant, operating_state(model.operating_point(i)), Input::Zero()),
+                   problem.sample_time_s, Discretisation::zoh);
     true_parts.push_back({t.a, t.b});
   }
   // The real loop differs from the model when the parameters differ or the controller's model is
   // not the exact ZOH discretisation (Euler variant): then the true plant is checked too.
-  c.has_true_plant = !same_params(problem.nominal, problem.plant) || model.discretisation() != Discretisation::zoh;
+  c.has_true_plant =
+      !same_params(problem.nominal, problem.plant) || model.discretisation() != Discretisation::zoh;
 
   double rho_true = 0.0;
   if (c.has_observer) {
@@ -332,15 +342,18 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         continue;
       }
       const Eigen::Matrix3d eye = Eigen::Matrix3d::Identity();
-      c.observer_rho_paper = std::max(c.observer_rho_paper, norm2(eye - k * nominal_parts[static_cast<std::size_t>(i)].b));
+      c.observer_rho_paper =
+          std::max(c.observer_rho_paper, norm2(eye - k * nominal_parts[static_cast<std::size_t>(i)].b));
       // True plant: the estimate inverts the nominal B, the error enters through the true B.
       rho_true = std::max(rho_true, spectral_radius(eye - k * true_parts[static_cast<std::size_t>(i)].b));
     }
   }
-  c.nominal = evaluate_loop("nominal", design, nominal_parts, options, c.has_observer, c.observer_rho_paper, c.fuzzy);
+  c.nominal =
+      evaluate_loop("nominal", design, nominal_parts, options, c.has_observer, c.observer_rho_paper, c.fuzzy);
   add_loop_claims(c, c.nominal, c.has_observer);
   if (c.has_true_plant) {
-    c.true_plant = evaluate_loop("true plant", design, true_parts, options, c.has_observer, rho_true, c.fuzzy);
+    c.true_plant =
+        evaluate_loop("true plant", design, true_parts, options, c.has_observer, rho_true, c.fuzzy);
     add_loop_claims(c, c.true_plant, c.has_observer);
   }
   if ((problem.mpc.move_weight.array() > 0.0).any())
@@ -356,15 +369,18 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
       "time variation of the blend beyond the pairwise PDC condition: the real law K(mu) is only sampled",
   };
   if (c.has_observer && problem.mpc.observer->compensation == Compensation::integrated)
-    c.not_covered.emplace_back("integrated compensation: the error is read as entering through B (u = u_c - d̂ of "
-                               "the paper's mode); with d̂ inside the prediction the unconstrained law's gain on d̂ is "
-                               "the QP's, not exactly -I");
+    c.not_covered.emplace_back(
+        "integrated compensation: the error is read as entering through B (u = u_c - d̂ of "
+        "the paper's mode); with d̂ inside the prediction the unconstrained law's gain on d̂ is "
+        "the QP's, not exactly -I");
   if (c.has_observer && problem.mpc.observer->form == ObserverForm::literal && c.fuzzy)
-    c.not_covered.emplace_back("the literal observer form with a changing blended G: its error law has an extra "
-                               "(K_{k+1} - K_k) x term");
+    c.not_covered.emplace_back(
+        "the literal observer form with a changing blended G: its error law has an extra "
+        "(K_{k+1} - K_k) x term");
   double range = 0.0, worst = 0.0;
   for (int i = 0; i < model.rule_count(); ++i)
-    range = std::max({range, std::abs(model.operating_point(i).phi_rad), std::abs(model.operating_point(i).theta_rad)});
+    range = std::max(
+        {range, std::abs(model.operating_point(i).phi_rad), std::abs(model.operating_point(i).theta_rad)});
   for (const LoopCertificate* loop : {&c.nominal, &c.true_plant})
     for (const VertexCertificate& v : loop->vertices)
       if (v.certified) worst = std::max(worst, v.ultimate_bound);
@@ -374,8 +390,10 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         "boundedness but is vacuous as a precision statement here",
         fmt_g(worst), fmt_g(std::max(range, 0.5))));
   if (c.has_true_plant)
-    c.not_covered.emplace_back("true plant (exact ZOH of the plant's parameters): the model mismatch terms (A_true - A) x + (B_true - B) u lumped into d "
-                               "are not bounded by the disturbance rate");
+    c.not_covered.emplace_back(
+        "true plant (exact ZOH of the plant's parameters): the model mismatch terms (A_true - A) x + (B_true "
+        "- B) u lumped into d "
+        "are not bounded by the disturbance rate");
   return c;
 }
 
@@ -390,7 +408,8 @@ double disturbance_rate_bound(const VectorSignal& disturbance, double ts_s, doub
 double disturbance_magnitude_bound(const VectorSignal& disturbance, double ts_s, double duration_s) {
   double worst = 0.0;
   const double dt = ts_s / 20.0;
-  for (double t = 0.0; t <= duration_s + 1e-12; t += dt) worst = std::max(worst, disturbance.evaluate(t).norm());
+  for (double t = 0.0; t <= duration_s + 1e-12; t += dt)
+    worst = std::max(worst, disturbance.evaluate(t).norm());
   return worst;
 }
 

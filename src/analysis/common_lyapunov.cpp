@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <streambuf>
 #include <limits>
 #include <stdexcept>
+#include <streambuf>
 
 #include "afmpc/analysis/lyapunov.hpp"
 
@@ -59,9 +59,12 @@ class SilenceStdout {
 
 const char* to_string(CommonLyapunovResult::Status status) {
   switch (status) {
-    case CommonLyapunovResult::Status::feasible: return "feasible";
-    case CommonLyapunovResult::Status::infeasible: return "infeasible";
-    case CommonLyapunovResult::Status::solver_failed: return "solver_failed";
+    case CommonLyapunovResult::Status::feasible:
+      return "feasible";
+    case CommonLyapunovResult::Status::infeasible:
+      return "infeasible";
+    case CommonLyapunovResult::Status::solver_failed:
+      return "solver_failed";
   }
   return "unknown";
 }
@@ -135,8 +138,8 @@ CommonLyapunovResult common_lyapunov(const std::vector<Eigen::MatrixXd>& vertice
     result.min_p_eigenvalue = min_symmetric_eigenvalue(result.p);
     result.max_decrease_eigenvalue = -std::numeric_limits<double>::infinity();
     for (const Eigen::MatrixXd& m : vertices)
-      result.max_decrease_eigenvalue =
-          std::max(result.max_decrease_eigenvalue, max_symmetric_eigenvalue(m.transpose() * result.p * m - result.p));
+      result.max_decrease_eigenvalue = std::max(
+          result.max_decrease_eigenvalue, max_symmetric_eigenvalue(m.transpose() * result.p * m - result.p));
   } else {
     result.min_p_eigenvalue = std::numeric_limits<double>::quiet_NaN();
     result.max_decrease_eigenvalue = std::numeric_limits<double>::quiet_NaN();

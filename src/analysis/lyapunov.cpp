@@ -27,7 +27,8 @@ Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& s) {
 double spectral_radius(const Eigen::MatrixXd& m) {
   require_square_finite(m, "spectral_radius");
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(m, false);
-  if (solver.info() != Eigen::Success) throw std::invalid_argument("spectral_radius: eigenvalues did not converge");
+  if (solver.info() != Eigen::Success)
+    throw std::invalid_argument("spectral_radius: eigenvalues did not converge");
   return solver.eigenvalues().cwiseAbs().maxCoeff();
 }
 
@@ -56,7 +57,8 @@ Eigen::MatrixXd solve_discrete_lyapunov(const Eigen::MatrixXd& m, const Eigen::M
   return 0.5 * (p + p.transpose());
 }
 
-double discrete_lyapunov_residual(const Eigen::MatrixXd& m, const Eigen::MatrixXd& p, const Eigen::MatrixXd& q) {
+double discrete_lyapunov_residual(const Eigen::MatrixXd& m, const Eigen::MatrixXd& p,
+                                  const Eigen::MatrixXd& q) {
   return (m.transpose() * p * m - p + q).norm() / std::max(1.0, q.norm());
 }
 

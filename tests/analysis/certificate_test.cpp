@@ -37,8 +37,8 @@ TEST(Certificate, MpcGainOnTheHoverModelIsCertifiedWithAZeroBoundWithoutDisturba
 TEST(Certificate, ZeroGainOnTheDoubleIntegratorsIsNotCertified) {
   // GIVEN the hover model (three double integrators) and K = 0: rho(A) = 1, no P > 0.
   const FuzzyModel hover = FuzzyModel::hover(QuadrotorParams::paper(), 0.2, Discretisation::zoh);
-  const VertexCertificate v = certify_vertex(hover.local_model(0).a, hover.local_model(0).b, FeedbackGain::Zero(),
-                                             CertificateOptions{}, std::nullopt);
+  const VertexCertificate v = certify_vertex(hover.local_model(0).a, hover.local_model(0).b,
+                                             FeedbackGain::Zero(), CertificateOptions{}, std::nullopt);
   EXPECT_NEAR(v.spectral_radius, 1.0, 1e-12);
   EXPECT_FALSE(v.lyapunov_solved);
   EXPECT_FALSE(v.certified);

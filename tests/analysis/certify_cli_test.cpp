@@ -1,5 +1,6 @@
 // End-to-end checks of `afmpc certify`: exit codes, messages and the JSON file.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +8,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -39,7 +39,8 @@ class CertifyCli : public ::testing::Test {
 
 TEST_F(CertifyCli, DefaultMpcIsCertifiedAndWritesJson) {
   const std::filesystem::path json = std::filesystem::temp_directory_path() / "afmpc_certify_test.json";
-  const Result r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller mpc --json " + json.string());
+  const Result r =
+      run_cli("certify " + scenario("e2_tracking.yaml") + " --controller mpc --json " + json.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("mpc: CERTIFIED"), std::string::npos) << r.output;
   std::ifstream in(json);

@@ -18,18 +18,18 @@ namespace afmpc {
 
 /// What is certified: one MPC controller designed on `nominal`, optionally checked on `plant`.
 struct CertificateProblem {
-  std::string label;          ///< the controller's label (for reports)
-  QuadrotorParams nominal;    ///< the controller's model parameters
-  QuadrotorParams plant;      ///< the "true" plant; robustness loops are built when it differs
-  double sample_time_s = 0.2; ///< ts [s]
+  std::string label;           ///< the controller's label (for reports)
+  QuadrotorParams nominal;     ///< the controller's model parameters
+  QuadrotorParams plant;       ///< the "true" plant; robustness loops are built when it differs
+  double sample_time_s = 0.2;  ///< ts [s]
   MpcConfig mpc;
 };
 
 struct CertificateOptions {
-  double q_weight = 1.0;          ///< Q = q_weight I of the Lyapunov equation, > 0
-  double disturbance_rate = 0.0;  ///< d̄ >= ||d_{k+1} - d_k|| [N m per sample], observer case
-  double disturbance_bound = 0.0; ///< >= ||d_k|| [N m], controllers without observer
-  int blend_samples_per_axis = 9; ///< grid of the sampled blend check, >= 2
+  double q_weight = 1.0;           ///< Q = q_weight I of the Lyapunov equation, > 0
+  double disturbance_rate = 0.0;   ///< d̄ >= ||d_{k+1} - d_k|| [N m per sample], observer case
+  double disturbance_bound = 0.0;  ///< >= ||d_k|| [N m], controllers without observer
+  int blend_samples_per_axis = 9;  ///< grid of the sampled blend check, >= 2
   CommonLyapunovOptions lmi;
   /// Throws std::invalid_argument naming the option ("--q-weight", "--disturbance-rate", ...).
   void validate() const;
@@ -48,23 +48,23 @@ struct VertexCertificate {
   StateMatrix p = StateMatrix::Zero();
   double p_min_eigenvalue = 0.0, p_max_eigenvalue = 0.0;
   double lyapunov_residual = 0.0;
-  double eta = 0.0;              ///< Young's parameter, eta = 2 / lambda_min(Q)
-  double cross_norm = 0.0;       ///< ||M' P E||_2
-  double error_norm = 0.0;       ///< ||E' P E||_2
-  double gamma_min = 0.0;        ///< (eta ||M'PE||^2 + ||E'PE||) / (1 - rho_obs^2) (observer case)
-  double gamma = 0.0;            ///< the gamma used (> gamma_min, chosen for the smallest bound)
+  double eta = 0.0;                      ///< Young's parameter, eta = 2 / lambda_min(Q)
+  double cross_norm = 0.0;               ///< ||M' P E||_2
+  double error_norm = 0.0;               ///< ||E' P E||_2
+  double gamma_min = 0.0;                ///< (eta ||M'PE||^2 + ||E'PE||) / (1 - rho_obs^2) (observer case)
+  double gamma = 0.0;                    ///< the gamma used (> gamma_min, chosen for the smallest bound)
   double gamma_min_paper_literal = 0.0;  ///< the same with E = B K, as printed in the paper
-  double ultimate_bound = 0.0;   ///< bound on lim sup ||x_k|| [rad, rad/s] for the configured d̄ / d_max
+  double ultimate_bound = 0.0;  ///< bound on lim sup ||x_k|| [rad, rad/s] for the configured d̄ / d_max
   bool certified = false;
 };
 
 /// The sampled check of the blended controller x+ = A(mu) x + B(mu) K(mu) x, where K(mu) is the
 /// MPC gain of the blended model (not the PDC sum of K_j), against the LMI's P.
 struct BlendCheck {
-  int samples = 0;                         ///< premise points x Np values checked
-  double max_decrease_eigenvalue = 0.0;    ///< max lambda_max(M(mu)' P M(mu) - P), < 0 required
-  double max_spectral_radius = 0.0;        ///< max rho(M(mu))
-  double max_gain_mismatch = 0.0;          ///< max ||K(mu) - sum_j mu_j K_j||_2 (PDC mismatch)
+  int samples = 0;                       ///< premise points x Np values checked
+  double max_decrease_eigenvalue = 0.0;  ///< max lambda_max(M(mu)' P M(mu) - P), < 0 required
+  double max_spectral_radius = 0.0;      ///< max rho(M(mu))
+  double max_gain_mismatch = 0.0;        ///< max ||K(mu) - sum_j mu_j K_j||_2 (PDC mismatch)
   bool holds = false;
 };
 

@@ -19,7 +19,7 @@ struct CommonLyapunovResult {
     solver_failed,  ///< SDPA did not reach a primal-dual optimum
   };
   Status status = Status::solver_failed;
-  Eigen::MatrixXd p;  ///< the solver's P (n x n, symmetric), even when not feasible
+  Eigen::MatrixXd p;    ///< the solver's P (n x n, symmetric), even when not feasible
   double margin = 0.0;  ///< t* of the LMI problem below
   /// A-posteriori check with P, in double precision, independent of the solver:
   /// max_j lambda_max(M_j' P M_j - P) (< 0 required) and lambda_min(P) (> 0 required).

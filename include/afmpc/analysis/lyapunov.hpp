@@ -23,6 +23,7 @@ double max_symmetric_eigenvalue(const Eigen::MatrixXd& s);
 Eigen::MatrixXd solve_discrete_lyapunov(const Eigen::MatrixXd& m, const Eigen::MatrixXd& q);
 
 /// Relative residual ||M' P M - P + Q||_F / max(1, ||Q||_F) of a candidate solution.
-double discrete_lyapunov_residual(const Eigen::MatrixXd& m, const Eigen::MatrixXd& p, const Eigen::MatrixXd& q);
+double discrete_lyapunov_residual(const Eigen::MatrixXd& m, const Eigen::MatrixXd& p,
+                                  const Eigen::MatrixXd& q);
 
 }  // namespace afmpc
