@@ -6,6 +6,7 @@
 #include "afmpc/io/config_error.hpp"
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/version.hpp"
+#include "certify_command.hpp"
 #include "exit_codes.hpp"
 #include "montecarlo_command.hpp"
 #include "qp_command.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   add_reproduce_command(app);
   add_qp_commands(app);
   add_montecarlo_commands(app);
+  add_certify_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
