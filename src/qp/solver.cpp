@@ -210,6 +210,12 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) int act_loc[ln + 1];
   alignas(64) std::int8_t sd_loc[ln + 1];
   alignas(64) int pos_loc[lc];
+  // Sparse rows: a row with at most two non-zeros is kept as (index, value) pairs, padded with
+  // (0, 0.0); every product over it then gives the same value as the dense sum (a zero term
+  // adds exactly 0, and two terms are summed in the same order by every dense loop used here).
+  constexpr int ls = local_c ? M : kMaxConstraints;
+  alignas(64) int sp_idx[ls][2];
+  alignas(64) double sp_val[ls][2];
   double* const j_work = local_n ? j_loc : j_.data();
   double* R = local_n ? r_loc : r_.data();
   double* d = local_n ? v_loc[0] : d_.data();
@@ -235,6 +241,20 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   const Settings& st = settings_;
   const int max_it = st.max_iterations > 0 ? st.max_iterations : 5 * (n + m) + 10;
 
+  bool sparse_rows = false;  // every row has at most two non-zeros (sp_idx / sp_val valid)
+  // ax = A x, row by row with one register accumulator (same summation order over k as a
+  // column-oriented product).
+  const auto compute_ax = [&]() noexcept {
+    if (sparse_rows) {
+      for (int j = 0; j < m; ++j) ax[j] = sp_val[j][0] * x[sp_idx[j][0]] + sp_val[j][1] * x[sp_idx[j][1]];
+      return;
+    }
+    for (int j = 0; j < m; ++j) {
+      double acc = 0.0;
+      for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
+      ax[j] = acc;
+    }
+  };
   const auto finish = [&](Status status, int q) noexcept {
     // Multipliers in the qp-format.md convention: lambda = -side * u.
     for (int i = 0; i < q; ++i) {
@@ -262,13 +282,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility). The absolute
     // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
     // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
-    if (!ax_current) {
-      for (int j = 0; j < m; ++j) {
-        double acc = 0.0;
-        for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
-        ax[j] = acc;
-      }
-    }
+    if (!ax_current) compute_ax();
     double worst_abs = 0.0;
     for (int c = 0; c < nc; ++c) {
       const double value = c < n ? x[c] : ax[c - n];
@@ -279,7 +293,11 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     if (!(worst_abs <= st.feasibility_tolerance)) {
       for (int j = 0; j < m; ++j) {
         double acc = 0.0;
-        for (int k = 0; k < n; ++k) acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
+        if (sparse_rows) {
+          acc = std::abs(sp_val[j][0]) * std::abs(x[sp_idx[j][0]]) + std::abs(sp_val[j][1]) * std::abs(x[sp_idx[j][1]]);
+        } else {
+          for (int k = 0; k < n; ++k) acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
+        }
         sax[j] = acc;
       }
       for (int c = 0; c < nc; ++c) {
@@ -323,17 +341,32 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
   // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
   // norm2 holds ||a_j||_2^2; inv_norm2 is 1 / ||a_j||_2, formed on the row's first violation.
+  int max_nnz = 0;
   for (int j = 0; j < m; ++j) {
     double s1 = 0.0;
     double s2 = 0.0;
+    int nnz = 0;
+    sp_idx[j][0] = 0;
+    sp_idx[j][1] = 0;
+    sp_val[j][0] = 0.0;
+    sp_val[j][1] = 0.0;
     for (int k = 0; k < n; ++k) {
       const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
       s1 += std::abs(a);
       s2 += a * a;
+      if (a != 0.0) {
+        if (nnz < 2) {
+          sp_idx[j][nnz] = k;
+          sp_val[j][nnz] = a;
+        }
+        ++nnz;
+      }
     }
+    max_nnz = std::max(max_nnz, nnz);
     norm1[j] = s1;
     norm2[j] = s2;
   }
+  sparse_rows = max_nnz <= 2;
   for (int j = 0; j < m; ++j) {
     if (norm2[j] == 0.0) {
       // A zero row constrains nothing but itself: lA <= 0 <= uA.
@@ -374,6 +407,16 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       return s * x[c];
     }
     const int row = c - n;
+    if (sparse_rows) {
+      // d = J' n from the rows of J at the (at most two) non-zeros: the same two products,
+      // summed in the same order, as the dense dot products (the others are exact zeros).
+      const int i0 = sp_idx[row][0];
+      const int i1 = sp_idx[row][1];
+      const double p0 = s * sp_val[row][0];
+      const double p1 = s * sp_val[row][1];
+      for (int j = 0; j < n; ++j) d[j] = J[i0 + j * n] * p0 + J[i1 + j * n] * p1;
+      return p0 * x[i0] + p1 * x[i1];
+    }
     for (int k = 0; k < n; ++k) np[k] = s * A[row + k * m];
     for (int j = 0; j < n; ++j) d[j] = dot<N>(J + j * n, np, n);
     return dot<N>(np, x, n);
@@ -523,13 +566,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
     double xinf = 0.0;
     for (int k = 0; k < n; ++k) xinf = std::max(xinf, std::abs(x[k]));
-    // Row by row with one register accumulator each (same summation order over k as a
-    // column-oriented product, so the same values; no store-to-load chain through memory).
-    for (int j = 0; j < m; ++j) {
-      double acc = 0.0;
-      for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
-      ax[j] = acc;
-    }
+    compute_ax();
     ax_current = true;
     int p = -1;
     int pside = 0;
