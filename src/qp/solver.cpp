@@ -59,6 +59,25 @@ inline void rotate(double c, double s, double* a, double* b, int n_rt) {
   }
 }
 
+// The Givens rotation with c = 0, s = +1 (a <- b, b <- -a) or s = -1 (a <- -b, b <- a).
+template <int N>
+inline void swap_columns(bool positive, double* a, double* b, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  if (positive) {
+    for (int i = 0; i < n; ++i) {
+      const double ai = a[i];
+      a[i] = b[i];
+      b[i] = -ai;
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const double ai = a[i];
+      a[i] = -b[i];
+      b[i] = ai;
+    }
+  }
+}
+
 }  // namespace
 
 const char* to_string(Status status) noexcept {
@@ -267,18 +286,20 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       }
     }
     for (int i = 0; i < n; ++i) res.x[i] = x[i];
-    for (int c = 0; c < nc; ++c) {
-      Activity a = Activity::inactive;
-      if (pos[c] >= 0)
-        a = lo[c] == hi[c] ? Activity::equality : (sd[pos[c]] > 0 ? Activity::lower : Activity::upper);
+    // Activities: all inactive, then the q active ones.
+    std::fill_n(res.activity_variable.begin(), n, Activity::inactive);
+    std::fill_n(res.activity_constraint.begin(), m, Activity::inactive);
+    for (int i = 0; i < q; ++i) {
+      const int c = act[i];
+      const Activity a = lo[c] == hi[c] ? Activity::equality : (sd[i] > 0 ? Activity::lower : Activity::upper);
       if (c < n) {
         res.activity_variable[static_cast<std::size_t>(c)] = a;
       } else {
         res.activity_constraint[static_cast<std::size_t>(c - n)] = a;
       }
+      res.active_set[static_cast<std::size_t>(i)] = c;
     }
     res.active_set_size = q;
-    for (int i = 0; i < q; ++i) res.active_set[static_cast<std::size_t>(i)] = act[i];
     // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility). The absolute
     // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
     // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
@@ -328,6 +349,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // --- 1. Bounds (|v| >= 1e20 is infinite) and row norms.
   bool contradictory = false;
   bool nan_bound = false;
+  bool any_equality = false;
   for (int i = 0; i < n; ++i) {
     lo[i] = clean_lower(problem.variable_lower[i]);
     hi[i] = clean_upper(problem.variable_upper[i]);
@@ -337,6 +359,12 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     lo[n + j] = clean_lower(problem.constraint_lower[j]);
     hi[n + j] = clean_upper(problem.constraint_upper[j]);
     pos[n + j] = -1;
+  }
+  // NaN / contradictory bounds and equalities in one branch-free pass.
+  for (int c = 0; c < nc; ++c) {
+    nan_bound |= std::isnan(lo[c]) | std::isnan(hi[c]);
+    contradictory |= lo[c] > hi[c];
+    any_equality |= lo[c] == hi[c];
   }
   // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
   // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
@@ -375,10 +403,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
   }
   for (int j = 0; j < m; ++j) inv_norm2[j] = -1.0;  // 1 / ||a_j||_2 not formed yet
-  for (int c = 0; c < nc; ++c) {
-    if (std::isnan(lo[c]) || std::isnan(hi[c])) nan_bound = true;
-    if (lo[c] > hi[c]) contradictory = true;
-  }
 
   // --- 2. Factorisation of H (reused when unchanged).
   if (hessian == Hessian::changed || factor_n_ != n) {
@@ -428,12 +452,19 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double a = d[j - 1];
       const double bb = d[j];
       if (bb == 0.0) continue;
+      d[j] = 0.0;
+      if (a == 0.0) {
+        // The rotation with c = 0, s = sign(bb) is a signed swap (exact; about 70 % of the
+        // rotations of a cold start, where J = L^-T is still triangular in the leading part).
+        d[j - 1] = std::abs(bb);
+        swap_columns<N>(bb > 0.0, J + (j - 1) * n, J + j * n, n);
+        continue;
+      }
       const double h = std::sqrt(a * a + bb * bb);
       const double ih = 1.0 / h;
       const double cs = a * ih;
       const double sn = bb * ih;
       d[j - 1] = h;
-      d[j] = 0.0;
       rotate<N>(cs, sn, J + (j - 1) * n, J + j * n, n);
     }
     double* rc = R + q * n;
@@ -523,7 +554,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       }
     }
   }
-  if (!contradictory) {
+  if (!contradictory && any_equality) {
     for (int c = 0; c < nc; ++c) {
       if (pos[c] == -1 && is_equality(c) && std::isfinite(lo[c])) force(c, +1);
     }
