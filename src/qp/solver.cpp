@@ -154,25 +154,28 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   // zeros above the diagonal, so  t = H(:, j) - sum_{k<j} L(j,k) L(:, k)  gives every entry
   // L(i,j), i >= j, with the same operations in the same order (k increasing) as the
   // entry-wise formula; rows i < j are cleared. Only the lower triangle of H is read.
+  // The column is accumulated in a separate local array t: it then aliases no column of L
+  // that is read, and stays in (packed) registers across the k loop.
   alignas(64) double inv_diag[cap];
+  alignas(64) double t[cap];
   for (int j = 0; j < n; ++j) {
     double* col = L + j * n;
     const double* hj = h + j * n;
-    for (int i = 0; i < n; ++i) col[i] = i >= j ? hj[i] : 0.0;
+    for (int i = 0; i < n; ++i) t[i] = i >= j ? hj[i] : 0.0;
     for (int k = 0; k < j; ++k) {
       if constexpr (N > 0) {
-        axpy<N>(-L[j + k * n], L + k * n, col, n);  // fixed length: unrolled
+        axpy<N>(-L[j + k * n], L + k * n, t, n);  // fixed length: unrolled
       } else {
-        axpy<0>(-L[j + k * n], L + k * n + j, col + j, n - j);  // rows >= j only (same values)
+        axpy<0>(-L[j + k * n], L + k * n + j, t + j, n - j);  // rows >= j only (same values)
       }
     }
-    for (int i = 0; i < j; ++i) col[i] = 0.0;
-    const double pivot = col[j];
+    for (int i = 0; i < j; ++i) t[i] = 0.0;
+    const double pivot = t[j];
     if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
     const double ljj = std::sqrt(pivot);
     const double inv = 1.0 / ljj;
     inv_diag[j] = inv;
-    for (int i = 0; i < n; ++i) col[i] *= inv;
+    for (int i = 0; i < n; ++i) col[i] = t[i] * inv;
     col[j] = ljj;
   }
   // J0 = L^-T, column i of J0 = row i of X = L^-1, by forward substitution on whole rows:
@@ -181,16 +184,16 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   double* J0 = j0_.data();
   for (int i = 0; i < n; ++i) {
     double* ji = J0 + i * n;
-    for (int c = 0; c < n; ++c) ji[c] = c == i ? 1.0 : 0.0;
+    for (int c = 0; c < n; ++c) t[c] = c == i ? 1.0 : 0.0;
     for (int k = 0; k < i; ++k) {
       if constexpr (N > 0) {
-        axpy<N>(-L[i + k * n], J0 + k * n, ji, n);  // fixed length: unrolled
+        axpy<N>(-L[i + k * n], J0 + k * n, t, n);  // fixed length: unrolled
       } else {
-        axpy<0>(-L[i + k * n], J0 + k * n, ji, k + 1);  // X(k, c) = 0 for c > k
+        axpy<0>(-L[i + k * n], J0 + k * n, t, k + 1);  // X(k, c) = 0 for c > k
       }
     }
     const double inv = inv_diag[i];
-    for (int c = 0; c < n; ++c) ji[c] *= inv;
+    for (int c = 0; c < n; ++c) ji[c] = t[c] * inv;
   }
   return true;
 }
