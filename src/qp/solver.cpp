@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace afmpc::qp {
 
@@ -149,6 +150,59 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   double max_diag = 0.0;
   for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(h[i + i * n]));
   const double threshold = settings_.pivot_tolerance * max_diag;
+  if constexpr (N > 0) {
+    // Compile-time n: column j of L and row i of L^-1 are each a separate instantiation with a
+    // compile-time trip count, so only the triangular ranges are computed and every loop is
+    // still unrolled and vectorised. Values and order of operations are those of the loops
+    // below (which add the explicit zeros of the other rows; adding 0 changes nothing). The
+    // upper triangle of L is never read here and is left unset.
+    alignas(64) double inv_diag[N];
+    const auto chol_col = [&]<int j>() noexcept {
+      constexpr int len = N - j;
+      alignas(64) double t[len];
+      const double* hj = h + j * N + j;
+      for (int i = 0; i < len; ++i) t[i] = hj[i];
+      for (int k = 0; k < j; ++k) {
+        const double a = -L[j + k * N];
+        const double* lk = L + k * N + j;
+        for (int i = 0; i < len; ++i) t[i] += a * lk[i];
+      }
+      const double pivot = t[0];
+      if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
+      const double ljj = std::sqrt(pivot);
+      const double inv = 1.0 / ljj;
+      inv_diag[j] = inv;
+      double* col = L + j * N + j;
+      col[0] = ljj;
+      for (int i = 1; i < len; ++i) col[i] = t[i] * inv;
+      return true;
+    };
+    const bool ok = [&]<int... Js>(std::integer_sequence<int, Js...>) {
+      return (chol_col.template operator()<Js>() && ...);
+    }(std::make_integer_sequence<int, N>{});
+    if (!ok) return false;
+    // J0 = L^-T: column i of J0 = row i of X = L^-1, X(i, c) = 0 for c > i; the products with
+    // X(k, :) run over c <= i (X(k, c) = 0 is stored for k < c <= i, as in the loop below).
+    double* J0 = j0_.data();
+    const auto inv_row = [&]<int i>() noexcept {
+      constexpr int len = i + 1;
+      alignas(64) double t[len];
+      for (int c = 0; c < len; ++c) t[c] = c == i ? 1.0 : 0.0;
+      for (int k = 0; k < i; ++k) {
+        const double a = -L[i + k * N];
+        const double* xk = J0 + k * N;
+        for (int c = 0; c < len; ++c) t[c] += a * xk[c];
+      }
+      const double inv = inv_diag[i];
+      double* ji = J0 + i * N;
+      for (int c = 0; c < len; ++c) ji[c] = t[c] * inv;
+      for (int c = len; c < N; ++c) ji[c] = 0.0;
+    };
+    [&]<int... Is>(std::integer_sequence<int, Is...>) {
+      (inv_row.template operator()<Is>(), ...);
+    }(std::make_integer_sequence<int, N>{});
+    return true;
+  }
   // Left-looking column Cholesky on the lower triangle, in full-length column operations
   // (fixed trip count n: unrolled and vectorised for compile-time n). L is kept with explicit
   // zeros above the diagonal, so  t = H(:, j) - sum_{k<j} L(j,k) L(:, k)  gives every entry
@@ -677,8 +731,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       ++it;
       ++res.iterations;
       if (!dependent) {
-        for (int i = 0; i < n; ++i) z[i] = 0.0;
-        for (int j = q; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
+        // z = J2 d2 (not dependent, so q < n); 0 + y = y, so starting from the first term
+        // gives the same values as starting from zero.
+        for (int i = 0; i < n; ++i) z[i] = d[q] * J[i + q * n];
+        for (int j = q + 1; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
         axpy<N>(t, z, x, n);
         ax_current = false;
       }
