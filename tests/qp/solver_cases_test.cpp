@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <filesystem>
+#include <limits>
 
 #include "afmpc/io/qp_format.hpp"
 #include "afmpc/qp/solver.hpp"
@@ -359,6 +360,47 @@ TEST(QpSolverInstances, EverySharedInstanceSolvesOptimalColdAndWarm) {
       worst = std::max({worst, kc, kw});
     }
     std::printf("%s: %zu QPs, worst KKT %.3g\n", file.filename().c_str(), problems.size(), worst);
+  }
+}
+
+// Rows with at most two non-zeros take the sparse (index, value) path; one extra dense row
+// that can never be violated (both sides infinite) sends the same problem down the dense path.
+// The iterates must be the same bit for bit (the sparse products are the dense sums without
+// their exact-zero terms).
+TEST(QpSolver, SparseRowPathEqualsDensePath) {
+  test::Rng rng(2026);
+  for (int nc : {3, 10}) {
+    for (int rep = 0; rep < 50; ++rep) {
+      const Problem p = test::mpc_shaped_qp(rng, nc);
+      const int n = p.num_variables();
+      const int m = p.num_constraints();
+      Problem dense = Problem::sized(n, m + 1);
+      dense.hessian = p.hessian;
+      dense.gradient = p.gradient;
+      dense.variable_lower = p.variable_lower;
+      dense.variable_upper = p.variable_upper;
+      dense.constraint_matrix.topRows(m) = p.constraint_matrix;
+      for (int k = 0; k < n; ++k) dense.constraint_matrix(m, k) = 1.0 + 0.1 * k;
+      dense.constraint_lower.head(m) = p.constraint_lower;
+      dense.constraint_upper.head(m) = p.constraint_upper;
+      dense.constraint_lower[m] = -std::numeric_limits<double>::infinity();
+      dense.constraint_upper[m] = std::numeric_limits<double>::infinity();
+      Solver a(n, m);
+      Solver b(n, m + 1);
+      ASSERT_EQ(a.solve(p), Status::optimal);
+      ASSERT_EQ(b.solve(dense), Status::optimal);
+      const Result& ra = a.result();
+      const Result& rb = b.result();
+      ASSERT_EQ(ra.iterations, rb.iterations) << "nc " << nc << " rep " << rep;
+      ASSERT_EQ(ra.active_set_size, rb.active_set_size);
+      for (int i = 0; i < ra.active_set_size; ++i) EXPECT_EQ(ra.active_set[i], rb.active_set[i]);
+      for (int i = 0; i < n; ++i) {
+        EXPECT_EQ(ra.x[i], rb.x[i]) << "nc " << nc << " rep " << rep << " i " << i;
+        EXPECT_EQ(ra.multipliers_variable[i], rb.multipliers_variable[i]);
+      }
+      for (int j = 0; j < m; ++j) EXPECT_EQ(ra.multipliers_constraint[j], rb.multipliers_constraint[j]);
+      EXPECT_EQ(rb.multipliers_constraint[m], 0.0);
+    }
   }
 }
 
