@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace afmpc::qp {
 
@@ -56,6 +57,25 @@ inline void rotate(double c, double s, double* a, double* b, int n_rt) {
     const double bi = b[i];
     a[i] = c * ai + s * bi;
     b[i] = c * bi - s * ai;
+  }
+}
+
+// The Givens rotation with c = 0, s = +1 (a <- b, b <- -a) or s = -1 (a <- -b, b <- a).
+template <int N>
+inline void swap_columns(bool positive, double* a, double* b, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  if (positive) {
+    for (int i = 0; i < n; ++i) {
+      const double ai = a[i];
+      a[i] = b[i];
+      b[i] = -ai;
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const double ai = a[i];
+      a[i] = -b[i];
+      b[i] = ai;
+    }
   }
 }
 
@@ -130,30 +150,86 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   double max_diag = 0.0;
   for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(h[i + i * n]));
   const double threshold = settings_.pivot_tolerance * max_diag;
+  if constexpr (N > 0) {
+    // Compile-time n: column j of L and row i of L^-1 are each a separate instantiation with a
+    // compile-time trip count, so only the triangular ranges are computed and every loop is
+    // still unrolled and vectorised. Values and order of operations are those of the loops
+    // below (which add the explicit zeros of the other rows; adding 0 changes nothing). The
+    // upper triangle of L is never read here and is left unset.
+    alignas(64) double inv_diag[N];
+    const auto chol_col = [&]<int j>() noexcept {
+      constexpr int len = N - j;
+      alignas(64) double t[len];
+      const double* hj = h + j * N + j;
+      for (int i = 0; i < len; ++i) t[i] = hj[i];
+      for (int k = 0; k < j; ++k) {
+        const double a = -L[j + k * N];
+        const double* lk = L + k * N + j;
+        for (int i = 0; i < len; ++i) t[i] += a * lk[i];
+      }
+      const double pivot = t[0];
+      if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
+      const double ljj = std::sqrt(pivot);
+      const double inv = 1.0 / ljj;
+      inv_diag[j] = inv;
+      double* col = L + j * N + j;
+      col[0] = ljj;
+      for (int i = 1; i < len; ++i) col[i] = t[i] * inv;
+      return true;
+    };
+    const bool ok = [&]<int... Js>(std::integer_sequence<int, Js...>) {
+      return (chol_col.template operator()<Js>() && ...);
+    }(std::make_integer_sequence<int, N>{});
+    if (!ok) return false;
+    // J0 = L^-T: column i of J0 = row i of X = L^-1, X(i, c) = 0 for c > i; the products with
+    // X(k, :) run over c <= i (X(k, c) = 0 is stored for k < c <= i, as in the loop below).
+    double* J0 = j0_.data();
+    const auto inv_row = [&]<int i>() noexcept {
+      constexpr int len = i + 1;
+      alignas(64) double t[len];
+      for (int c = 0; c < len; ++c) t[c] = c == i ? 1.0 : 0.0;
+      for (int k = 0; k < i; ++k) {
+        const double a = -L[i + k * N];
+        const double* xk = J0 + k * N;
+        for (int c = 0; c < len; ++c) t[c] += a * xk[c];
+      }
+      const double inv = inv_diag[i];
+      double* ji = J0 + i * N;
+      for (int c = 0; c < len; ++c) ji[c] = t[c] * inv;
+      for (int c = len; c < N; ++c) ji[c] = 0.0;
+    };
+    [&]<int... Is>(std::integer_sequence<int, Is...>) {
+      (inv_row.template operator()<Is>(), ...);
+    }(std::make_integer_sequence<int, N>{});
+    return true;
+  }
   // Left-looking column Cholesky on the lower triangle, in full-length column operations
   // (fixed trip count n: unrolled and vectorised for compile-time n). L is kept with explicit
   // zeros above the diagonal, so  t = H(:, j) - sum_{k<j} L(j,k) L(:, k)  gives every entry
   // L(i,j), i >= j, with the same operations in the same order (k increasing) as the
   // entry-wise formula; rows i < j are cleared. Only the lower triangle of H is read.
+  // The column is accumulated in a separate local array t: it then aliases no column of L
+  // that is read, and stays in (packed) registers across the k loop.
   alignas(64) double inv_diag[cap];
+  alignas(64) double t[cap];
   for (int j = 0; j < n; ++j) {
     double* col = L + j * n;
     const double* hj = h + j * n;
-    for (int i = 0; i < n; ++i) col[i] = i >= j ? hj[i] : 0.0;
+    for (int i = 0; i < n; ++i) t[i] = i >= j ? hj[i] : 0.0;
     for (int k = 0; k < j; ++k) {
       if constexpr (N > 0) {
-        axpy<N>(-L[j + k * n], L + k * n, col, n);  // fixed length: unrolled
+        axpy<N>(-L[j + k * n], L + k * n, t, n);  // fixed length: unrolled
       } else {
-        axpy<0>(-L[j + k * n], L + k * n + j, col + j, n - j);  // rows >= j only (same values)
+        axpy<0>(-L[j + k * n], L + k * n + j, t + j, n - j);  // rows >= j only (same values)
       }
     }
-    for (int i = 0; i < j; ++i) col[i] = 0.0;
-    const double pivot = col[j];
+    for (int i = 0; i < j; ++i) t[i] = 0.0;
+    const double pivot = t[j];
     if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
     const double ljj = std::sqrt(pivot);
     const double inv = 1.0 / ljj;
     inv_diag[j] = inv;
-    for (int i = 0; i < n; ++i) col[i] *= inv;
+    for (int i = 0; i < n; ++i) col[i] = t[i] * inv;
     col[j] = ljj;
   }
   // J0 = L^-T, column i of J0 = row i of X = L^-1, by forward substitution on whole rows:
@@ -162,16 +238,16 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   double* J0 = j0_.data();
   for (int i = 0; i < n; ++i) {
     double* ji = J0 + i * n;
-    for (int c = 0; c < n; ++c) ji[c] = c == i ? 1.0 : 0.0;
+    for (int c = 0; c < n; ++c) t[c] = c == i ? 1.0 : 0.0;
     for (int k = 0; k < i; ++k) {
       if constexpr (N > 0) {
-        axpy<N>(-L[i + k * n], J0 + k * n, ji, n);  // fixed length: unrolled
+        axpy<N>(-L[i + k * n], J0 + k * n, t, n);  // fixed length: unrolled
       } else {
-        axpy<0>(-L[i + k * n], J0 + k * n, ji, k + 1);  // X(k, c) = 0 for c > k
+        axpy<0>(-L[i + k * n], J0 + k * n, t, k + 1);  // X(k, c) = 0 for c > k
       }
     }
     const double inv = inv_diag[i];
-    for (int c = 0; c < n; ++c) ji[c] *= inv;
+    for (int c = 0; c < n; ++c) ji[c] = t[c] * inv;
   }
   return true;
 }
@@ -210,6 +286,12 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) int act_loc[ln + 1];
   alignas(64) std::int8_t sd_loc[ln + 1];
   alignas(64) int pos_loc[lc];
+  // Sparse rows: a row with at most two non-zeros is kept as (index, value) pairs, padded with
+  // (0, 0.0); every product over it then gives the same value as the dense sum (a zero term
+  // adds exactly 0, and two terms are summed in the same order by every dense loop used here).
+  constexpr int ls = local_c ? M : kMaxConstraints;
+  alignas(64) int sp_idx[ls][2];
+  alignas(64) double sp_val[ls][2];
   double* const j_work = local_n ? j_loc : j_.data();
   double* R = local_n ? r_loc : r_.data();
   double* d = local_n ? v_loc[0] : d_.data();
@@ -235,6 +317,20 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   const Settings& st = settings_;
   const int max_it = st.max_iterations > 0 ? st.max_iterations : 5 * (n + m) + 10;
 
+  bool sparse_rows = false;  // every row has at most two non-zeros (sp_idx / sp_val valid)
+  // ax = A x, row by row with one register accumulator (same summation order over k as a
+  // column-oriented product).
+  const auto compute_ax = [&]() noexcept {
+    if (sparse_rows) {
+      for (int j = 0; j < m; ++j) ax[j] = sp_val[j][0] * x[sp_idx[j][0]] + sp_val[j][1] * x[sp_idx[j][1]];
+      return;
+    }
+    for (int j = 0; j < m; ++j) {
+      double acc = 0.0;
+      for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
+      ax[j] = acc;
+    }
+  };
   const auto finish = [&](Status status, int q) noexcept {
     // Multipliers in the qp-format.md convention: lambda = -side * u.
     for (int i = 0; i < q; ++i) {
@@ -247,28 +343,24 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       }
     }
     for (int i = 0; i < n; ++i) res.x[i] = x[i];
-    for (int c = 0; c < nc; ++c) {
-      Activity a = Activity::inactive;
-      if (pos[c] >= 0)
-        a = lo[c] == hi[c] ? Activity::equality : (sd[pos[c]] > 0 ? Activity::lower : Activity::upper);
+    // Activities: all inactive, then the q active ones.
+    std::fill_n(res.activity_variable.begin(), n, Activity::inactive);
+    std::fill_n(res.activity_constraint.begin(), m, Activity::inactive);
+    for (int i = 0; i < q; ++i) {
+      const int c = act[i];
+      const Activity a = lo[c] == hi[c] ? Activity::equality : (sd[i] > 0 ? Activity::lower : Activity::upper);
       if (c < n) {
         res.activity_variable[static_cast<std::size_t>(c)] = a;
       } else {
         res.activity_constraint[static_cast<std::size_t>(c - n)] = a;
       }
+      res.active_set[static_cast<std::size_t>(i)] = c;
     }
     res.active_set_size = q;
-    for (int i = 0; i < q; ++i) res.active_set[static_cast<std::size_t>(i)] = act[i];
     // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility). The absolute
     // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
     // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
-    if (!ax_current) {
-      for (int j = 0; j < m; ++j) {
-        double acc = 0.0;
-        for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
-        ax[j] = acc;
-      }
-    }
+    if (!ax_current) compute_ax();
     double worst_abs = 0.0;
     for (int c = 0; c < nc; ++c) {
       const double value = c < n ? x[c] : ax[c - n];
@@ -279,7 +371,11 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     if (!(worst_abs <= st.feasibility_tolerance)) {
       for (int j = 0; j < m; ++j) {
         double acc = 0.0;
-        for (int k = 0; k < n; ++k) acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
+        if (sparse_rows) {
+          acc = std::abs(sp_val[j][0]) * std::abs(x[sp_idx[j][0]]) + std::abs(sp_val[j][1]) * std::abs(x[sp_idx[j][1]]);
+        } else {
+          for (int k = 0; k < n; ++k) acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
+        }
         sax[j] = acc;
       }
       for (int c = 0; c < nc; ++c) {
@@ -310,6 +406,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // --- 1. Bounds (|v| >= 1e20 is infinite) and row norms.
   bool contradictory = false;
   bool nan_bound = false;
+  bool any_equality = false;
   for (int i = 0; i < n; ++i) {
     lo[i] = clean_lower(problem.variable_lower[i]);
     hi[i] = clean_upper(problem.variable_upper[i]);
@@ -320,20 +417,41 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     hi[n + j] = clean_upper(problem.constraint_upper[j]);
     pos[n + j] = -1;
   }
+  // NaN / contradictory bounds and equalities in one branch-free pass.
+  for (int c = 0; c < nc; ++c) {
+    nan_bound |= std::isnan(lo[c]) | std::isnan(hi[c]);
+    contradictory |= lo[c] > hi[c];
+    any_equality |= lo[c] == hi[c];
+  }
   // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
   // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
   // norm2 holds ||a_j||_2^2; inv_norm2 is 1 / ||a_j||_2, formed on the row's first violation.
+  int max_nnz = 0;
   for (int j = 0; j < m; ++j) {
     double s1 = 0.0;
     double s2 = 0.0;
+    int nnz = 0;
+    sp_idx[j][0] = 0;
+    sp_idx[j][1] = 0;
+    sp_val[j][0] = 0.0;
+    sp_val[j][1] = 0.0;
     for (int k = 0; k < n; ++k) {
       const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
       s1 += std::abs(a);
       s2 += a * a;
+      if (a != 0.0) {
+        if (nnz < 2) {
+          sp_idx[j][nnz] = k;
+          sp_val[j][nnz] = a;
+        }
+        ++nnz;
+      }
     }
+    max_nnz = std::max(max_nnz, nnz);
     norm1[j] = s1;
     norm2[j] = s2;
   }
+  sparse_rows = max_nnz <= 2;
   for (int j = 0; j < m; ++j) {
     if (norm2[j] == 0.0) {
       // A zero row constrains nothing but itself: lA <= 0 <= uA.
@@ -342,10 +460,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
   }
   for (int j = 0; j < m; ++j) inv_norm2[j] = -1.0;  // 1 / ||a_j||_2 not formed yet
-  for (int c = 0; c < nc; ++c) {
-    if (std::isnan(lo[c]) || std::isnan(hi[c])) nan_bound = true;
-    if (lo[c] > hi[c]) contradictory = true;
-  }
 
   // --- 2. Factorisation of H (reused when unchanged).
   if (hessian == Hessian::changed || factor_n_ != n) {
@@ -374,6 +488,16 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       return s * x[c];
     }
     const int row = c - n;
+    if (sparse_rows) {
+      // d = J' n from the rows of J at the (at most two) non-zeros: the same two products,
+      // summed in the same order, as the dense dot products (the others are exact zeros).
+      const int i0 = sp_idx[row][0];
+      const int i1 = sp_idx[row][1];
+      const double p0 = s * sp_val[row][0];
+      const double p1 = s * sp_val[row][1];
+      for (int j = 0; j < n; ++j) d[j] = J[i0 + j * n] * p0 + J[i1 + j * n] * p1;
+      return p0 * x[i0] + p1 * x[i1];
+    }
     for (int k = 0; k < n; ++k) np[k] = s * A[row + k * m];
     for (int j = 0; j < n; ++j) d[j] = dot<N>(J + j * n, np, n);
     return dot<N>(np, x, n);
@@ -385,12 +509,19 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double a = d[j - 1];
       const double bb = d[j];
       if (bb == 0.0) continue;
+      d[j] = 0.0;
+      if (a == 0.0) {
+        // The rotation with c = 0, s = sign(bb) is a signed swap (exact; about 70 % of the
+        // rotations of a cold start, where J = L^-T is still triangular in the leading part).
+        d[j - 1] = std::abs(bb);
+        swap_columns<N>(bb > 0.0, J + (j - 1) * n, J + j * n, n);
+        continue;
+      }
       const double h = std::sqrt(a * a + bb * bb);
       const double ih = 1.0 / h;
       const double cs = a * ih;
       const double sn = bb * ih;
       d[j - 1] = h;
-      d[j] = 0.0;
       rotate<N>(cs, sn, J + (j - 1) * n, J + j * n, n);
     }
     double* rc = R + q * n;
@@ -480,7 +611,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       }
     }
   }
-  if (!contradictory) {
+  if (!contradictory && any_equality) {
     for (int c = 0; c < nc; ++c) {
       if (pos[c] == -1 && is_equality(c) && std::isfinite(lo[c])) force(c, +1);
     }
@@ -523,13 +654,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
     double xinf = 0.0;
     for (int k = 0; k < n; ++k) xinf = std::max(xinf, std::abs(x[k]));
-    // Row by row with one register accumulator each (same summation order over k as a
-    // column-oriented product, so the same values; no store-to-load chain through memory).
-    for (int j = 0; j < m; ++j) {
-      double acc = 0.0;
-      for (int k = 0; k < n; ++k) acc += A[j + static_cast<std::ptrdiff_t>(k) * m] * x[k];
-      ax[j] = acc;
-    }
+    compute_ax();
     ax_current = true;
     int p = -1;
     int pside = 0;
@@ -606,8 +731,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       ++it;
       ++res.iterations;
       if (!dependent) {
-        for (int i = 0; i < n; ++i) z[i] = 0.0;
-        for (int j = q; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
+        // z = J2 d2 (not dependent, so q < n); 0 + y = y, so starting from the first term
+        // gives the same values as starting from zero.
+        for (int i = 0; i < n; ++i) z[i] = d[q] * J[i + q * n];
+        for (int j = q + 1; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
         axpy<N>(t, z, x, n);
         ax_current = false;
       }
