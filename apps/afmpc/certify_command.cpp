@@ -144,15 +144,9 @@ int certify_scenario(const CertifyOptions& options) {
       throw io::ConfigError(options.scenario +
                             ": no MPC controller to certify (certify applies to the MPC family)");
   } else {
-    for (const std::string& label : options.controllers) {
-      const ControllerSpec* spec = scenario.find_controller(label);
-      if (spec == nullptr) {
-        std::string labels;
-        for (const ControllerSpec& s : scenario.controllers) labels += (labels.empty() ? "" : ", ") + s.label;
-        throw io::ConfigError("--controller: unknown label '" + label + "'; the scenario has: " + labels);
-      }
+    for (const ControllerSpec* spec : scenario.select_controllers(options.controllers)) {
       if (spec->kind == ControllerKind::pid)
-        throw io::ConfigError("--controller: '" + label +
+        throw io::ConfigError("--controller: '" + spec->label +
                               "' is a PID controller; certify applies to the MPC family");
       specs.push_back(spec);
     }

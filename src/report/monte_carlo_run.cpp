@@ -96,23 +96,7 @@ MonteCarloPlan plan_monte_carlo(const Scenario& scenario, const MonteCarloOption
   if (options.jobs < 0)
     throw ParameterError("jobs", ">= 0 (0: every core)", "got " + std::to_string(options.jobs));
   plan.seed = options.seed_given ? options.seed : scenario.seed;
-  for (const std::string& label : options.controllers) {
-    const ControllerSpec* spec = scenario.find_controller(label);
-    if (spec == nullptr) {
-      std::string known;
-      for (const ControllerSpec& c : scenario.controllers) known += (known.empty() ? "" : ", ") + c.label;
-      throw ParameterError("controller", "one of " + known,
-                           "'" + label + "' is not a controller of " + scenario.name);
-    }
-    plan.controllers.push_back(spec);
-  }
-  // In the scenario's order, whatever the order on the command line.
-  std::sort(plan.controllers.begin(), plan.controllers.end());
-  plan.controllers.erase(std::unique(plan.controllers.begin(), plan.controllers.end()),
-                         plan.controllers.end());
-  if (options.controllers.empty()) {
-    for (const ControllerSpec& c : scenario.controllers) plan.controllers.push_back(&c);
-  }
+  plan.controllers = scenario.select_controllers(options.controllers);  // scenario order, each once
   Scenario effective = scenario;
   effective.seed = plan.seed;
   effective.monte_carlo.draws = plan.draws;

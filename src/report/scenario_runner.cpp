@@ -8,20 +8,7 @@ namespace afmpc {
 
 std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vector<std::string>& labels,
                                         QpSink* qp_sink) {
-  std::vector<const ControllerSpec*> selected;
-  for (const std::string& label : labels) {
-    const ControllerSpec* spec = scenario.find_controller(label);
-    if (spec == nullptr) {
-      std::string known;
-      for (const ControllerSpec& c : scenario.controllers) known += (known.empty() ? "" : ", ") + c.label;
-      throw ParameterError("controller", "one of " + known,
-                           "'" + label + "' is not a controller of " + scenario.name);
-    }
-    selected.push_back(spec);
-  }
-  if (labels.empty()) {
-    for (const ControllerSpec& c : scenario.controllers) selected.push_back(&c);
-  }
+  const std::vector<const ControllerSpec*> selected = scenario.select_controllers(labels);
   const ClosedLoopSetup setup = closed_loop_setup(scenario);
   const InputBounds bounds = input_bounds(scenario.nominal);
   std::vector<io::RunRecord> runs;

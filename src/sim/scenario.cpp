@@ -1,5 +1,6 @@
 #include "afmpc/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -119,6 +120,23 @@ void Scenario::validate() const {
       throw e.nested_in(prefix + (c.kind == ControllerKind::pid ? ".pid" : ".mpc"));
     }
   }
+}
+
+std::vector<const ControllerSpec*> Scenario::select_controllers(
+    const std::vector<std::string>& labels) const {
+  std::vector<const ControllerSpec*> selected;
+  for (const ControllerSpec& c : controllers) {
+    if (labels.empty() || std::find(labels.begin(), labels.end(), c.label) != labels.end())
+      selected.push_back(&c);
+  }
+  for (const std::string& label : labels) {
+    if (find_controller(label) == nullptr) {
+      std::string known;
+      for (const ControllerSpec& c : controllers) known += (known.empty() ? "" : ", ") + c.label;
+      throw ParameterError("controller", "one of " + known, "'" + label + "' is not a controller of " + name);
+    }
+  }
+  return selected;
 }
 
 const ControllerSpec* Scenario::find_controller(const std::string& label) const {

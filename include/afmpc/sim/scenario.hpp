@@ -49,6 +49,11 @@ struct Scenario {
   void validate() const;
   /// The controller with this label, or nullptr.
   [[nodiscard]] const ControllerSpec* find_controller(const std::string& label) const;
+  /// The controllers with these labels, in the scenario's order and each once; all of them when
+  /// `labels` is empty. Throws ParameterError("controller", "one of <labels>", ...) for a label the
+  /// scenario does not have.
+  [[nodiscard]] std::vector<const ControllerSpec*> select_controllers(
+      const std::vector<std::string>& labels) const;
 };
 
 }  // namespace afmpc
