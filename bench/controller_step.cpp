@@ -30,6 +30,7 @@
 #include "afmpc/pid/pid_controller.hpp"
 #include "afmpc/qp/solver.hpp"
 #include "afmpc/sim/closed_loop.hpp"
+#include "afmpc/sim/scenario.hpp"
 
 namespace {
 
@@ -39,35 +40,18 @@ using Clock = std::chrono::steady_clock;
 constexpr double kTs = 0.2;
 constexpr int kPreview = 21;  // 1 + largest Np
 
-enum class Kind { pid, mpc, fuzzy_mpc, afmpc, do_afmpc };
+using Kind = ControllerKind;
 
-const char* kind_name(Kind k) {
-  switch (k) {
-    case Kind::pid:
-      return "pid";
-    case Kind::mpc:
-      return "mpc";
-    case Kind::fuzzy_mpc:
-      return "fuzzy-mpc";
-    case Kind::afmpc:
-      return "afmpc";
-    case Kind::do_afmpc:
-      return "do-afmpc";
-  }
-  return "?";
-}
+const char* kind_name(Kind k) { return controller_kind_name(k); }
 
 /// np > 0: that horizon for ever; np = 0: the SCENARIOS.md preset horizon.
 MpcConfig config_of(Kind kind, int np) {
-  MpcConfig c;
-  c.model = kind == Kind::mpc ? PredictionModel::hover : PredictionModel::fuzzy;
-  const bool adaptive = kind == Kind::afmpc || kind == Kind::do_afmpc;
-  c.horizon.rule = adaptive ? HorizonRule::adaptive : HorizonRule::fixed;
+  MpcConfig c = mpc_preset(kind);
+  const bool adaptive = c.horizon.rule == HorizonRule::adaptive;
   if (np > 0) {
     c.horizon.initial = np;
     if (adaptive) c.horizon.minimum = c.horizon.maximum = np;
   }
-  if (kind == Kind::do_afmpc) c.observer = ObserverConfig{};
   return c;
 }
 

@@ -127,8 +127,8 @@ State read_state(const Field& f) {
 
 void read_monte_carlo(const Field& f, MonteCarloConfig& mc) {
   if (!f.defined()) return;
-  f.expect_map({"draws", "inertia_scale", "mass_scale", "disturbance_amplitude_scale", "disturbance_phase_rad",
-                "initial_state"});
+  f.expect_map({"draws", "inertia_scale", "mass_scale", "disturbance_amplitude_scale",
+                "disturbance_phase_rad", "initial_state"});
   if (const Field c = f.child("draws"); c.defined())
     mc.draws = c.as_int(1, static_cast<int>(MonteCarloConfig::kMaxDraws));
   if (const Field c = f.child("inertia_scale"); c.defined()) mc.inertia_scale = read_range(c);
@@ -248,16 +248,6 @@ ControllerKind kind_from_name(const Field& f) {
   return ControllerKind::do_afmpc;
 }
 
-/// The preset of a kind (SCENARIOS.md "Controllers"): model, horizon rule and observer.
-MpcConfig preset(ControllerKind kind) {
-  MpcConfig m;
-  m.model = kind == ControllerKind::mpc ? PredictionModel::hover : PredictionModel::fuzzy;
-  m.horizon.rule = (kind == ControllerKind::afmpc || kind == ControllerKind::do_afmpc) ? HorizonRule::adaptive
-                                                                                       : HorizonRule::fixed;
-  if (kind == ControllerKind::do_afmpc) m.observer = ObserverConfig{};
-  return m;
-}
-
 struct ParsedScenario {
   Scenario scenario;
   std::vector<Field> controller_fields;  // layered view per controller (entry, shared blocks)
@@ -289,7 +279,7 @@ ControllerSpec read_controller(const Field& entry, const Field& shared_pid, cons
     layered_out.push_back(Field::over(entry_pid, shared_pid));
   } else {
     if (entry_pid.defined()) entry_pid.fail("pid settings do not apply to an MPC controller");
-    spec.mpc = preset(spec.kind);
+    spec.mpc = mpc_preset(spec.kind);
     // The shared block first, then the entry's overrides on top.
     if (shared_mpc.defined()) read_mpc(shared_mpc, spec.mpc, spec.kind, false);
     if (entry_mpc.defined()) read_mpc(entry_mpc, spec.mpc, spec.kind, true);
@@ -456,7 +446,7 @@ ParsedScenario parse_root(const Field& root) {
     read_pid(shared_pid, unused);
   }
   if (shared_mpc.defined()) {
-    MpcConfig unused = preset(ControllerKind::do_afmpc);
+    MpcConfig unused = mpc_preset(ControllerKind::do_afmpc);
     read_mpc(shared_mpc, unused, ControllerKind::do_afmpc, false);
   }
   const Field controllers = root.child("controllers");

@@ -54,6 +54,15 @@ const char* controller_kind_name(ControllerKind kind) {
   return "?";
 }
 
+MpcConfig mpc_preset(ControllerKind kind) {
+  MpcConfig m;
+  m.model = kind == ControllerKind::mpc ? PredictionModel::hover : PredictionModel::fuzzy;
+  const bool adaptive = kind == ControllerKind::afmpc || kind == ControllerKind::do_afmpc;
+  m.horizon.rule = adaptive ? HorizonRule::adaptive : HorizonRule::fixed;
+  if (kind == ControllerKind::do_afmpc) m.observer = ObserverConfig{};
+  return m;
+}
+
 void Scenario::validate() const {
   require_positive("sample_time_s", sample_time_s);
   require_positive("duration_s", duration_s);

@@ -16,6 +16,7 @@
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/sim/closed_loop.hpp"
+#include "afmpc/sim/scenario.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace afmpc {
@@ -24,33 +25,15 @@ namespace {
 constexpr double kTs = 0.2;           // paper §5 sample time [s]
 constexpr double kLimitSlack = 1e-9;  // bound / rate-limit tolerance [N m]
 
-enum class Preset { mpc, fuzzy_mpc, afmpc, do_afmpc };
+using Preset = ControllerKind;
 constexpr Preset kPresets[] = {Preset::mpc, Preset::fuzzy_mpc, Preset::afmpc, Preset::do_afmpc};
 
-const char* preset_name(Preset p) {
-  switch (p) {
-    case Preset::mpc:
-      return "mpc";
-    case Preset::fuzzy_mpc:
-      return "fuzzy-mpc";
-    case Preset::afmpc:
-      return "afmpc";
-    case Preset::do_afmpc:
-      return "do-afmpc";
-  }
-  return "?";
-}
+const char* preset_name(Preset p) { return controller_kind_name(p); }
 
 /// SCENARIOS.md "Controllers": the preset of each MPC kind on the shared settings.
 MpcConfig preset(Preset p, Compensation compensation = Compensation::paper) {
-  MpcConfig c;
-  c.model = p == Preset::mpc ? PredictionModel::hover : PredictionModel::fuzzy;
-  c.horizon.rule = (p == Preset::afmpc || p == Preset::do_afmpc) ? HorizonRule::adaptive : HorizonRule::fixed;
-  if (p == Preset::do_afmpc) {
-    ObserverConfig o;
-    o.compensation = compensation;
-    c.observer = o;
-  }
+  MpcConfig c = mpc_preset(p);
+  if (c.observer) c.observer->compensation = compensation;
   return c;
 }
 

@@ -21,6 +21,11 @@ enum class ControllerKind { pid, mpc, fuzzy_mpc, afmpc, do_afmpc };
 /// "pid", "mpc", "fuzzy-mpc", "afmpc", "do-afmpc".
 const char* controller_kind_name(ControllerKind kind);
 
+/// The MPC configuration a kind stands for (SCENARIOS.md "Controllers"), on default shared settings:
+/// mpc = hover model + fixed Np; fuzzy-mpc = T-S + fixed; afmpc = T-S + adaptive; do-afmpc = afmpc +
+/// observer. For pid it is the afmpc preset (unused).
+MpcConfig mpc_preset(ControllerKind kind);
+
 /// One controller of a scenario, fully resolved (preset + shared block + entry overrides).
 struct ControllerSpec {
   std::string label;  ///< unique within the scenario; the preset name unless the entry gives one
