@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "afmpc/io/run_output.hpp"
@@ -25,6 +27,7 @@ std::string preamble(const std::string& svg, int panels, const std::string& titl
   return fmt::format(
       "set terminal svg size 900,{} dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
       "set output '{}'\nset datafile separator ','\nset key outside right top box\nset grid\n"
+      "set lmargin at screen 0.09\nset rmargin at screen 0.72\n"
       "set multiplot layout {},1 title '{}'\n",
       260 * panels + 40, svg, panels, title);
 }
@@ -68,10 +71,20 @@ std::vector<PlotScript> experiment_plot_scripts(const ExperimentResult& e, const
     std::string s = preamble(svg, 3, id + ": applied torque");
     for (int c = 0; c < 3; ++c) {
       const double b = bounds.upper(c);
-      s += fmt::format("set ylabel '{} [N m]'\nset xlabel 'time [s]'\nset yrange [{}:{}]\nplot ",
-                       kTorqueNames[c], -1.15 * b, 1.15 * b);
-      s += fmt::format(
-          "{} with lines dt 3 lc rgb 'red' title 'bound', {} with lines dt 3 lc rgb 'red' notitle", b, -b);
+      // Zoom on the torques when they stay far inside the bounds; the bounds are then in the label.
+      double peak = 0.0;
+      for (const io::RunRecord& r : e.runs) {
+        for (const TrajectorySample& k : r.trajectory.samples) peak = std::max(peak, std::abs(k.applied(c)));
+      }
+      const bool zoom = peak < 0.3 * b;
+      const double range = zoom ? std::max(1.2 * peak, 1e-3 * b) : 1.15 * b;
+      s += fmt::format("set ylabel '{} [N m]{}'\nset xlabel 'time [s]'\nset yrange [{}:{}]\nplot ",
+                       kTorqueNames[c], zoom ? fmt::format(" (bounds ±{:.3g})", b) : "", -range, range);
+      s += zoom
+               ? fmt::format("0 with lines lc rgb 'gray' notitle")
+               : fmt::format(
+                     "{} with lines dt 3 lc rgb 'red' title 'bound', {} with lines dt 3 lc rgb 'red' notitle",
+                     b, -b);
       for (const io::RunRecord& r : e.runs) {
         s += fmt::format(", '{}{}.csv' every ::1 using {}:{} with steps lw 1.2 title '{}'", prefix,
                          r.spec->label, kTime, kApplied[c], r.spec->label);
@@ -79,7 +92,10 @@ std::vector<PlotScript> experiment_plot_scripts(const ExperimentResult& e, const
       s += c == 0 ? "\nunset key\n" : "\n";
     }
     s += "unset multiplot\n";
-    scripts.push_back({{svg, id + ": applied (saturated, held) torques with the input bounds [N m]."}, s});
+    scripts.push_back(
+        {{svg, id + ": applied (saturated, held) torques [N m]; the input bounds are drawn, or given in "
+                    "the axis label where the torques stay far inside them."},
+         s});
   }
   // Np(t) of the adaptive controllers.
   std::vector<const io::RunRecord*> adaptive;

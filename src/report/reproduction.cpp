@@ -221,7 +221,12 @@ std::string reproduction_report(const std::vector<ExperimentResult>& experiments
       "tuned; "
       "ratio = ours / paper. Each experiment's folder holds its resolved scenario (`scenario.resolved.yaml`, "
       "every "
-      "setting spelled out), one CSV per run, and the plots.\n\n",
+      "setting spelled out), one CSV per run, and the plots.\n\n"
+      "Defaults (SCENARIOS.md): local models discretised by exact zero-order hold, adaptive horizon kept in "
+      "[Nc, 20], observer in increment form with Lambda = 0.5 I and the paper's add-after compensation. Rows "
+      "labelled pid, mpc, afmpc, do-afmpc (and fuzzy-mpc-NpX in E1) are the paper's comparators; every other "
+      "row "
+      "is a variant that changes one of those choices (its label says which) and decides no claim.\n\n",
       kVersion, kGitCommit);
   for (const ExperimentResult& e : experiments) {
     const QuadrotorParams& n = e.scenario.nominal;
