@@ -94,8 +94,15 @@ std::vector<qp::Problem> read_qp_string(std::string_view text, std::string_view 
     if (n < 1) fail(source, record, "n = " + std::to_string(n) + " must be >= 1");
     if (m < 0) fail(source, record, "m = " + std::to_string(m) + " must be >= 0");
     i += 2;
-    const std::size_t expected = static_cast<std::size_t>(n * n + n + m * n + 2 * m + 2 * n);
     const std::size_t found = end - i;
+    // A record holds at least n^2 >= n and 2 m numbers, so n, m > found cannot match; checking
+    // first keeps n * n below overflow (n = 3037000500 made it signed-overflow UB).
+    if (static_cast<std::size_t>(n) > found || static_cast<std::size_t>(m) > found) {
+      fail(source, record,
+           "wrong count of numbers: n = " + std::to_string(n) + ", m = " + std::to_string(m) +
+               " need more than the " + std::to_string(found) + " found");
+    }
+    const std::size_t expected = static_cast<std::size_t>(n * n + n + m * n + 2 * m + 2 * n);
     if (found != expected) {
       fail(source, record,
            "wrong count of numbers: expected " + std::to_string(expected) + ", found " +
