@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <memory>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -488,12 +490,16 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<Over
   if (ec || !std::filesystem::exists(status)) throw ConfigError(file.string() + ": no such file");
   if (std::filesystem::is_directory(status))
     throw ConfigError(file.string() + ": is a directory, expected a scenario file");
-  std::ifstream in(file, std::ios::binary);
+  // stdio rather than an ifstream: a read error (EIO) must not look like the end of the file,
+  // which `ostream << rdbuf()` reports the same way (a failing read passed as "the file is empty").
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
   if (!in) throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
-  return parse_scenario(text.str(), file.string(), overrides);
+  std::string text;
+  char buffer[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) text.append(buffer, got);
+  if (std::ferror(in.get()) != 0) throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
+  return parse_scenario(text, file.string(), overrides);
 }
 
 // ---- writer -------------------------------------------------------------------------------
