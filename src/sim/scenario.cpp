@@ -29,7 +29,7 @@ void validate_signal(const VectorSignal& signal, const std::string& name,
         if (!std::isfinite(v)) throw ParameterError(field, "finite numbers", "got " + format_number(v));
       }
       if (t.kind == SignalTerm::Kind::sine && t.frequency_hz < 0.0) {
-        throw ParameterError(field + ".frequency_hz", ">= 0", "got " + format_number(t.frequency_hz));
+        throw ParameterError(field + ".sine.frequency_hz", ">= 0", "got " + format_number(t.frequency_hz));
       }
     }
   }
