@@ -7,10 +7,15 @@
 namespace afmpc {
 namespace {
 
+// No parameter of a vehicle this model describes comes near 1e6 in SI units; beyond it the
+// derived quantities (k_T l omega^2 torque bounds, PID gains ~ J/ts^3) overflow to Inf.
+constexpr double kLargestParameter = 1e6;
+
 void require_positive(const char* field, double value) {
   if (!std::isfinite(value) || value <= 0.0) {
     throw ParameterError(field, "> 0 and finite", "got " + format_number(value));
   }
+  if (value > kLargestParameter) throw ParameterError(field, "<= 1e6 [SI units]", "got " + format_number(value));
 }
 
 }  // namespace
@@ -28,6 +33,9 @@ void QuadrotorParams::validate() const {
   if (!std::isfinite(omega_max) || omega_max <= omega_min) {
     throw ParameterError("omega_max", "> omega_min (" + format_number(omega_min) + ") and finite",
                          "got " + format_number(omega_max));
+  }
+  if (omega_max > kLargestParameter) {
+    throw ParameterError("omega_max", "<= 1e6 [SI units]", "got " + format_number(omega_max));
   }
 }
 

@@ -57,6 +57,10 @@ void Scenario::validate() const {
   require_positive("sample_time_s", sample_time_s);
   require_positive("duration_s", duration_s);
   require_positive("integration_step_s", integration_step_s);
+  // Below 1 us the plant integration of even a short run takes hours (1e-300 never finishes).
+  if (integration_step_s < 1e-6) {
+    throw ParameterError("integration_step_s", ">= 1e-6 s", "got " + format_number(integration_step_s));
+  }
   if (integration_step_s > sample_time_s || !is_multiple(sample_time_s, integration_step_s)) {
     throw ParameterError("integration_step_s",
                          "<= sample_time_s (" + format_number(sample_time_s) + ") and dividing it exactly",
