@@ -74,6 +74,11 @@ int run(const RunOptions& options) {
           "--dump-qp: select exactly one controller with --controller (the file holds one run's QPs)");
     }
     const ControllerSpec* spec = scenario.find_controller(options.controllers.front());
+    if (spec == nullptr) {
+      // Reject an unknown label before the dump file is created (run_scenario would only
+      // reject it after QpFileSink had opened the file, leaving an empty dump behind).
+      (void)run_scenario(scenario, options.controllers, nullptr);
+    }
     if (spec != nullptr && spec->kind == ControllerKind::pid) {
       throw io::ConfigError("--dump-qp: controller '" + spec->label +
                             "' is a PID controller and solves no QP");
