@@ -1,9 +1,14 @@
 // afmpc command-line tool: thin subcommands over the library.
 #include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstring>
 #include <exception>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "afmpc/io/config_error.hpp"
+#include "afmpc/io/run_output.hpp"
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/version.hpp"
 #include "exit_codes.hpp"
@@ -11,8 +16,32 @@
 #include "reproduce_command.hpp"
 #include "run_command.hpp"
 
+namespace {
+
+/// SIGINT/SIGTERM: remove the temporary of a result file being written (every result file is
+/// written to a temporary and renamed, so the files already present are complete), then exit
+/// with 128 + signal (130, 143). Only async-signal-safe calls.
+extern "C" void on_interrupt(int signal_number) {
+  if (const char* pending = afmpc::io::pending_atomic_write(); pending != nullptr) ::unlink(pending);
+  static const char kMessage[] = "afmpc: interrupted; no partial result file left\n";
+  [[maybe_unused]] const ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  ::_exit(128 + signal_number);
+}
+
+void install_interrupt_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  sigaddset(&action.sa_mask, SIGINT);
+  sigaddset(&action.sa_mask, SIGTERM);
+  for (const int signal_number : {SIGINT, SIGTERM}) ::sigaction(signal_number, &action, nullptr);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace afmpc::cli;
+  install_interrupt_handlers();
   CLI::App app{"afmpc: disturbance-observer-based adaptive fuzzy MPC for quadrotor attitude control"};
   app.set_version_flag("--version", std::string("afmpc ") + afmpc::kVersion);
   app.require_subcommand(1);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -166,8 +167,31 @@ std::string scenario_metrics_json(const Scenario& scenario, const std::vector<Ru
   return j.dump(2) + "\n";
 }
 
+namespace {
+// The temporary being written; published only once its name is complete (see the header).
+std::atomic<const char*> g_pending_write{nullptr};
+static_assert(std::atomic<const char*>::is_always_lock_free);
+
+/// Publishes the name for the lifetime of the guard.
+class PendingWrite {
+ public:
+  explicit PendingWrite(const std::filesystem::path& temporary) : name_(temporary.string()) {
+    g_pending_write.store(name_.c_str());
+  }
+  ~PendingWrite() { g_pending_write.store(nullptr); }
+  PendingWrite(const PendingWrite&) = delete;
+  PendingWrite& operator=(const PendingWrite&) = delete;
+
+ private:
+  std::string name_;
+};
+}  // namespace
+
+const char* pending_atomic_write() noexcept { return g_pending_write.load(); }
+
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path temporary = path.string() + ".tmp." + std::to_string(::getpid());
+  const PendingWrite pending(temporary);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path.string() + ": cannot be written: " + std::strerror(errno));

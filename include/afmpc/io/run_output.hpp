@@ -39,7 +39,14 @@ std::string timing_json(const Scenario& scenario, const std::vector<RunRecord>& 
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so a
 /// reader never sees a truncated file. Throws std::runtime_error naming the path on failure.
+/// The temporary is named "<path>.tmp.<pid>"; while it exists, pending_atomic_write() names it.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+/// The temporary file of the write_file_atomically call in progress, or nullptr when none.
+/// Async-signal-safe (one lock-free atomic load), so a signal handler can unlink(2) it before
+/// _exit(2) and leave no partial file behind. Tracks one write at a time: callers that write
+/// from several threads at once must not rely on it.
+const char* pending_atomic_write() noexcept;
 
 /// Text name of a SolveStatus ("optimal", "iteration_limit", ...).
 const char* solve_status_name(SolveStatus status);
