@@ -27,3 +27,8 @@ foreach(dir ${AFMPC_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# The cli tests run the built afmpc binary (AFMPC_CLI_PATH): build it first.
+if(TARGET afmpc_test_cli AND TARGET afmpc_cli)
+  add_dependencies(afmpc_test_cli afmpc_cli)
+endif()
