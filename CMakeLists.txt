@@ -15,6 +15,7 @@ option(AFMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(AFMPC_BUILD_APPS "Build the afmpc command-line tool" ON)
 option(AFMPC_WERROR "Treat warnings in the project's own code as errors" ON)
 option(AFMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AFMPC_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -65,6 +66,10 @@ endif()
 
 if(AFMPC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(AFMPC_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Install and export the CMake package afmpc::afmpc.

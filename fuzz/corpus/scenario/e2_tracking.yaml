@@ -1,0 +1,35 @@
+# E2 - tracking under ideal conditions (paper 5.2; SCENARIOS.md "E2").
+name: E2-tracking
+description: Sinusoidal attitude references from rest, nominal plant, no disturbance.
+sample_time_s: 0.2
+duration_s: 40
+integration_step_s: 0.001
+initial_state: [0, 0, 0, 0, 0, 0]
+reference:
+  phi:   {sine: {amplitude: 0.3, frequency_hz: 0.1}}                              # 0.3 sin(0.2 pi t)
+  theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)
+  psi:   {sine: {amplitude: 0.3, frequency_hz: 0.05}}                             # 0.3 sin(0.1 pi t)
+controllers:
+  - pid
+  - mpc
+  - afmpc
+  - do-afmpc
+  # Variants (not tuned; docs/paper-notes.md): fixed-Np fuzzy MPC, Euler models, literal horizon.
+  - {type: fuzzy-mpc, label: fuzzy-mpc-Np10, mpc: {horizon: {initial: 10}}}
+  - {type: afmpc, label: afmpc-euler, mpc: {fuzzy: {discretisation: euler}}}
+  - {type: afmpc, label: afmpc-literal-horizon, mpc: {horizon: {rule: adaptive_unbounded}}}
+# Shared settings of SCENARIOS.md "Controllers (shared settings)".
+pid:
+  closed_loop_pole: 0.6
+mpc:
+  output_weight: [1, 1, 1]
+  input_weight: [0.1, 0.1, 0.1]
+  control_horizon: 3
+  rate_limit_fraction: 0.5
+  fuzzy:
+    phi_points_rad: [-0.5, 0, 0.5]
+    theta_points_rad: [-0.5, 0, 0.5]
+    sigma_rad: 0.25
+    discretisation: zoh
+  horizon: {initial: 10, minimum: 3, maximum: 20, threshold_rad: 0.01, alpha: 1}
+  observer: {lambda: [0.5, 0.5, 0.5], compensation: paper}

@@ -1,0 +1,31 @@
+# E4 - robustness to model uncertainty, corner case (paper 5.4; SCENARIOS.md "E4").
+name: E4-uncertainty
+description: E2 references with the plant inertia off by 10 % (Jxx x1.1, Jyy x0.9, Jzz x1.1); controllers keep the nominal values.
+sample_time_s: 0.2
+duration_s: 40
+integration_step_s: 0.001
+initial_state: [0, 0, 0, 0, 0, 0]
+plant:               # the "true" inertias; every other value copies the nominal (paper) table
+  inertia_xx: 0.0319   # 1.1 x 0.029
+  inertia_yy: 0.0261   # 0.9 x 0.029
+  inertia_zz: 0.0605   # 1.1 x 0.055
+reference:
+  phi:   {sine: {amplitude: 0.3, frequency_hz: 0.1}}                              # 0.3 sin(0.2 pi t)
+  theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)
+  psi:   {sine: {amplitude: 0.3, frequency_hz: 0.05}}                             # 0.3 sin(0.1 pi t)
+controllers: [pid, mpc, afmpc, do-afmpc]
+# Shared settings of SCENARIOS.md "Controllers (shared settings)".
+pid:
+  closed_loop_pole: 0.6
+mpc:
+  output_weight: [1, 1, 1]
+  input_weight: [0.1, 0.1, 0.1]
+  control_horizon: 3
+  rate_limit_fraction: 0.5
+  fuzzy:
+    phi_points_rad: [-0.5, 0, 0.5]
+    theta_points_rad: [-0.5, 0, 0.5]
+    sigma_rad: 0.25
+    discretisation: zoh
+  horizon: {initial: 10, minimum: 3, maximum: 20, threshold_rad: 0.01, alpha: 1}
+  observer: {lambda: [0.5, 0.5, 0.5], compensation: paper}

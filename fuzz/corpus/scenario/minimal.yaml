@@ -1,0 +1,3 @@
+name: t
+duration_s: 1
+controllers: [pid]
