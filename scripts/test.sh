@@ -18,5 +18,10 @@ cmake -S "$root/examples/consumer" -B "$build/consumer" -G Ninja -DCMAKE_BUILD_T
 cmake --build "$build/consumer"
 "$build/consumer/afmpc_consumer"
 
+# Sanitizer build + tests, fuzzing, clang-tidy (docs/reliability.md); AFMPC_SKIP_EXTRA=1 skips it.
+if [[ "${AFMPC_SKIP_EXTRA:-0}" != 1 ]]; then
+  bash "$root/scripts/ci-extra.sh"
+fi
+
 # Every test; ctest's summary is the last thing printed.
 ctest --test-dir "$build" --output-on-failure -j2
