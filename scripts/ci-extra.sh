@@ -38,7 +38,7 @@ main() {
     mkdir -p "$work/corpus" "$work/artifacts"
     stamp "fuzz $target for ${fuzz_seconds} s"
     "$build/fuzz/afmpc_fuzz_$target" "$work/corpus" "$root/fuzz/corpus/$target" -max_total_time="$fuzz_seconds" \
-      -max_len=4096 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
+      -max_len=12000 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
       >"$work/log.txt" 2>&1 || {
       tail -n 40 "$work/log.txt"
       echo "ci-extra: fuzz $target FAILED; the input is in $work/artifacts/ - add it to fuzz/regressions/" >&2
