@@ -74,8 +74,10 @@ TEST(QpFormatReader, MissingFileNamesTheFile) {
 }
 
 bool bitwise_equal(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  // An empty matrix has data() == nullptr, which memcmp must not receive even for 0 bytes.
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+         (a.size() == 0 ||
+          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
 }
 
 TEST(QpFormatWriter, RoundTripIsBitwiseExactOnRandomDataWithInfinities) {
