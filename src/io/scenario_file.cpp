@@ -286,7 +286,7 @@ std::vector<std::string> split_key(const std::string& key) {
   return parts;
 }
 
-void apply_override(YAML::Node root, const Override& o) {
+void apply_override(const YAML::Node& root, const Override& o) {
   const std::vector<std::string> parts = split_key(o.key);
   if (parts.empty()) throw ConfigError("--set " + o.key + ": empty key");
   YAML::Node value;

@@ -229,7 +229,7 @@ bool Field::as_bool() const {
 std::string Field::as_string() const { return scalar_text(); }
 
 std::string Field::as_choice(std::initializer_list<const char*> choices) const {
-  const std::string text = scalar_text();
+  std::string text = scalar_text();
   std::vector<std::string> options(choices.begin(), choices.end());
   if (std::find(options.begin(), options.end(), text) != options.end()) return text;
   fail("unknown value '" + text + "' (allowed: " + join(options) + ")" + suggestion(text, options));

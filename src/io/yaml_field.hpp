@@ -28,7 +28,7 @@ class Field {
 
   Field(const Source& source, std::vector<Layer> layers) : source_(&source), layers_(std::move(layers)) {}
   Field(const Source& source, YAML::Node node, std::string path)
-      : Field(source, std::vector<Layer>{{std::move(node), std::move(path)}}) {}
+      : Field(source, std::vector<Layer>{{node, std::move(path)}}) {}
 
   /// The layers of `top` over those of `bottom` (top wins); the undefined ones are dropped.
   static Field over(const Field& top, const Field& bottom);

@@ -101,7 +101,7 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   check_tol(settings.pivot_tolerance, "pivot_tolerance");
 
   const auto n = static_cast<std::size_t>(max_n_);
-  const auto nc = static_cast<std::size_t>(max_n_ + max_m_);
+  const auto nc = static_cast<std::size_t>(max_n_) + static_cast<std::size_t>(max_m_);
   chol_.assign(n * n, 0.0);
   j0_.assign(n * n, 0.0);
   j_.assign(n * n, 0.0);
