@@ -4,7 +4,7 @@
 #  2. the libFuzzer targets of fuzz/ (same build tree), each for FUZZ_SECONDS from fuzz/corpus/;
 #  3. clang-tidy (.clang-tidy) on the library sources.
 # The build tree build/extra is kept between runs, so only the first run compiles everything.
-# Env: FUZZ_SECONDS (default 45) per target, JOBS (default 2), SKIP_TIDY=1 to skip step 3.
+# Env: FUZZ_SECONDS (default 45) per target (0: no fuzzing), JOBS (default 2), SKIP_TIDY=1 to skip step 3.
 set -euo pipefail
 
 # The body is one function, read completely before it runs: editing this file while CI runs it
@@ -34,6 +34,7 @@ main() {
 
   # ---- 2. fuzzing: a scratch corpus seeded from fuzz/corpus/<target>; crashes fail the script
   for target in scenario qp_reader mpc_step; do
+    [[ "$fuzz_seconds" -gt 0 ]] || break  # FUZZ_SECONDS=0 skips fuzzing
     work="$build/fuzz-work/$target"
     mkdir -p "$work/corpus" "$work/artifacts"
     stamp "fuzz $target for ${fuzz_seconds} s"
@@ -70,7 +71,7 @@ main() {
         if clang-tidy-14 -p "$build" --quiet "$1" >"$stamps/${1//\//_}.log" 2>/dev/null; then
           echo "$(sha1sum <"$root/$1" | cut -c1-40)-$context" >"$stamps/${1//\//_}"
         else
-          cat "$stamps/${1//\//_}.log"; exit 255
+          cat "$stamps/${1//\//_}.log"; exit 1
         fi' _ {}) || {
         echo "ci-extra: clang-tidy FAILED" >&2
         exit 1
