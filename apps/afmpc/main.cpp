@@ -1,11 +1,11 @@
 // afmpc command-line tool: thin subcommands over the library.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
-
-#include <unistd.h>
 
 #include "afmpc/io/config_error.hpp"
 #include "afmpc/io/run_output.hpp"

@@ -5,9 +5,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "yaml_field.hpp"
@@ -528,7 +528,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<Over
   char buffer[65536];
   std::size_t got = 0;
   while ((got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) text.append(buffer, got);
-  if (std::ferror(in.get()) != 0) throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
+  if (std::ferror(in.get()) != 0)
+    throw ConfigError(file.string() + ": cannot be read: " + std::strerror(errno));
   return parse_scenario(text, file.string(), overrides);
 }
 

@@ -15,7 +15,8 @@ void require_positive(const char* field, double value) {
   if (!std::isfinite(value) || value <= 0.0) {
     throw ParameterError(field, "> 0 and finite", "got " + format_number(value));
   }
-  if (value > kLargestParameter) throw ParameterError(field, "<= 1e6 [SI units]", "got " + format_number(value));
+  if (value > kLargestParameter)
+    throw ParameterError(field, "<= 1e6 [SI units]", "got " + format_number(value));
 }
 
 }  // namespace

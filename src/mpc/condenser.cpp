@@ -170,7 +170,8 @@ void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon
     for (int b = nu - 2;; --b) {
       write(b - d, b, block);
       if (b - d == 0) break;
-      block.noalias() += markov_.middleRows<3>(3 * (terms + d)).transpose() * q_markov_.middleRows<3>(3 * terms);
+      block.noalias() +=
+          markov_.middleRows<3>(3 * (terms + d)).transpose() * q_markov_.middleRows<3>(3 * terms);
       ++terms;
     }
   }

@@ -1,9 +1,9 @@
 // Issue 7: the afmpc binary rejects bad input with exit code 2 and one exact message, writes
 // nothing when it rejects, is deterministic, and leaves no partial result file when interrupted.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -59,7 +59,8 @@ class Cli : public ::testing::Test {
   }
   /// Runs `afmpc <args>` in the scratch folder through the shell; stdout and stderr captured.
   Outcome run(const std::string& args) {
-    const std::string command = "cd '" + dir_.string() + "' && '" + kCli + "' " + args + " >stdout.txt 2>stderr.txt";
+    const std::string command =
+        "cd '" + dir_.string() + "' && '" + kCli + "' " + args + " >stdout.txt 2>stderr.txt";
     const int status = std::system(command.c_str());
     Outcome o;
     o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -154,7 +155,8 @@ void expect_only_complete_files(const fs::path& dir) {
       std::string line;
       std::getline(lines, line);
       const auto fields = std::count(line.begin(), line.end(), ',');
-      while (std::getline(lines, line)) ASSERT_EQ(std::count(line.begin(), line.end(), ','), fields) << entry.path();
+      while (std::getline(lines, line))
+        ASSERT_EQ(std::count(line.begin(), line.end(), ','), fields) << entry.path();
     }
   }
 }
@@ -168,8 +170,10 @@ int interrupt_after(const fs::path& dir, std::vector<std::string> args, int sign
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (dir / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (dir / "stdout.txt").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir / "stderr.txt").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, kCli.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -185,8 +189,9 @@ TEST_F(Cli, InterruptedRunExits130And143AndLeavesNoPartialFile) {
   // 1e5 s of DO-AFMPC (5e5 samples) runs for minutes: the signal always arrives mid-run.
   for (const auto& [signal_number, code] : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}}) {
     const fs::path out = dir_ / ("out" + std::to_string(signal_number));
-    const int status = interrupt_after(dir_, {"run", (dir_ / "good.yaml").string(), "--set", "duration_s=100000",
-                                              "--controller", "do-afmpc", "--out", out.string()},
+    const int status = interrupt_after(dir_,
+                                       {"run", (dir_ / "good.yaml").string(), "--set", "duration_s=100000",
+                                        "--controller", "do-afmpc", "--out", out.string()},
                                        signal_number, std::chrono::milliseconds(500));
     EXPECT_EQ(status, code);
     EXPECT_EQ(read_text(dir_ / "stderr.txt"), "afmpc: interrupted; no partial result file left\n");

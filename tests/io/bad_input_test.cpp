@@ -71,7 +71,8 @@ const std::vector<BadInput>& table() {
       {"unknown enum value", kMpcHead + "mpc: {fuzzy: {discretisation: tustin}}\n",
        "bad.yaml:4:31: mpc.fuzzy.discretisation: unknown value 'tustin' (allowed: zoh, euler)"},
       {"unknown signal channel", kHead + "reference: {roll: 0.1}\n",
-       "bad.yaml:4:13: reference.roll: unknown key 'roll' (allowed: phi, theta, psi, all); did you mean 'all'?"},
+       "bad.yaml:4:13: reference.roll: unknown key 'roll' (allowed: phi, theta, psi, all); did you mean "
+       "'all'?"},
       // ---- wrong types
       {"duration is text", "name: t\nduration_s: abc\ncontrollers: [pid]\n",
        "bad.yaml:2:13: duration_s: expected a number, got 'abc'"},
@@ -140,7 +141,8 @@ const std::vector<BadInput>& table() {
       {"pid pole 1", kHead + "pid: {closed_loop_pole: 1}\n",
        "bad.yaml:4:25: pid.closed_loop_pole: got 1 (allowed: [0, 1)) (controller 'pid')"},
       {"theta at the singularity", kHead + "initial_state: [0, 0, 1.6, 0, 0, 0]\n",
-       "bad.yaml:4:16: initial_state: theta is 1.6000000000000001 (allowed: |theta| < 1.5 rad (the Euler-angle "
+       "bad.yaml:4:16: initial_state: theta is 1.6000000000000001 (allowed: |theta| < 1.5 rad (the "
+       "Euler-angle "
        "model is singular at pi/2))"},
       {"fuzzy points not increasing", kMpcHead + "mpc: {fuzzy: {phi_points_rad: [0, 0]}}\n",
        "bad.yaml:4:35: mpc.fuzzy.phi_points_rad[1]: got 0 (allowed: > the previous point (0), strictly "
@@ -167,14 +169,19 @@ const std::vector<BadInput>& table() {
       {"integration step 1e-300", kHead + "integration_step_s: 1e-300\n",
        "bad.yaml:4:21: integration_step_s: got 1e-300 (allowed: >= 1e-6 s)"},
       // ---- --set overrides
-      {"--set negative duration", kHead, "--set duration_s: duration_s: got -1 (allowed: > 0 and finite)",
+      {"--set negative duration",
+       kHead,
+       "--set duration_s: duration_s: got -1 (allowed: > 0 and finite)",
        {{"duration_s", "-1"}}},
-      {"--set unknown key", kHead,
+      {"--set unknown key",
+       kHead,
        "--set nominal.mas_kg: nominal.mas_kg: unknown key 'mas_kg' (allowed: mass_kg, arm_length_m, "
        "thrust_coefficient, drag_coefficient, inertia_xx, inertia_yy, inertia_zz, omega_min, omega_max, "
        "gravity); did you mean 'mass_kg'?",
        {{"nominal.mas_kg", "1"}}},
-      {"--set missing element", kHead, "--set controllers[3].label: no element [3] in the file",
+      {"--set missing element",
+       kHead,
+       "--set controllers[3].label: no element [3] in the file",
        {{"controllers[3].label", "x"}}},
       {"--set empty value", kHead, "--set duration_s: empty value", {{"duration_s", ""}}},
   };
@@ -223,7 +230,8 @@ TEST(BadInput, UnreadableFileIsNamed) {
     GTEST_SKIP() << "running as root: chmod 000 does not stop root reading; /proc/self/mem covers a "
                     "failing read in FileSystemProblemsAreNamed";
   }
-  const auto file = std::filesystem::temp_directory_path() / ("afmpc_unreadable_" + std::to_string(::getpid()));
+  const auto file =
+      std::filesystem::temp_directory_path() / ("afmpc_unreadable_" + std::to_string(::getpid()));
   { std::ofstream(file) << kHead; }
   ::chmod(file.c_str(), 0);
   EXPECT_EQ(load_error(file), file.string() + ": cannot be read: Permission denied");

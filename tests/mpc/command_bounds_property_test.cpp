@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <random>
@@ -41,8 +41,8 @@ State random_state(std::mt19937_64& rng) {
   State x;
   const double angle_span = chance(rng, 0.1) ? 3.0 : 1.0;  // mostly near hover, sometimes far
   const double rate_span = chance(rng, 0.05) ? 1e3 : 5.0;  // occasionally absurd rates
-  for (int i = 0; i < kStateDim; ++i) x(i) = (i % 2 == 0) ? uniform(rng, -angle_span, angle_span)
-                                                          : uniform(rng, -rate_span, rate_span);
+  for (int i = 0; i < kStateDim; ++i)
+    x(i) = (i % 2 == 0) ? uniform(rng, -angle_span, angle_span) : uniform(rng, -rate_span, rate_span);
   x(state_index::kTheta) = std::clamp(x(state_index::kTheta), -1.4, 1.4);
   if (chance(rng, 0.03)) x(static_cast<int>(uniform(rng, 0.0, kStateDim))) = non_finite(rng);
   return x;
@@ -113,10 +113,12 @@ TEST(CommandBoundsProperty, EveryCommandIsFiniteBoundedAndRateLimitedUnderRandom
       }
       const State x = random_state(rng);
       const Output r0(uniform(rng, -1.0, 1.0), uniform(rng, -1.0, 1.0), uniform(rng, -1.0, 1.0));
-      for (Output& r : preview) r = chance(rng, 0.5) ? r0 : Output(r0 + Output::Constant(uniform(rng, -0.1, 0.1)));
+      for (Output& r : preview)
+        r = chance(rng, 0.5) ? r0 : Output(r0 + Output::Constant(uniform(rng, -0.1, 0.1)));
       bool bad_reference = false;
       if (chance(rng, 0.01)) {
-        preview[static_cast<std::size_t>(uniform(rng, 0.0, static_cast<double>(preview.size())))](0) = non_finite(rng);
+        preview[static_cast<std::size_t>(uniform(rng, 0.0, static_cast<double>(preview.size())))](0) =
+            non_finite(rng);
         bad_reference = true;
       }
       const Command u = controller->step(x, ReferencePreview(preview));
@@ -124,7 +126,8 @@ TEST(CommandBoundsProperty, EveryCommandIsFiniteBoundedAndRateLimitedUnderRandom
       const bool fault = has_flag(d.flags, StepFlag::non_finite_measurement);
       // THEN: the command is finite and within the bounds, whatever happened.
       ASSERT_TRUE(u.torque.allFinite()) << spec.label << " step " << k;
-      ASSERT_TRUE(bounds.contains(u.torque, kSlack)) << spec.label << " step " << k << ": " << u.torque.transpose();
+      ASSERT_TRUE(bounds.contains(u.torque, kSlack))
+          << spec.label << " step " << k << ": " << u.torque.transpose();
       if (!x.allFinite() || bad_reference) {
         ASSERT_TRUE(fault) << spec.label << " step " << k << ": a non-finite input was not flagged";
         ++tally.non_finite_inputs;
@@ -140,8 +143,9 @@ TEST(CommandBoundsProperty, EveryCommandIsFiniteBoundedAndRateLimitedUnderRandom
           ASSERT_TRUE(bounds.contains(d.optimiser_command, kSlack)) << spec.label << " step " << k;
           // After a reset or a recovery u_prev is 0; otherwise the previous QP step's u_prev.
           const bool fresh = !previous_was_qp || has_flag(d.flags, StepFlag::recovered);
-          const Input u_prev = fresh ? Input::Zero()
-                                     : (rate_on_optimiser ? previous.diagnostics.optimiser_command : previous.torque);
+          const Input u_prev =
+              fresh ? Input::Zero()
+                    : (rate_on_optimiser ? previous.diagnostics.optimiser_command : previous.torque);
           ASSERT_TRUE(((d.optimiser_command - u_prev).cwiseAbs() - limit).maxCoeff() <= kSlack)
               << spec.label << " step " << k << ": u_c " << d.optimiser_command.transpose() << ", u_prev "
               << u_prev.transpose() << ", limit " << limit.transpose();
@@ -164,10 +168,11 @@ TEST(CommandBoundsProperty, EveryCommandIsFiniteBoundedAndRateLimitedUnderRandom
     total.rate_checks += tally.rate_checks;
   }
   EXPECT_GE(total.steps, kTotalSteps);
-  std::printf("[ figures  ] %d random steps over %zu controllers: %d non-finite inputs, %d rate-limit checks, "
-              "%d QP fallbacks\n",
-              total.steps, scenario.controllers.size(), total.non_finite_inputs, total.rate_checks,
-              total.qp_not_optimal);
+  std::printf(
+      "[ figures  ] %d random steps over %zu controllers: %d non-finite inputs, %d rate-limit checks, "
+      "%d QP fallbacks\n",
+      total.steps, scenario.controllers.size(), total.non_finite_inputs, total.rate_checks,
+      total.qp_not_optimal);
 }
 
 }  // namespace

@@ -30,8 +30,9 @@ Written run_and_write(const Scenario& scenario) {
 
 TEST(Determinism, SameScenarioTwiceGivesByteIdenticalCsvAndMetricsJson) {
   // E3 (disturbance: every controller, the observer, the adaptive horizon), shortened for CI.
-  const Scenario scenario = io::load_scenario(std::string(AFMPC_SOURCE_DIR) + "/scenarios/e3_disturbance.yaml",
-                                              {io::parse_override("duration_s=20")});
+  const Scenario scenario =
+      io::load_scenario(std::string(AFMPC_SOURCE_DIR) + "/scenarios/e3_disturbance.yaml",
+                        {io::parse_override("duration_s=20")});
   const Written first = run_and_write(scenario);
   const Written second = run_and_write(scenario);
   ASSERT_EQ(first.csv.size(), scenario.controllers.size());

@@ -107,7 +107,7 @@ class Condenser {
 
  private:
   CondenserConfig config_;
-  std::vector<qp::Problem> problems_;        // index Nu - 1
+  std::vector<qp::Problem> problems_;  // index Nu - 1
   // Markov parameters stacked by rows (3 Np x 3): block l is M_l = C A^l B, and the cumulative
   // sums S_l = sum_{s<=l} M_s; q_markov_ / q_markov_sum_ are the same scaled by Q (diagonal).
   using Stack = Eigen::Matrix<double, Eigen::Dynamic, kInputDim>;
@@ -115,16 +115,16 @@ class Condenser {
   Stack markov_sum_;
   Stack q_markov_;
   Stack q_markov_sum_;
-  Eigen::VectorXd free_response_;            // 3 Npmax
-  Eigen::VectorXd reference_;                // 3 Npmax: r_1 .. r_Np
-  Eigen::VectorXd error_;                    // 3 Npmax: Y_free - Rref
+  Eigen::VectorXd free_response_;                                                    // 3 Npmax
+  Eigen::VectorXd reference_;                                                        // 3 Npmax: r_1 .. r_Np
+  Eigen::VectorXd error_;                                                            // 3 Npmax: Y_free - Rref
   StateMatrix a_ = StateMatrix::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN: none yet
   InputMatrix b_ = InputMatrix::Constant(std::numeric_limits<double>::quiet_NaN());
   State r_ = State::Zero();
   Output q_diag_ = Output::Ones();
   Eigen::Matrix3d w_ = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d w_move_ = Eigen::Matrix3d::Zero();
-  int prepared_horizon_ = 0;                 // Np of the last full prepare() (0: none)
+  int prepared_horizon_ = 0;  // Np of the last full prepare() (0: none)
   Input previous_input_ = Input::Zero();
   int prediction_horizon_ = 1;
   int control_horizon_ = 1;

@@ -12,13 +12,13 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// Infinite bounds (|value| >= 1e20 counts as infinite) are allowed; lb_i == ub_i (or
 /// lA_j == uA_j) is an equality constraint.
 struct Problem {
-  Eigen::MatrixXd hessian;           ///< H, n x n
-  Eigen::VectorXd gradient;          ///< f, n
-  Eigen::MatrixXd constraint_matrix; ///< A, m x n
-  Eigen::VectorXd constraint_lower;  ///< lA, m
-  Eigen::VectorXd constraint_upper;  ///< uA, m
-  Eigen::VectorXd variable_lower;    ///< lb, n
-  Eigen::VectorXd variable_upper;    ///< ub, n
+  Eigen::MatrixXd hessian;            ///< H, n x n
+  Eigen::VectorXd gradient;           ///< f, n
+  Eigen::MatrixXd constraint_matrix;  ///< A, m x n
+  Eigen::VectorXd constraint_lower;   ///< lA, m
+  Eigen::VectorXd constraint_upper;   ///< uA, m
+  Eigen::VectorXd variable_lower;     ///< lb, n
+  Eigen::VectorXd variable_upper;     ///< ub, n
 
   /// A problem of the given size with H = 0, f = 0, A = 0 and all bounds infinite.
   static Problem sized(int num_variables, int num_constraints);
