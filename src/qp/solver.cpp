@@ -43,14 +43,16 @@ inline double dot(const double* a, const double* b, int n_rt) {
 }
 
 template <int N>
-inline void axpy(double alpha, const double* x, double* y, int n_rt) {
+inline void axpy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
   const int n = size_of<N>(n_rt);
   for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
 }
 
-// Rotate columns a, b: a <- c a + s b, b <- -s a + c b.
+// Rotate columns a, b: a <- c a + s b, b <- -s a + c b. a and b are distinct columns; saying so
+// (__restrict) lets the compiler use packed SSE2 operations (the same IEEE operations on each
+// element as the scalar loop, so the same values).
 template <int N>
-inline void rotate(double c, double s, double* a, double* b, int n_rt) {
+inline void rotate(double c, double s, double* __restrict a, double* __restrict b, int n_rt) {
   const int n = size_of<N>(n_rt);
   for (int i = 0; i < n; ++i) {
     const double ai = a[i];
@@ -62,7 +64,7 @@ inline void rotate(double c, double s, double* a, double* b, int n_rt) {
 
 // The Givens rotation with c = 0, s = +1 (a <- b, b <- -a) or s = -1 (a <- -b, b <- a).
 template <int N>
-inline void swap_columns(bool positive, double* a, double* b, int n_rt) {
+inline void swap_columns(bool positive, double* __restrict a, double* __restrict b, int n_rt) {
   const int n = size_of<N>(n_rt);
   if (positive) {
     for (int i = 0; i < n; ++i) {
