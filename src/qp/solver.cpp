@@ -294,6 +294,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   constexpr int ls = local_c ? M : kMaxConstraints;
   alignas(64) int sp_idx[ls][2];
   alignas(64) double sp_val[ls][2];
+  alignas(64) int cand[ls];  // violated free rows of one scan
   double* const j_work = local_n ? j_loc : j_.data();
   double* R = local_n ? r_loc : r_.data();
   double* d = local_n ? v_loc[0] : d_.data();
@@ -655,7 +656,12 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   for (;;) {
     // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
     double xinf = 0.0;
-    for (int k = 0; k < n; ++k) xinf = std::max(xinf, std::abs(x[k]));
+    // v > xinf ? v : xinf is std::max(xinf, v) (also for NaN), written so that it becomes a
+    // maxsd instead of a data-dependent branch.
+    for (int k = 0; k < n; ++k) {
+      const double v = std::abs(x[k]);
+      xinf = v > xinf ? v : xinf;
+    }
     compute_ax();
     ax_current = true;
     int p = -1;
@@ -676,14 +682,24 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         pside = -1;
       }
     }
+    // A row can only win with a positive violation (best >= 0, scale > 0). The free rows with
+    // one are listed first, branch-free (the test used to be a data-dependent branch per row,
+    // the main source of mispredictions), then only they are scored, in index order.
+    int ncand = 0;
     for (int j = 0; j < m; ++j) {
       const int c = n + j;
-      if (pos[c] != -1) continue;
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
-      // A row can only win with a positive violation (best >= 0, scale > 0); 1 / ||a_j||_2 is
-      // formed on a row's first violation (a warm solve with nothing to add forms none).
-      if (!(vl > 0.0) && !(vu > 0.0)) continue;
+      cand[ncand] = j;
+      ncand += static_cast<int>((pos[c] == -1) & ((vl > 0.0) | (vu > 0.0)));
+    }
+    for (int ci = 0; ci < ncand; ++ci) {
+      const int j = cand[ci];
+      const int c = n + j;
+      const double vl = lo[c] - ax[j];
+      const double vu = ax[j] - hi[c];
+      // 1 / ||a_j||_2 is formed on a row's first violation (a warm solve with nothing to add
+      // forms none).
       if (inv_norm2[j] < 0.0) inv_norm2[j] = 1.0 / std::sqrt(norm2[j]);
       const double scale = inv_norm2[j];
       const double base = 1.0 + norm1[j] * xinf;
