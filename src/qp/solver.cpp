@@ -48,6 +48,24 @@ inline void axpy(double alpha, const double* __restrict x, double* __restrict y,
   for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
 }
 
+// d1 = sum_{j<q} d_j^2, d2 = sum_{j>=q} d_j^2, each summed in increasing j, over a fixed trip
+// count n with the other part's terms replaced by +0.0 (a square is +0 or positive, so adding
+// +0.0 changes nothing: the sums are those of the two split loops, without their
+// q-dependent loop exits).
+template <int N>
+inline void split_norms(const double* d, int q, int n_rt, double& d1, double& d2) {
+  const int n = size_of<N>(n_rt);
+  double s1 = 0.0;
+  double s2 = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double sq = d[j] * d[j];
+    s1 += j < q ? sq : 0.0;
+    s2 += j < q ? 0.0 : sq;
+  }
+  d1 = s1;
+  d2 = s2;
+}
+
 // Rotate columns a, b: a <- c a + s b, b <- -s a + c b. a and b are distinct columns; saying so
 // (__restrict) lets the compiler use packed SSE2 operations (the same IEEE operations on each
 // element as the scalar loop, so the same values).
@@ -528,7 +546,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       rotate<N>(cs, sn, J + (j - 1) * n, J + j * n, n);
     }
     double* rc = R + q * n;
-    for (int i = 0; i <= q; ++i) rc[i] = d[i];
+    // d(q+1:n) is zero now and R's entries below the diagonal are never read, so the whole
+    // column is copied (fixed trip count: no data-dependent loop exit).
+    for (int i = 0; i < n; ++i) rc[i] = d[i];
     rinv[q] = 1.0 / d[q];
     act[q] = c;
     sd[q] = static_cast<std::int8_t>(side);
@@ -598,10 +618,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     const double b = side > 0 ? lo[c] : -hi[c];
     if (!std::isfinite(b)) return false;
     load(c, side);
-    double d2 = 0.0;
     double d1 = 0.0;
-    for (int j = q; j < n; ++j) d2 += d[j] * d[j];
-    for (int j = 0; j < q; ++j) d1 += d[j] * d[j];
+    double d2 = 0.0;
+    split_norms<N>(d, q, n, d1, d2);
     const double tol = st.dependency_tolerance;
     if (d2 <= tol * tol * (d1 + d2)) return false;  // dependent on the prefix so far
     add(q, c, side, b, 0.0);
@@ -720,10 +739,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     double up = 0.0;
     for (;;) {
       const double nx = load(p, pside);
-      double d2 = 0.0;
       double d1 = 0.0;
-      for (int j = q; j < n; ++j) d2 += d[j] * d[j];
-      for (int j = 0; j < q; ++j) d1 += d[j] * d[j];
+      double d2 = 0.0;
+      split_norms<N>(d, q, n, d1, d2);
       back_solve(q, d, rs);
       // Dual step length: first inequality multiplier to reach zero.
       double t1 = kInf;
