@@ -66,6 +66,13 @@ inline void split_norms(const double* d, int q, int n_rt, double& d1, double& d2
   d2 = s2;
 }
 
+// y = alpha x (x and y distinct).
+template <int N>
+inline void scale_copy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  for (int i = 0; i < n; ++i) y[i] = alpha * x[i];
+}
+
 // Rotate columns a, b: a <- c a + s b, b <- -s a + c b. a and b are distinct columns; saying so
 // (__restrict) lets the compiler use packed SSE2 operations (the same IEEE operations on each
 // element as the scalar loop, so the same values).
@@ -769,7 +776,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       if (!dependent) {
         // z = J2 d2 (not dependent, so q < n); 0 + y = y, so starting from the first term
         // gives the same values as starting from zero.
-        for (int i = 0; i < n; ++i) z[i] = d[q] * J[i + q * n];
+        scale_copy<N>(d[q], J + q * n, z, n);
         for (int j = q + 1; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
         axpy<N>(t, z, x, n);
         ax_current = false;
