@@ -694,18 +694,26 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     int pside = 0;
     double best = 0.0;
     const double tol = st.activation_tolerance;
+    // Bounds: a side can only win with a positive violation, and lo - x > 0 <=> x < lo,
+    // x - hi > 0 <=> x > hi (also for infinities and NaN), so the differences are formed only
+    // for the violated side.
     for (int i = 0; i < n; ++i) {
       if (pos[i] != -1) continue;
-      const double vl = lo[i] - x[i];
-      const double vu = x[i] - hi[i];
-      if (vl > best && vl > tol * (1.0 + std::abs(lo[i]) + xinf)) {
-        best = vl;
-        p = i;
-        pside = 1;
-      } else if (vu > best && vu > tol * (1.0 + std::abs(hi[i]) + xinf)) {
-        best = vu;
-        p = i;
-        pside = -1;
+      const double xi = x[i];
+      if (xi < lo[i]) {
+        const double vl = lo[i] - xi;
+        if (vl > best && vl > tol * (1.0 + std::abs(lo[i]) + xinf)) {
+          best = vl;
+          p = i;
+          pside = 1;
+        }
+      } else if (xi > hi[i]) {
+        const double vu = xi - hi[i];
+        if (vu > best && vu > tol * (1.0 + std::abs(hi[i]) + xinf)) {
+          best = vu;
+          p = i;
+          pside = -1;
+        }
       }
     }
     // A row can only win with a positive violation (best >= 0, scale > 0). The free rows with
