@@ -722,10 +722,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     int ncand = 0;
     for (int j = 0; j < m; ++j) {
       const int c = n + j;
-      const double vl = lo[c] - ax[j];
-      const double vu = ax[j] - hi[c];
+      const double a = ax[j];
       cand[ncand] = j;
-      ncand += static_cast<int>((pos[c] == -1) & ((vl > 0.0) | (vu > 0.0)));
+      ncand += static_cast<int>((pos[c] == -1) & ((a < lo[c]) | (a > hi[c])));  // lo - a > 0 | a - hi > 0
     }
     for (int ci = 0; ci < ncand; ++ci) {
       const int j = cand[ci];
