@@ -43,14 +43,41 @@ inline double dot(const double* a, const double* b, int n_rt) {
 }
 
 template <int N>
-inline void axpy(double alpha, const double* x, double* y, int n_rt) {
+inline void axpy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
   const int n = size_of<N>(n_rt);
   for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
 }
 
-// Rotate columns a, b: a <- c a + s b, b <- -s a + c b.
+// d1 = sum_{j<q} d_j^2, d2 = sum_{j>=q} d_j^2, each summed in increasing j, over a fixed trip
+// count n with the other part's terms replaced by +0.0 (a square is +0 or positive, so adding
+// +0.0 changes nothing: the sums are those of the two split loops, without their
+// q-dependent loop exits).
 template <int N>
-inline void rotate(double c, double s, double* a, double* b, int n_rt) {
+inline void split_norms(const double* d, int q, int n_rt, double& d1, double& d2) {
+  const int n = size_of<N>(n_rt);
+  double s1 = 0.0;
+  double s2 = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double sq = d[j] * d[j];
+    s1 += j < q ? sq : 0.0;
+    s2 += j < q ? 0.0 : sq;
+  }
+  d1 = s1;
+  d2 = s2;
+}
+
+// y = alpha x (x and y distinct).
+template <int N>
+inline void scale_copy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  for (int i = 0; i < n; ++i) y[i] = alpha * x[i];
+}
+
+// Rotate columns a, b: a <- c a + s b, b <- -s a + c b. a and b are distinct columns; saying so
+// (__restrict) lets the compiler use packed SSE2 operations (the same IEEE operations on each
+// element as the scalar loop, so the same values).
+template <int N>
+inline void rotate(double c, double s, double* __restrict a, double* __restrict b, int n_rt) {
   const int n = size_of<N>(n_rt);
   for (int i = 0; i < n; ++i) {
     const double ai = a[i];
@@ -62,7 +89,7 @@ inline void rotate(double c, double s, double* a, double* b, int n_rt) {
 
 // The Givens rotation with c = 0, s = +1 (a <- b, b <- -a) or s = -1 (a <- -b, b <- a).
 template <int N>
-inline void swap_columns(bool positive, double* a, double* b, int n_rt) {
+inline void swap_columns(bool positive, double* __restrict a, double* __restrict b, int n_rt) {
   const int n = size_of<N>(n_rt);
   if (positive) {
     for (int i = 0; i < n; ++i) {
@@ -292,6 +319,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   constexpr int ls = local_c ? M : kMaxConstraints;
   alignas(64) int sp_idx[ls][2];
   alignas(64) double sp_val[ls][2];
+  alignas(64) int cand[ls];  // violated free rows of one scan
   double* const j_work = local_n ? j_loc : j_.data();
   double* R = local_n ? r_loc : r_.data();
   double* d = local_n ? v_loc[0] : d_.data();
@@ -525,7 +553,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       rotate<N>(cs, sn, J + (j - 1) * n, J + j * n, n);
     }
     double* rc = R + q * n;
-    for (int i = 0; i <= q; ++i) rc[i] = d[i];
+    // d(q+1:n) is zero now and R's entries below the diagonal are never read, so the whole
+    // column is copied (fixed trip count: no data-dependent loop exit).
+    for (int i = 0; i < n; ++i) rc[i] = d[i];
     rinv[q] = 1.0 / d[q];
     act[q] = c;
     sd[q] = static_cast<std::int8_t>(side);
@@ -595,10 +625,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     const double b = side > 0 ? lo[c] : -hi[c];
     if (!std::isfinite(b)) return false;
     load(c, side);
-    double d2 = 0.0;
     double d1 = 0.0;
-    for (int j = q; j < n; ++j) d2 += d[j] * d[j];
-    for (int j = 0; j < q; ++j) d1 += d[j] * d[j];
+    double d2 = 0.0;
+    split_norms<N>(d, q, n, d1, d2);
     const double tol = st.dependency_tolerance;
     if (d2 <= tol * tol * (d1 + d2)) return false;  // dependent on the prefix so far
     add(q, c, side, b, 0.0);
@@ -653,35 +682,57 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   for (;;) {
     // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
     double xinf = 0.0;
-    for (int k = 0; k < n; ++k) xinf = std::max(xinf, std::abs(x[k]));
+    // v > xinf ? v : xinf is std::max(xinf, v) (also for NaN), written so that it becomes a
+    // maxsd instead of a data-dependent branch.
+    for (int k = 0; k < n; ++k) {
+      const double v = std::abs(x[k]);
+      xinf = v > xinf ? v : xinf;
+    }
     compute_ax();
     ax_current = true;
     int p = -1;
     int pside = 0;
     double best = 0.0;
     const double tol = st.activation_tolerance;
+    // Bounds: a side can only win with a positive violation, and lo - x > 0 <=> x < lo,
+    // x - hi > 0 <=> x > hi (also for infinities and NaN), so the differences are formed only
+    // for the violated side.
     for (int i = 0; i < n; ++i) {
       if (pos[i] != -1) continue;
-      const double vl = lo[i] - x[i];
-      const double vu = x[i] - hi[i];
-      if (vl > best && vl > tol * (1.0 + std::abs(lo[i]) + xinf)) {
-        best = vl;
-        p = i;
-        pside = 1;
-      } else if (vu > best && vu > tol * (1.0 + std::abs(hi[i]) + xinf)) {
-        best = vu;
-        p = i;
-        pside = -1;
+      const double xi = x[i];
+      if (xi < lo[i]) {
+        const double vl = lo[i] - xi;
+        if (vl > best && vl > tol * (1.0 + std::abs(lo[i]) + xinf)) {
+          best = vl;
+          p = i;
+          pside = 1;
+        }
+      } else if (xi > hi[i]) {
+        const double vu = xi - hi[i];
+        if (vu > best && vu > tol * (1.0 + std::abs(hi[i]) + xinf)) {
+          best = vu;
+          p = i;
+          pside = -1;
+        }
       }
     }
+    // A row can only win with a positive violation (best >= 0, scale > 0). The free rows with
+    // one are listed first, branch-free (the test used to be a data-dependent branch per row,
+    // the main source of mispredictions), then only they are scored, in index order.
+    int ncand = 0;
     for (int j = 0; j < m; ++j) {
       const int c = n + j;
-      if (pos[c] != -1) continue;
+      const double a = ax[j];
+      cand[ncand] = j;
+      ncand += static_cast<int>((pos[c] == -1) & ((a < lo[c]) | (a > hi[c])));  // lo - a > 0 | a - hi > 0
+    }
+    for (int ci = 0; ci < ncand; ++ci) {
+      const int j = cand[ci];
+      const int c = n + j;
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
-      // A row can only win with a positive violation (best >= 0, scale > 0); 1 / ||a_j||_2 is
-      // formed on a row's first violation (a warm solve with nothing to add forms none).
-      if (!(vl > 0.0) && !(vu > 0.0)) continue;
+      // 1 / ||a_j||_2 is formed on a row's first violation (a warm solve with nothing to add
+      // forms none).
       if (inv_norm2[j] < 0.0) inv_norm2[j] = 1.0 / std::sqrt(norm2[j]);
       const double scale = inv_norm2[j];
       const double base = 1.0 + norm1[j] * xinf;
@@ -702,10 +753,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     double up = 0.0;
     for (;;) {
       const double nx = load(p, pside);
-      double d2 = 0.0;
       double d1 = 0.0;
-      for (int j = q; j < n; ++j) d2 += d[j] * d[j];
-      for (int j = 0; j < q; ++j) d1 += d[j] * d[j];
+      double d2 = 0.0;
+      split_norms<N>(d, q, n, d1, d2);
       back_solve(q, d, rs);
       // Dual step length: first inequality multiplier to reach zero.
       double t1 = kInf;
@@ -733,7 +783,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       if (!dependent) {
         // z = J2 d2 (not dependent, so q < n); 0 + y = y, so starting from the first term
         // gives the same values as starting from zero.
-        for (int i = 0; i < n; ++i) z[i] = d[q] * J[i + q * n];
+        scale_copy<N>(d[q], J + q * n, z, n);
         for (int j = q + 1; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
         axpy<N>(t, z, x, n);
         ax_current = false;
