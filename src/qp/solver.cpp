@@ -153,7 +153,8 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
   for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &rhs_}) v->assign(n + 1, 0.0);
-  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_, &rscale_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
+  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_, &rscale_})
+    v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
   hi_.assign(nc, 0.0);
   active_.assign(n + 1, 0);
@@ -206,7 +207,8 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     };
     const bool ok = [&]<int... Js>(std::integer_sequence<int, Js...>) {
       return (chol_col.template operator()<Js>() && ...);
-    }(std::make_integer_sequence<int, N>{});
+    }
+    (std::make_integer_sequence<int, N>{});
     if (!ok) return false;
     // J0 = L^-T: column i of J0 = row i of X = L^-1, X(i, c) = 0 for c > i; the products with
     // X(k, :) run over c <= i (X(k, c) = 0 is stored for k < c <= i, as in the loop below).
@@ -225,9 +227,8 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
       for (int c = 0; c < len; ++c) ji[c] = t[c] * inv;
       for (int c = len; c < N; ++c) ji[c] = 0.0;
     };
-    [&]<int... Is>(std::integer_sequence<int, Is...>) {
-      (inv_row.template operator()<Is>(), ...);
-    }(std::make_integer_sequence<int, N>{});
+    [&]<int... Is>(std::integer_sequence<int, Is...>) { (inv_row.template operator()<Is>(), ...); }
+    (std::make_integer_sequence<int, N>{});
     return true;
   }
   // Left-looking column Cholesky on the lower triangle, in full-length column operations
@@ -376,7 +377,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     std::fill_n(res.activity_constraint.begin(), m, Activity::inactive);
     for (int i = 0; i < q; ++i) {
       const int c = act[i];
-      const Activity a = lo[c] == hi[c] ? Activity::equality : (sd[i] > 0 ? Activity::lower : Activity::upper);
+      const Activity a =
+          lo[c] == hi[c] ? Activity::equality : (sd[i] > 0 ? Activity::lower : Activity::upper);
       if (c < n) {
         res.activity_variable[static_cast<std::size_t>(c)] = a;
       } else {
@@ -400,9 +402,11 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       for (int j = 0; j < m; ++j) {
         double acc = 0.0;
         if (sparse_rows) {
-          acc = std::abs(sp_val[j][0]) * std::abs(x[sp_idx[j][0]]) + std::abs(sp_val[j][1]) * std::abs(x[sp_idx[j][1]]);
+          acc = std::abs(sp_val[j][0]) * std::abs(x[sp_idx[j][0]]) +
+                std::abs(sp_val[j][1]) * std::abs(x[sp_idx[j][1]]);
         } else {
-          for (int k = 0; k < n; ++k) acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
+          for (int k = 0; k < n; ++k)
+            acc += std::abs(A[j + static_cast<std::ptrdiff_t>(k) * m]) * std::abs(x[k]);
         }
         sax[j] = acc;
       }

@@ -136,7 +136,8 @@ class Solver {
   // GI state: J = L^-T Q (n x n), R (upper q x q), both column-major with leading dimension n.
   std::vector<double> j_;
   std::vector<double> r_;
-  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, ax_, sax_, lo_, hi_, norm1_, norm2_, rscale_, rhs_;
+  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, ax_, sax_, lo_, hi_, norm1_, norm2_, rscale_,
+      rhs_;
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
   std::vector<int> position_;      // active position per constraint, -1 inactive, -2 ignored
