@@ -451,7 +451,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   }
   // NaN / contradictory bounds and equalities in one branch-free pass.
   for (int c = 0; c < nc; ++c) {
-    nan_bound |= std::isnan(lo[c]) | std::isnan(hi[c]);
+    nan_bound |= std::isnan(lo[c]);
+    nan_bound |= std::isnan(hi[c]);
     contradictory |= lo[c] > hi[c];
     any_equality |= lo[c] == hi[c];
   }
