@@ -313,6 +313,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
   Design design{&model, &condenser, &c.horizons, {}};
   for (const int np : c.horizons) {
     std::vector<FeedbackGain> row;
+    row.reserve(static_cast<std::size_t>(model.rule_count()));
     for (int i = 0; i < model.rule_count(); ++i)
       row.push_back(unconstrained_feedback(condenser, model.local_model(i), np));
     design.gains.push_back(std::move(row));

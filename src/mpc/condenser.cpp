@@ -190,7 +190,7 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   for (int j = 1; j <= np; ++j) {
     x = (a_ * x + c).eval();
     const Output y = output_of(x);
-    const Output r = reference.at(static_cast<std::size_t>(j));
+    const Output& r = reference.at(static_cast<std::size_t>(j));
     free_response_.segment<3>(3 * (j - 1)) = y;
     reference_.segment<3>(3 * (j - 1)) = r;
     error_.segment<3>(3 * (j - 1)) = y - r;
