@@ -418,26 +418,27 @@ TEST(QpSolver, ConstraintChoiceIsFirstMaximumBoundsBeforeRows) {
   for (const auto& [n, m] : {std::pair{9, 9}, std::pair{9, 12}, std::pair{10, 9}, std::pair{12, 14}}) {
     Problem p = Problem::sized(n, m);
     p.hessian.setIdentity();
-    p.variable_lower[0] = 1.0;                                  // violation 1
-    p.variable_lower[3] = 1.0;                                  // violation 1
-    p.constraint_matrix(0, 7) = 2.0;                            // 2 x7 >= 3: 3 / 2 = 1.5
+    p.variable_lower[0] = 1.0;        // violation 1
+    p.variable_lower[3] = 1.0;        // violation 1
+    p.constraint_matrix(0, 7) = 2.0;  // 2 x7 >= 3: 3 / 2 = 1.5
     p.constraint_lower[0] = 3.0;
-    p.constraint_matrix(2, 5) = 1.0;                            // x5 >= 1: 1
+    p.constraint_matrix(2, 5) = 1.0;  // x5 >= 1: 1
     p.constraint_lower[2] = 1.0;
-    p.constraint_matrix(4, 6) = 1.0;                            // x6 >= 1: 1
+    p.constraint_matrix(4, 6) = 1.0;  // x6 >= 1: 1
     p.constraint_lower[4] = 1.0;
-    p.constraint_matrix(6, 8) = -1.0;                           // -x8 <= -1: 1 (upper side)
+    p.constraint_matrix(6, 8) = -1.0;  // -x8 <= -1: 1 (upper side)
     p.constraint_upper[6] = -1.0;
-    p.constraint_matrix(8, 1) = 1.0;                            // x1 >= 0.5: 0.5
+    p.constraint_matrix(8, 1) = 1.0;  // x1 >= 0.5: 0.5
     p.constraint_lower[8] = 0.5;
-    p.constraint_matrix(3, 2) = 1.0;                            // inactive row
+    p.constraint_matrix(3, 2) = 1.0;  // inactive row
     p.constraint_lower[3] = -1.0;
     Solver s(n, m);
     ASSERT_EQ(s.solve(p), Status::optimal) << n << " " << m;
     const Result& r = s.result();
     const std::vector<int> expected = {n + 0, 0, 3, n + 2, n + 4, n + 6, n + 8};
     ASSERT_EQ(r.active_set_size, static_cast<int>(expected.size())) << n << " " << m;
-    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(r.active_set[i], expected[i]) << n << " " << m << " " << i;
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      EXPECT_EQ(r.active_set[i], expected[i]) << n << " " << m << " " << i;
     EXPECT_EQ(r.iterations, static_cast<int>(expected.size()));
     EXPECT_EQ(r.activity_constraint[6], Activity::upper);
   }
