@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -27,17 +28,26 @@ inline int size_of(int n_rt) {
   return N > 0 ? N : n_rt;
 }
 
+// Two lanes of doubles (a packed SSE2 register on x86-64, NEON on AArch64); element-wise IEEE
+// operations, so the values are those of the scalar two-accumulator loop.
+using Lanes2 = double __attribute__((vector_size(16)));
+
+inline Lanes2 load2(const double* p) {
+  Lanes2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// Two accumulators (even and odd terms, then their sum): a short dependency chain, deterministic,
+// and one packed multiply-add per pair of terms.
 template <int N>
 inline double dot(const double* a, const double* b, int n_rt) {
   const int n = size_of<N>(n_rt);
-  // Two accumulators: shorter dependency chain, still deterministic.
-  double s0 = 0.0;
-  double s1 = 0.0;
+  Lanes2 acc = {0.0, 0.0};
   int i = 0;
-  for (; i + 1 < n; i += 2) {
-    s0 += a[i] * b[i];
-    s1 += a[i + 1] * b[i + 1];
-  }
+  for (; i + 1 < n; i += 2) acc += load2(a + i) * load2(b + i);
+  double s0 = acc[0];
+  const double s1 = acc[1];
   if (i < n) s0 += a[i] * b[i];
   return s0 + s1;
 }
@@ -46,24 +56,6 @@ template <int N>
 inline void axpy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
   const int n = size_of<N>(n_rt);
   for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
-}
-
-// d1 = sum_{j<q} d_j^2, d2 = sum_{j>=q} d_j^2, each summed in increasing j, over a fixed trip
-// count n with the other part's terms replaced by +0.0 (a square is +0 or positive, so adding
-// +0.0 changes nothing: the sums are those of the two split loops, without their
-// q-dependent loop exits).
-template <int N>
-inline void split_norms(const double* d, int q, int n_rt, double& d1, double& d2) {
-  const int n = size_of<N>(n_rt);
-  double s1 = 0.0;
-  double s2 = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const double sq = d[j] * d[j];
-    s1 += j < q ? sq : 0.0;
-    s2 += j < q ? 0.0 : sq;
-  }
-  d1 = s1;
-  d2 = s2;
 }
 
 // y = alpha x (x and y distinct).
@@ -87,23 +79,13 @@ inline void rotate(double c, double s, double* __restrict a, double* __restrict 
   }
 }
 
-// The Givens rotation with c = 0, s = +1 (a <- b, b <- -a) or s = -1 (a <- -b, b <- a).
+// X = L^-1 = J0' (column-major, full: the zeros above the diagonal are stored too), so that the
+// w-space normal  m = L^-1 e_p  of a bound is the contiguous column X(:, p).
 template <int N>
-inline void swap_columns(bool positive, double* __restrict a, double* __restrict b, int n_rt) {
+inline void transpose_into(const double* j0, double* x, int n_rt) {
   const int n = size_of<N>(n_rt);
-  if (positive) {
-    for (int i = 0; i < n; ++i) {
-      const double ai = a[i];
-      a[i] = b[i];
-      b[i] = -ai;
-    }
-  } else {
-    for (int i = 0; i < n; ++i) {
-      const double ai = a[i];
-      a[i] = -b[i];
-      b[i] = ai;
-    }
-  }
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < n; ++r) x[r + c * n] = j0[c + r * n];
 }
 
 }  // namespace
@@ -150,12 +132,14 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   const auto n = static_cast<std::size_t>(max_n_);
   const auto nc = static_cast<std::size_t>(max_n_) + static_cast<std::size_t>(max_m_);
   j0_.assign(n * n, 0.0);
+  linv_.assign(n * n, 0.0);
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
-  for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &rhs_}) v->assign(n + 1, 0.0);
+  for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &h_, &hz_, &rhs_}) v->assign(n + 1, 0.0);
   for (auto* v : {&ax_, &sax_, &norm1_, &norm2_, &rscale_})
     v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
+  score_.assign(nc, 0.0);
   hi_.assign(nc, 0.0);
   active_.assign(n + 1, 0);
   side_.assign(n + 1, 0);
@@ -229,6 +213,7 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     };
     [&]<int... Is>(std::integer_sequence<int, Is...>) { (inv_row.template operator()<Is>(), ...); }
     (std::make_integer_sequence<int, N>{});
+    transpose_into<N>(J0, linv_.data(), n);
     return true;
   }
   // Left-looking column Cholesky on the lower triangle, in full-length column operations
@@ -277,6 +262,7 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     const double inv = inv_diag[i];
     for (int c = 0; c < n; ++c) ji[c] = t[c] * inv;
   }
+  transpose_into<N>(J0, linv_.data(), n);
   return true;
 }
 
@@ -295,10 +281,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
 
   const double* A = problem.constraint_matrix.data();
   const double* f = problem.gradient.data();
-  // J starts as the stored factor J0 and is copied to the work array on first modification
-  // (own()), so a solve that never adds a constraint never copies it.
-  double* J = j0_.data();
-  bool j_owned = false;
   // Workspace: with compile-time sizes it lives on the stack, where the compiler can see that
   // none of it aliases the problem data, the result or each other (it then keeps values in
   // registers across the loops); the run-time-size kernel uses the members sized at construction.
@@ -308,7 +290,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   constexpr int lc = local_c ? N + M : 1;
   alignas(64) double j_loc[ln * ln];
   alignas(64) double r_loc[ln * ln];
-  alignas(64) double v_loc[10][ln + 1];
+  alignas(64) double v_loc[11][ln + 1];
   alignas(64) double c_loc[5][lc + 1];
   alignas(64) double bnd_loc[2][lc];
   alignas(64) int act_loc[ln + 1];
@@ -320,8 +302,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   constexpr int ls = local_c ? M : kMaxConstraints;
   alignas(64) int sp_idx[ls][2];
   alignas(64) double sp_val[ls][2];
-  alignas(64) int cand[ls];  // violated free rows of one scan
-  double* const j_work = local_n ? j_loc : j_.data();
+  alignas(64) double score_loc[lc];  // scaled violations of one scan
+  double* const Q = local_n ? j_loc : j_.data();  // Q1 (w = L'x space), columns 0..q-1
+  const double* const J0 = j0_.data();
+  const double* const Xl = linv_.data();  // L^-1
   double* R = local_n ? r_loc : r_.data();
   double* d = local_n ? v_loc[0] : d_.data();
   double* z = local_n ? v_loc[1] : z_.data();
@@ -332,11 +316,14 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* g = local_n ? v_loc[6] : g_.data();
   double* bA = local_n ? v_loc[7] : rhs_.data();
   double* rinv = local_n ? v_loc[8] : rinv_.data();
+  double* mw = local_n ? v_loc[9] : h_.data();   // m = L^-1 n of the candidate
+  double* zw = local_n ? v_loc[10] : hz_.data();  // w-space direction m - Q1 d1; also L^-1 f
   double* ax = local_c ? c_loc[0] : ax_.data();
   double* sax = local_c ? c_loc[1] : sax_.data();
   double* norm1 = local_c ? c_loc[2] : norm1_.data();
   double* norm2 = local_c ? c_loc[3] : norm2_.data();
   double* inv_norm2 = local_c ? c_loc[4] : rscale_.data();
+  double* score = local_c ? score_loc : score_.data();
   double* lo = local_c ? bnd_loc[0] : lo_.data();
   double* hi = local_c ? bnd_loc[1] : hi_.data();
   int* act = local_n ? act_loc : active_.data();
@@ -458,7 +445,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   }
   // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
   // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
-  // norm2 holds ||a_j||_2^2; inv_norm2 is 1 / ||a_j||_2, formed on the row's first violation.
+  // norm2 holds ||a_j||_2^2; inv_norm2 (below) is 1 / ||a_j||_2.
   int max_nnz = 0;
   for (int j = 0; j < m; ++j) {
     double s1 = 0.0;
@@ -492,7 +479,12 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       pos[n + j] = -2;
     }
   }
-  for (int j = 0; j < m; ++j) inv_norm2[j] = -1.0;  // 1 / ||a_j||_2 not formed yet
+  // 1 / ||a_j||_2 (0 for a zero row, which is never scored), as a separate branch-free loop
+  // (packed square roots and divisions).
+  for (int j = 0; j < m; ++j) {
+    const double s2 = norm2[j];
+    inv_norm2[j] = s2 > 0.0 ? 1.0 / std::sqrt(s2 > 0.0 ? s2 : 1.0) : 0.0;
+  }
 
   // --- 2. Factorisation of H (reused when unchanged).
   if (hessian == Hessian::changed || factor_n_ != n) {
@@ -504,64 +496,98 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     factor_n_ = n;
   }
 
-  const auto own = [&]() noexcept {
-    if (!j_owned) {
-      std::copy(j0_.data(), j0_.data() + n * n, j_work);
-      J = j_work;
-      j_owned = true;
-    }
+  // Oriented normal n of constraint c (side +1: n = a, b = lower; side -1: n = -a, b = -upper),
+  // as the bound index, the (at most two) (index, value) pairs of a sparse row, or the dense
+  // vector np. Every product with it below gives the dense product's value (a zero term adds
+  // exactly 0, and two terms are summed in the same order as the dense loops).
+  struct Normal {
+    int kind;  // 0: bound e_i0 scaled by p0, 1: sparse row (i0, p0), (i1, p1), 2: dense (np)
+    int i0;
+    int i1;
+    double p0;
+    double p1;
   };
-
-  // Oriented normal of constraint c (side +1: n = a, b = lower; side -1: n = -a, b = -upper),
-  // d = J' n; returns n'x.
-  const auto load = [&](int c, int side) noexcept {
+  const auto make_normal = [&](int c, int side) noexcept {
     const double s = static_cast<double>(side);
-    if (c < n) {
-      for (int j = 0; j < n; ++j) d[j] = s * J[c + j * n];
-      return s * x[c];
-    }
+    if (c < n) return Normal{0, c, c, s, 0.0};
     const int row = c - n;
-    if (sparse_rows) {
-      // d = J' n from the rows of J at the (at most two) non-zeros: the same two products,
-      // summed in the same order, as the dense dot products (the others are exact zeros).
-      const int i0 = sp_idx[row][0];
-      const int i1 = sp_idx[row][1];
-      const double p0 = s * sp_val[row][0];
-      const double p1 = s * sp_val[row][1];
-      for (int j = 0; j < n; ++j) d[j] = J[i0 + j * n] * p0 + J[i1 + j * n] * p1;
-      return p0 * x[i0] + p1 * x[i1];
-    }
+    if (sparse_rows) return Normal{1, sp_idx[row][0], sp_idx[row][1], s * sp_val[row][0], s * sp_val[row][1]};
     for (int k = 0; k < n; ++k) np[k] = s * A[row + k * m];
-    for (int j = 0; j < n; ++j) d[j] = dot<N>(J + j * n, np, n);
-    return dot<N>(np, x, n);
+    return Normal{2, 0, 0, 0.0, 0.0};
   };
-  // Givens rotations zeroing d[q+1..n) into d[q]; then R(:, q) = d(0..q].
-  const auto add = [&](int& q, int c, int side, double b, double multiplier) noexcept {
-    own();
-    for (int j = n - 1; j > q; --j) {
-      const double a = d[j - 1];
-      const double bb = d[j];
-      if (bb == 0.0) continue;
-      d[j] = 0.0;
-      if (a == 0.0) {
-        // The rotation with c = 0, s = sign(bb) is a signed swap (exact; about 70 % of the
-        // rotations of a cold start, where J = L^-T is still triangular in the leading part).
-        d[j - 1] = std::abs(bb);
-        swap_columns<N>(bb > 0.0, J + (j - 1) * n, J + j * n, n);
-        continue;
-      }
-      const double h = std::sqrt(a * a + bb * bb);
-      const double ih = 1.0 / h;
-      const double cs = a * ih;
-      const double sn = bb * ih;
-      d[j - 1] = h;
-      rotate<N>(cs, sn, J + (j - 1) * n, J + j * n, n);
+  // n'x.
+  const auto normal_dot = [&](const Normal& nr, const double* v) noexcept {
+    if (nr.kind == 0) return nr.p0 * v[nr.i0];
+    if (nr.kind == 1) return nr.p0 * v[nr.i0] + nr.p1 * v[nr.i1];
+    return dot<N>(np, v, n);
+  };
+  // out = L^-1 n = J0' n, from the columns of L^-1 (the dense case sums them in index order
+  // from zero).
+  const auto to_w_space = [&](const Normal& nr, double* out) noexcept {
+    if (nr.kind == 0) {
+      scale_copy<N>(nr.p0, Xl + nr.i0 * n, out, n);
+      return;
     }
+    if (nr.kind == 1) {
+      const double* c0 = Xl + nr.i0 * n;
+      const double* c1 = Xl + nr.i1 * n;
+      for (int i = 0; i < n; ++i) out[i] = c0[i] * nr.p0 + c1[i] * nr.p1;
+      return;
+    }
+    for (int i = 0; i < n; ++i) out[i] = 0.0;
+    for (int k = 0; k < n; ++k) axpy<N>(np[k], Xl + k * n, out, n);
+  };
+  // out = L^-T v = J0 v (x-space image of a w-space vector): the columns of J0 in decreasing
+  // order, column k over its non-zero rows 0..k only (compile-time lengths for fixed n).
+  const auto to_x_space = [&](const double* v, double* out) noexcept {
+    scale_copy<N>(v[n - 1], J0 + (n - 1) * n, out, n);
+    if constexpr (N > 0) {
+      [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
+        ((axpy<N - 1 - Ks>(v[N - 2 - Ks], J0 + (N - 2 - Ks) * N, out, 0)), ...);
+      }
+      (std::make_integer_sequence<int, N - 1>{});
+    } else {
+      for (int k = n - 2; k >= 0; --k) axpy<0>(v[k], J0 + k * n, out, k + 1);
+    }
+  };
+  // Direction of a candidate constraint with w-space normal mw = L^-1 n, ||mw||^2 = nh (GI §3 in
+  // the partial-J form, one classical Gram-Schmidt step):
+  //   d1 = Q1' m  (= J1' n),   zw = m - Q1 d1  (L^-T zw = J2 J2' n),   returns ||zw||^2 = ||J2' n||^2.
+  // When ||zw||^2 <= kReorthogonalise * nh most of m lay in the active span and zw has lost
+  // orthogonality to Q1: it is projected once more ("twice is enough"), the coefficients added
+  // to d1. `dependent` is GI's "z = 0" case: ||J2' n|| <= dependency_tolerance * ||J' n||.
+  constexpr double kReorthogonalise = 1e-4;
+  const auto direction = [&](int q, double nh, bool& dependent) noexcept {
+    for (int j = 0; j < q; ++j) d[j] = dot<N>(Q + j * n, mw, n);
+    for (int i = 0; i < n; ++i) zw[i] = mw[i];
+    for (int j = 0; j < q; ++j) axpy<N>(-d[j], Q + j * n, zw, n);
+    if (q >= n) {
+      dependent = true;
+      return 0.0;
+    }
+    double d2 = dot<N>(zw, zw, n);
+    if (q > 0 && d2 <= kReorthogonalise * nh) {
+      for (int j = 0; j < q; ++j) {
+        const double c = dot<N>(Q + j * n, zw, n);
+        d[j] += c;
+        axpy<N>(-c, Q + j * n, zw, n);
+      }
+      d2 = dot<N>(zw, zw, n);
+    }
+    const double tol = st.dependency_tolerance;
+    dependent = !(d2 > tol * tol * nh);
+    return d2;
+  };
+  // Append the constraint whose d1 is in d and w-space direction in zw, ||zw||^2 = d2:
+  // Q1(:, q) = zw / sqrt(d2), R(:, q) = [d1; sqrt(d2)].
+  const auto add = [&](int& q, int c, int side, double b, double multiplier, double d2) noexcept {
+    const double hd = std::sqrt(d2);
+    const double ihd = 1.0 / hd;
+    scale_copy<N>(ihd, zw, Q + q * n, n);
     double* rc = R + q * n;
-    // d(q+1:n) is zero now and R's entries below the diagonal are never read, so the whole
-    // column is copied (fixed trip count: no data-dependent loop exit).
-    for (int i = 0; i < n; ++i) rc[i] = d[i];
-    rinv[q] = 1.0 / d[q];
+    for (int i = 0; i < q; ++i) rc[i] = d[i];
+    rc[q] = hd;
+    rinv[q] = ihd;
     act[q] = c;
     sd[q] = static_cast<std::int8_t>(side);
     bA[q] = b;
@@ -570,9 +596,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     ++q;
   };
   // Remove active position k: shift R's columns left, restore triangularity with rotations of
-  // rows (k, k+1), ... applied to J's columns.
+  // rows (k, k+1), ... applied to Q1's columns (GI §4.2); column q-1 of Q1 is then discarded.
   const auto drop = [&](int& q, int k) noexcept {
-    own();
     pos[act[k]] = -1;
     for (int c = k; c + 1 < q; ++c) {
       double* dst = R + c * n;
@@ -589,11 +614,11 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double a = R[c + c * n];
       const double bb = R[c + 1 + c * n];
       if (bb == 0.0) continue;
-      const double h = std::sqrt(a * a + bb * bb);
-      const double ih = 1.0 / h;
+      const double hh = std::sqrt(a * a + bb * bb);
+      const double ih = 1.0 / hh;
       const double cs = a * ih;
       const double sn = bb * ih;
-      R[c + c * n] = h;
+      R[c + c * n] = hh;
       R[c + 1 + c * n] = 0.0;
       for (int col = c + 1; col < q; ++col) {
         double* rc = R + col * n;
@@ -602,7 +627,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         rc[c] = cs * ra + sn * rb;
         rc[c + 1] = cs * rb - sn * ra;
       }
-      rotate<N>(cs, sn, J + c * n, J + (c + 1) * n, n);
+      rotate<N>(cs, sn, Q + c * n, Q + (c + 1) * n, n);
     }
     for (int c = k; c < q; ++c) rinv[c] = 1.0 / R[c + c * n];
   };
@@ -629,13 +654,11 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     if (pos[c] != -1 || q >= n) return false;
     const double b = side > 0 ? lo[c] : -hi[c];
     if (!std::isfinite(b)) return false;
-    load(c, side);
-    double d1 = 0.0;
-    double d2 = 0.0;
-    split_norms<N>(d, q, n, d1, d2);
-    const double tol = st.dependency_tolerance;
-    if (d2 <= tol * tol * (d1 + d2)) return false;  // dependent on the prefix so far
-    add(q, c, side, b, 0.0);
+    to_w_space(make_normal(c, side), mw);
+    bool dependent = false;
+    const double d2 = direction(q, dot<N>(mw, mw, n), dependent);
+    if (dependent) return false;  // dependent on the prefix so far
+    add(q, c, side, b, 0.0, d2);
     return true;
   };
   if (start == Start::warm && prev_q_ >= 0 && prev_n_ == n && prev_m_ == m) {
@@ -650,105 +673,110 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       if (pos[c] == -1 && is_equality(c) && std::isfinite(lo[c])) force(c, +1);
     }
   }
-  // g = J' f; multipliers u = R^-1 (R^-T b + J1' f); x = J1 R^-T b - J2 J2' f.
-  for (int j = 0; j < n; ++j) g[j] = dot<N>(J + j * n, f, n);
-  for (;;) {
-    // w = R^-T b (forward substitution), stored in rs.
-    for (int i = 0; i < q; ++i) {
-      const double* rc = R + i * n;
-      double s = bA[i];
-      for (int k = 0; k < i; ++k) s -= rc[k] * rs[k];
-      rs[i] = s * rinv[i];
-    }
-    if (q == 0) break;
-    for (int i = 0; i < q; ++i) z[i] = rs[i] + g[i];
-    back_solve(q, z, u);
-    int worst = -1;
-    double most_negative = 0.0;
-    for (int i = 0; i < q; ++i) {
-      if (!is_equality(act[i]) && u[i] < most_negative) {
-        most_negative = u[i];
-        worst = i;
-      }
-    }
-    if (worst < 0) break;
-    drop(q, worst);
-    if (res.warm_start_constraints > 0) --res.warm_start_constraints;
-    for (int j = 0; j < n; ++j) g[j] = dot<N>(J + j * n, f, n);  // J changed
-  }
+  // Unconstrained minimiser x0 = -L^-T (L^-1 f); L^-1 f kept in zw for the prefix below.
+  for (int j = 0; j < n; ++j) zw[j] = dot<N>(J0 + j * n, f, n);
   for (int i = 0; i < n; ++i) x[i] = 0.0;
-  for (int i = 0; i < q; ++i) axpy<N>(rs[i], J + i * n, x, n);
-  for (int j = q; j < n; ++j) axpy<N>(-g[j], J + j * n, x, n);
+  for (int j = 0; j < n; ++j) axpy<N>(-zw[j], J0 + j * n, x, n);
+  if (q > 0) {
+    // Prefix multipliers u = R^-1 (R^-T b + J1' f) (GI's equality-constrained pair, J1' f =
+    // Q1' L^-1 f); the most negative inequality multiplier is dropped until none is negative;
+    // then x = J1 R^-T b - J2 J2' f = x0 + L^-T Q1 (R^-T b + J1' f).
+    for (;;) {
+      for (int j = 0; j < q; ++j) g[j] = dot<N>(Q + j * n, zw, n);
+      // w = R^-T b (forward substitution), stored in rs; z = w + J1' f.
+      for (int i = 0; i < q; ++i) {
+        const double* rc = R + i * n;
+        double s = bA[i];
+        for (int k = 0; k < i; ++k) s -= rc[k] * rs[k];
+        rs[i] = s * rinv[i];
+      }
+      for (int i = 0; i < q; ++i) z[i] = rs[i] + g[i];
+      back_solve(q, z, u);
+      int worst = -1;
+      double most_negative = 0.0;
+      for (int i = 0; i < q; ++i) {
+        if (!is_equality(act[i]) && u[i] < most_negative) {
+          most_negative = u[i];
+          worst = i;
+        }
+      }
+      if (worst < 0) break;
+      drop(q, worst);
+      if (res.warm_start_constraints > 0) --res.warm_start_constraints;
+      if (q == 0) break;
+    }
+    if (q > 0) {
+      // mw = Q1 (R^-T b + J1' f), then x += L^-T mw.
+      for (int i = 0; i < n; ++i) mw[i] = 0.0;
+      for (int i = 0; i < q; ++i) axpy<N>(z[i], Q + i * n, mw, n);
+      for (int j = 0; j < n; ++j) axpy<N>(mw[j], J0 + j * n, x, n);
+    }
+  }
 
   if (contradictory) return finish(Status::primal_infeasible, q);
 
   // --- 4. Goldfarb-Idnani dual iterations.
   int it = 0;
   for (;;) {
-    // Most violated constraint, distance-scaled (bounds: |violation|, rows: violation / ||a||_2).
-    double xinf = 0.0;
-    // v > xinf ? v : xinf is std::max(xinf, v) (also for NaN), written so that it becomes a
-    // maxsd instead of a data-dependent branch.
-    for (int k = 0; k < n; ++k) {
-      const double v = std::abs(x[k]);
-      xinf = v > xinf ? v : xinf;
-    }
+    // Most violated constraint (GI step 1), distance-scaled: bounds by their violation, rows by
+    // violation / ||a||_2; the first maximum wins (bounds before rows) among the constraints whose
+    // violation exceeds activation_tolerance * (1 + |bound| + ||a||_1 ||x||_inf) (a = e_i for a
+    // bound). Fast path, branch-free: the scaled violation of every free constraint into `score`
+    // (an active, satisfied or NaN one gets a value that cannot win), their maximum, and the first
+    // index that reaches it. If that constraint passes its tolerance test it is the answer of the
+    // rule (every constraint that passes scores <= best, none before it scores best); otherwise
+    // (a violation at rounding level) the exact loop decides.
     compute_ax();
     ax_current = true;
-    int p = -1;
-    int pside = 0;
-    double best = 0.0;
-    const double tol = st.activation_tolerance;
-    // Bounds: a side can only win with a positive violation, and lo - x > 0 <=> x < lo,
-    // x - hi > 0 <=> x > hi (also for infinities and NaN), so the differences are formed only
-    // for the violated side.
+    double xinf = 0.0;
     for (int i = 0; i < n; ++i) {
-      if (pos[i] != -1) continue;
       const double xi = x[i];
-      if (xi < lo[i]) {
-        const double vl = lo[i] - xi;
-        if (vl > best && vl > tol * (1.0 + std::abs(lo[i]) + xinf)) {
-          best = vl;
-          p = i;
-          pside = 1;
-        }
-      } else if (xi > hi[i]) {
-        const double vu = xi - hi[i];
-        if (vu > best && vu > tol * (1.0 + std::abs(hi[i]) + xinf)) {
-          best = vu;
-          p = i;
-          pside = -1;
-        }
-      }
+      const double ax_i = std::abs(xi);
+      xinf = ax_i > xinf ? ax_i : xinf;  // a maxsd, not a branch (std::max by reference is one)
+      const double vl = lo[i] - xi;
+      const double vu = xi - hi[i];
+      const double s = vl > vu ? vl : vu;
+      score[i] = pos[i] == -1 ? s : -1.0;
     }
-    // A row can only win with a positive violation (best >= 0, scale > 0). The free rows with
-    // one are listed first, branch-free (the test used to be a data-dependent branch per row,
-    // the main source of mispredictions), then only they are scored, in index order.
-    int ncand = 0;
     for (int j = 0; j < m; ++j) {
-      const int c = n + j;
-      const double a = ax[j];
-      cand[ncand] = j;
-      ncand += static_cast<int>((pos[c] == -1) & ((a < lo[c]) | (a > hi[c])));  // lo - a > 0 | a - hi > 0
-    }
-    for (int ci = 0; ci < ncand; ++ci) {
-      const int j = cand[ci];
       const int c = n + j;
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
-      // 1 / ||a_j||_2 is formed on a row's first violation (a warm solve with nothing to add
-      // forms none).
-      if (inv_norm2[j] < 0.0) inv_norm2[j] = 1.0 / std::sqrt(norm2[j]);
-      const double scale = inv_norm2[j];
-      const double base = 1.0 + norm1[j] * xinf;
-      if (vl * scale > best && vl > tol * (base + std::abs(lo[c]))) {
-        best = vl * scale;
+      const double s = (vl > vu ? vl : vu) * inv_norm2[j];
+      score[c] = pos[c] == -1 ? s : -1.0;
+    }
+    double best = 0.0;
+    for (int c = 0; c < nc; ++c) best = score[c] > best ? score[c] : best;
+    const double tol = st.activation_tolerance;
+    // Tolerance test of constraint c's violated side; returns the side (+1 lower, -1 upper) or 0.
+    const auto passes = [&](int c) noexcept {
+      const double value = c < n ? x[c] : ax[c - n];
+      const double base = c < n ? 1.0 + xinf : 1.0 + norm1[c - n] * xinf;
+      const double vl = lo[c] - value;
+      const double vu = value - hi[c];
+      if (vl > vu) return vl > tol * (base + std::abs(lo[c])) ? 1 : 0;
+      return vu > tol * (base + std::abs(hi[c])) ? -1 : 0;
+    };
+    int p = -1;
+    int pside = 0;
+    if (best > 0.0) {
+      int c = 0;
+      while (!(score[c] == best)) ++c;
+      pside = passes(c);
+      if (pside != 0) {
         p = c;
-        pside = 1;
-      } else if (vu * scale > best && vu > tol * (base + std::abs(hi[c]))) {
-        best = vu * scale;
-        p = c;
-        pside = -1;
+      } else {
+        // Exact rule: first maximum among the constraints that pass.
+        best = 0.0;
+        for (c = 0; c < nc; ++c) {
+          if (!(score[c] > best)) continue;
+          const int side = passes(c);
+          if (side != 0) {
+            best = score[c];
+            p = c;
+            pside = side;
+          }
+        }
       }
     }
     if (p < 0) return finish(Status::optimal, q);
@@ -756,11 +784,13 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
 
     const double bp = pside > 0 ? lo[p] : -hi[p];
     double up = 0.0;
+    const Normal nr = make_normal(p, pside);
+    to_w_space(nr, mw);
+    const double nh = dot<N>(mw, mw, n);  // ||J' n||^2 = n'H^-1 n
     for (;;) {
-      const double nx = load(p, pside);
-      double d1 = 0.0;
-      double d2 = 0.0;
-      split_norms<N>(d, q, n, d1, d2);
+      const double nx = normal_dot(nr, x);
+      bool dependent = false;
+      const double d2 = direction(q, nh, dependent);
       back_solve(q, d, rs);
       // Dual step length: first inequality multiplier to reach zero.
       double t1 = kInf;
@@ -774,8 +804,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
           }
         }
       }
-      const double dtol = st.dependency_tolerance;
-      const bool dependent = d2 <= dtol * dtol * (d1 + d2);
       double t2 = kInf;
       if (!dependent) t2 = std::max(0.0, (bp - nx) / d2);
       const double t = std::min(t1, t2);
@@ -786,17 +814,14 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       ++it;
       ++res.iterations;
       if (!dependent) {
-        // z = J2 d2 (not dependent, so q < n); 0 + y = y, so starting from the first term
-        // gives the same values as starting from zero.
-        scale_copy<N>(d[q], J + q * n, z, n);
-        for (int j = q + 1; j < n; ++j) axpy<N>(d[j], J + j * n, z, n);
+        to_x_space(zw, z);  // z = J2 J2' n = L^-T (m - Q1 d1)
         axpy<N>(t, z, x, n);
         ax_current = false;
       }
       for (int i = 0; i < q; ++i) u[i] -= t * rs[i];
       up += t;
       if (t2 <= t1) {
-        add(q, p, pside, bp, up);
+        add(q, p, pside, bp, up, d2);
         break;
       }
       if (k >= 0) u[k] = 0.0;

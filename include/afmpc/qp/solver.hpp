@@ -5,10 +5,22 @@
 ///
 /// Solves   minimize 1/2 x'Hx + f'x   s.t.  lb <= x <= ub,  lA <= A x <= uA
 /// (H n x n SPD, A m x n). Implementation notes (see docs/qp-solver.md):
-///  - H = L L' is factorised once (Hessian::unchanged reuses it); the method keeps
-///    J = L^-T Q and the upper-triangular R with  J' N_active = [R; 0]  (GI §3, eq. 3.2),
-///    updated by Givens rotations on every constraint addition (GI §4.1) and deletion (§4.2).
-///  - Simple bounds are native: a bound's normal is e_i and  J' e_i  is a row of J (no A row).
+///  - H = L L' is factorised once (Hessian::unchanged reuses it), with J0 = L^-T and the
+///    explicit inverse H^-1 = J0 J0'.
+///  - Active-set factorisation: GI's J = L^-T Q and R with  J' N_active = [R; 0]  (GI §3,
+///    eq. 3.2), but only the active part J1 = L^-T Q1 (n x q) is kept. GI uses J2 only through
+///    z = J2 J2' n = H^-1 n - J1 J1' n (the primal step direction) and ||J2' n||^2 = n'z, so a
+///    constraint addition is one Gram-Schmidt step in the H^-1 metric: d1 = J1' n, z = H^-1 n - J1 d1,
+///    new column z / sqrt(n'z) of J1 and [d1; sqrt(n'z)] of R (O(q n) instead of GI's O(n^2)
+///    Givens sweep over all of J; same iterates in exact arithmetic). When n'z is small against
+///    n'H^-1 n (cancellation), z is re-orthogonalised once and ||J2' n||^2 taken as z'Hz.
+///    A deletion re-triangularises R with Givens rotations applied to J1's columns (GI §4.2).
+///    Keeping a factor of N_A' H^-1 N_A instead of a full-space QR is the idea of the
+///    recursive-LDL' dual active-set method of Arnström, Bemporad & Axehill, "A dual active-set
+///    solver for embedded quadratic programming using recursive LDL' updates", IEEE TAC 67(8),
+///    2022, doi:10.1109/TAC.2022.3176430 (here R'R = N_A' H^-1 N_A).
+///  - Simple bounds are native: a bound's normal is e_i, so  H^-1 e_i  is a column of H^-1 and
+///    J1' e_i  a row of J1 (no A row, no products).
 ///  - Two-sided rows are one constraint: the violated side decides the orientation
 ///    (n = +a, b = lA for the lower side; n = -a, b = -uA for the upper side).
 ///  - Equalities (lb_i == ub_i, lA_j == uA_j) are added first and never dropped.
@@ -130,14 +142,17 @@ class Solver {
   Settings settings_;
   Result result_;
 
-  // Factorisation: J0 = L^-T (upper, column-major, leading dimension n); L lives only in factorize().
+  // Factorisation: J0 = L^-T (upper) and its transpose L^-1, column-major with leading
+  // dimension n; L lives only in factorize().
   std::vector<double> j0_;
+  std::vector<double> linv_;
   int factor_n_ = -1;
-  // GI state: J = L^-T Q (n x n), R (upper q x q), both column-major with leading dimension n.
+  // GI state: Q1 (n x q, orthonormal, in w = L'x space; GI's J1 = L^-T Q1) and R (upper q x q),
+  // both column-major with leading dimension n.
   std::vector<double> j_;
   std::vector<double> r_;
-  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, ax_, sax_, lo_, hi_, norm1_, norm2_, rscale_,
-      rhs_;
+  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, h_, hz_, ax_, sax_, lo_, hi_, norm1_, norm2_,
+      rscale_, rhs_, score_;
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
   std::vector<int> position_;      // active position per constraint, -1 inactive, -2 ignored
