@@ -163,52 +163,60 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(h[i + i * n]));
   const double threshold = settings_.pivot_tolerance * max_diag;
   if constexpr (N > 0) {
-    // Compile-time n: column j of L and row i of L^-1 are each a separate instantiation with a
-    // compile-time trip count, so only the triangular ranges are computed and every loop is
-    // still unrolled and vectorised. Values and order of operations are those of the loops
-    // below (which add the explicit zeros of the other rows; adding 0 changes nothing). The
-    // upper triangle of L is never read here and is left unset.
-    alignas(64) double inv_diag[N];
-    const auto chol_col = [&]<int j>() noexcept {
+    // Compile-time n: the square-root-free form H = U D U' (U unit lower), L = U D^1/2, so that
+    // no square root sits on the column-to-column dependency chain (only 1 / D_j does);
+    // 1 / sqrt(D_j) is formed on the side. Column j of U and row i of U^-1 are each a separate
+    // instantiation with a compile-time trip count, so only the triangular ranges are computed
+    // and every loop is still unrolled and vectorised. Entries outside the triangles of U, UD
+    // and Y are never read and are left unset.
+    (void)L;
+    alignas(64) double U[N * N];
+    alignas(64) double UD[N * N];  // U(:, k) D_k
+    alignas(64) double inv_sqrt_d[N];
+    const auto ldl_col = [&]<int j>() noexcept {
       constexpr int len = N - j;
       alignas(64) double t[len];
       const double* hj = h + j * N + j;
       for (int i = 0; i < len; ++i) t[i] = hj[i];
       for (int k = 0; k < j; ++k) {
-        const double a = -L[j + k * N];
-        const double* lk = L + k * N + j;
-        for (int i = 0; i < len; ++i) t[i] += a * lk[i];
+        const double a = -U[j + k * N];
+        const double* dk = UD + k * N + j;
+        for (int i = 0; i < len; ++i) t[i] += a * dk[i];
       }
       const double pivot = t[0];
       if (!(pivot > threshold) || !std::isfinite(pivot)) return false;
-      const double ljj = std::sqrt(pivot);
-      const double inv = 1.0 / ljj;
-      inv_diag[j] = inv;
-      double* col = L + j * N + j;
-      col[0] = ljj;
-      for (int i = 1; i < len; ++i) col[i] = t[i] * inv;
+      const double inv = 1.0 / pivot;
+      inv_sqrt_d[j] = 1.0 / std::sqrt(pivot);
+      double* dcol = UD + j * N + j;
+      double* ucol = U + j * N + j;
+      for (int i = 0; i < len; ++i) dcol[i] = t[i];
+      for (int i = 1; i < len; ++i) ucol[i] = t[i] * inv;
       return true;
     };
     const bool ok = [&]<int... Js>(std::integer_sequence<int, Js...>) {
-      return (chol_col.template operator()<Js>() && ...);
+      return (ldl_col.template operator()<Js>() && ...);
     }
     (std::make_integer_sequence<int, N>{});
     if (!ok) return false;
-    // J0 = L^-T: column i of J0 = row i of X = L^-1, X(i, c) = 0 for c > i; the products with
-    // X(k, :) run over c <= i (X(k, c) = 0 is stored for k < c <= i, as in the loop below).
+    // J0 = L^-T = U^-T D^-1/2: column i of J0 = row i of L^-1 = D_i^-1/2 Y(i, :) with Y = U^-1
+    // (unit lower): Y(i, :) = e_i' - sum_{k<i} U(i, k) Y(k, :), over c <= i (Y(k, c) = 0, c > k).
     double* J0 = j0_.data();
+    alignas(64) double Y[N * N];
     const auto inv_row = [&]<int i>() noexcept {
       constexpr int len = i + 1;
       alignas(64) double t[len];
       for (int c = 0; c < len; ++c) t[c] = c == i ? 1.0 : 0.0;
       for (int k = 0; k < i; ++k) {
-        const double a = -L[i + k * N];
-        const double* xk = J0 + k * N;
-        for (int c = 0; c < len; ++c) t[c] += a * xk[c];
+        const double a = -U[i + k * N];
+        const double* yk = Y + k * N;
+        for (int c = 0; c < len; ++c) t[c] += a * yk[c];
       }
-      const double inv = inv_diag[i];
+      double* yi = Y + i * N;
+      for (int c = 0; c < len; ++c) yi[c] = t[c];
+      for (int c = len; c < N; ++c) yi[c] = 0.0;
+      const double sc = inv_sqrt_d[i];
       double* ji = J0 + i * N;
-      for (int c = 0; c < len; ++c) ji[c] = t[c] * inv;
+      for (int c = 0; c < len; ++c) ji[c] = t[c] * sc;
       for (int c = len; c < N; ++c) ji[c] = 0.0;
     };
     [&]<int... Is>(std::integer_sequence<int, Is...>) { (inv_row.template operator()<Is>(), ...); }
