@@ -140,6 +140,7 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
     v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
   score_.assign(nc, 0.0);
+  pen_.assign(nc, 0.0);
   hi_.assign(nc, 0.0);
   active_.assign(n + 1, 0);
   side_.assign(n + 1, 0);
@@ -311,6 +312,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) int sp_idx[ls][2];
   alignas(64) double sp_val[ls][2];
   alignas(64) double score_loc[lc];  // scaled violations of one scan
+  alignas(64) double pen_loc[lc];
   double* const Q = local_n ? j_loc : j_.data();  // Q1 (w = L'x space), columns 0..q-1
   const double* const J0 = j0_.data();
   const double* const Xl = linv_.data();  // L^-1
@@ -332,6 +334,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* norm2 = local_c ? c_loc[3] : norm2_.data();
   double* inv_norm2 = local_c ? c_loc[4] : rscale_.data();
   double* score = local_c ? score_loc : score_.data();
+  // 0 for a free constraint, -inf for an active or ignored one: added to a violation it gives
+  // -inf, or NaN for an infinite one, and neither can win the scan.
+  double* pen = local_c ? pen_loc : pen_.data();
   double* lo = local_c ? bnd_loc[0] : lo_.data();
   double* hi = local_c ? bnd_loc[1] : hi_.data();
   int* act = local_n ? act_loc : active_.data();
@@ -438,11 +443,13 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     lo[i] = clean_lower(problem.variable_lower[i]);
     hi[i] = clean_upper(problem.variable_upper[i]);
     pos[i] = -1;
+    pen[i] = 0.0;
   }
   for (int j = 0; j < m; ++j) {
     lo[n + j] = clean_lower(problem.constraint_lower[j]);
     hi[n + j] = clean_upper(problem.constraint_upper[j]);
     pos[n + j] = -1;
+    pen[n + j] = 0.0;
   }
   // NaN / contradictory bounds and equalities in one branch-free pass.
   for (int c = 0; c < nc; ++c) {
@@ -485,6 +492,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       // A zero row constrains nothing but itself: lA <= 0 <= uA.
       if (lo[n + j] > 0.0 || hi[n + j] < 0.0) contradictory = true;
       pos[n + j] = -2;
+      pen[n + j] = -kInf;
     }
   }
   // 1 / ||a_j||_2 (0 for a zero row, which is never scored), as a separate branch-free loop
@@ -601,12 +609,14 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     bA[q] = b;
     u[q] = multiplier;
     pos[c] = q;
+    pen[c] = -kInf;
     ++q;
   };
   // Remove active position k: shift R's columns left, restore triangularity with rotations of
   // rows (k, k+1), ... applied to Q1's columns (GI §4.2); column q-1 of Q1 is then discarded.
   const auto drop = [&](int& q, int k) noexcept {
     pos[act[k]] = -1;
+    pen[act[k]] = 0.0;
     for (int c = k; c + 1 < q; ++c) {
       double* dst = R + c * n;
       const double* src = R + (c + 1) * n;
@@ -743,18 +753,24 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       xinf = ax_i > xinf ? ax_i : xinf;  // a maxsd, not a branch (std::max by reference is one)
       const double vl = lo[i] - xi;
       const double vu = xi - hi[i];
-      const double s = vl > vu ? vl : vu;
-      score[i] = pos[i] == -1 ? s : -1.0;
+      score[i] = (vl > vu ? vl : vu) + pen[i];
     }
     for (int j = 0; j < m; ++j) {
       const int c = n + j;
       const double vl = lo[c] - ax[j];
       const double vu = ax[j] - hi[c];
-      const double s = (vl > vu ? vl : vu) * inv_norm2[j];
-      score[c] = pos[c] == -1 ? s : -1.0;
+      score[c] = (vl > vu ? vl : vu) * inv_norm2[j] + pen[c];
     }
-    double best = 0.0;
-    for (int c = 0; c < nc; ++c) best = score[c] > best ? score[c] : best;
+    // Maximum in two interleaved partial maxima (half the chain of dependent maxsd).
+    double best0 = 0.0;
+    double best1 = 0.0;
+    int c2 = 0;
+    for (; c2 + 1 < nc; c2 += 2) {
+      best0 = score[c2] > best0 ? score[c2] : best0;
+      best1 = score[c2 + 1] > best1 ? score[c2 + 1] : best1;
+    }
+    if (c2 < nc) best0 = score[c2] > best0 ? score[c2] : best0;
+    double best = best1 > best0 ? best1 : best0;
     const double tol = st.activation_tolerance;
     // Tolerance test of constraint c's violated side; returns the side (+1 lower, -1 upper) or 0.
     const auto passes = [&](int c) noexcept {

@@ -152,7 +152,7 @@ class Solver {
   std::vector<double> j_;
   std::vector<double> r_;
   std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, h_, hz_, ax_, sax_, lo_, hi_, norm1_, norm2_,
-      rscale_, rhs_, score_;
+      rscale_, rhs_, score_, pen_;
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
   std::vector<int> position_;      // active position per constraint, -1 inactive, -2 ignored
