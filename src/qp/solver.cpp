@@ -569,10 +569,14 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // Direction of a candidate constraint with w-space normal mw = L^-1 n, ||mw||^2 = nh (GI §3 in
   // the partial-J form, one classical Gram-Schmidt step):
   //   d1 = Q1' m  (= J1' n),   zw = m - Q1 d1  (L^-T zw = J2 J2' n),   returns ||zw||^2 = ||J2' n||^2.
-  // When ||zw||^2 <= kReorthogonalise * nh most of m lay in the active span and zw has lost
-  // orthogonality to Q1: it is projected once more ("twice is enough"), the coefficients added
-  // to d1. `dependent` is GI's "z = 0" case: ||J2' n|| <= dependency_tolerance * ||J' n||.
-  constexpr double kReorthogonalise = 1e-4;
+  // Classical Gram-Schmidt loses orthogonality in proportion to ||m|| / ||zw||: when
+  // ||zw|| < ||m|| / sqrt(2) zw is projected once more and the coefficients are added to d1
+  // (the "twice is enough" criterion of Kahan and Parlett; Giraud, Langou, Rozloznik, Comput.
+  // Math. Appl. 50 (2005) 1069-1075). Without it the KKT residuals on the shared instances grow
+  // from ~1e-15 to ~1e-12 (thresholds 1e-4, 1e-2, 0.1, 0.5 give 7.4e-13, 4.2e-14, 4.4e-15,
+  // 4.4e-15 on rand_Np10). `dependent` is GI's "z = 0" case:
+  // ||J2' n|| <= dependency_tolerance * ||J' n||.
+  constexpr double kReorthogonalise = 0.5;
   const auto direction = [&](int q, double nh, bool& dependent) noexcept {
     for (int j = 0; j < q; ++j) d[j] = dot<N>(Q + j * n, mw, n);
     for (int i = 0; i < n; ++i) zw[i] = mw[i];
