@@ -146,13 +146,16 @@ class Solver {
   // dimension n; L lives only in factorize().
   std::vector<double> j0_;
   std::vector<double> linv_;
+  std::vector<double> bound_norm2_;  // ||L^-1 e_i||^2 = (H^-1)_ii
   int factor_n_ = -1;
   // GI state: Q1 (n x q, orthonormal, in w = L'x space; GI's J1 = L^-T Q1) and R (upper q x q),
   // both column-major with leading dimension n.
   std::vector<double> j_;
+  std::vector<double> j1_;
   std::vector<double> r_;
   std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, h_, hz_, ax_, sax_, lo_, hi_, norm1_, norm2_,
-      rscale_, rhs_, score_, pen_;
+      rscale_, rhs_, score_, pen_, row_norm2_, j1_cross_, j1_row2_;
+  std::vector<int> cand_;
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
   std::vector<int> position_;      // active position per constraint, -1 inactive, -2 ignored
