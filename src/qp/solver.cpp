@@ -145,7 +145,7 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
   for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &h_, &hz_, &rhs_}) v->assign(n + 1, 0.0);
-  for (auto* v : {&ax_, &sax_, &norm1_, &norm2_, &rscale_})
+  for (auto* v : {&ax_, &sax_, &norm1_})
     v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
   j1_cross_.assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
@@ -316,7 +316,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) double j1_loc[ln * ln];
   alignas(64) double r_loc[ln * ln];
   alignas(64) double v_loc[11][ln + 1];
-  alignas(64) double c_loc[5][lc + 1];
+  alignas(64) double c_loc[3][lc + 1];
   alignas(64) double bnd_loc[2][lc];
   alignas(64) int act_loc[ln + 1];
   alignas(64) std::int8_t sd_loc[ln + 1];
@@ -353,8 +353,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* ax = local_c ? c_loc[0] : ax_.data();
   double* sax = local_c ? c_loc[1] : sax_.data();
   double* norm1 = local_c ? c_loc[2] : norm1_.data();
-  double* norm2 = local_c ? c_loc[3] : norm2_.data();
-  double* inv_norm2 = local_c ? c_loc[4] : rscale_.data();
   double* score = local_c ? score_loc : score_.data();
   // 0 for a free constraint, -inf for an active or ignored one: added to a violation it gives
   // -inf, or NaN for an infinite one, and neither can win the scan.
@@ -419,11 +417,18 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
     // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
     if (!ax_current) compute_ax();
+    // A NaN value (or an infinite one at an infinite bound) counts as infinitely violated.
+    const auto violation = [&](int c) noexcept {
+      const double value = c < n ? x[c] : ax[c - n];
+      const double vl = lo[c] - value;
+      const double vu = value - hi[c];
+      const double v = vl > vu ? vl : vu;
+      return v > 0.0 ? v : (v == v ? 0.0 : kInf);
+    };
     double worst_abs = 0.0;
     for (int c = 0; c < nc; ++c) {
-      const double value = c < n ? x[c] : ax[c - n];
-      const double viol = std::max({lo[c] - value, value - hi[c], 0.0});
-      worst_abs = std::max(worst_abs, viol);
+      const double viol = violation(c);
+      worst_abs = viol > worst_abs ? viol : worst_abs;
     }
     bool feasible = true;
     if (!(worst_abs <= st.feasibility_tolerance)) {
@@ -439,10 +444,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         sax[j] = acc;
       }
       for (int c = 0; c < nc; ++c) {
-        const double value = c < n ? x[c] : ax[c - n];
         const double scale = 1.0 + (c < n ? std::abs(x[c]) : sax[c - n]);
-        const double viol = std::max({lo[c] - value, value - hi[c], 0.0});
-        if (!(viol <= st.feasibility_tolerance * scale)) feasible = false;
+        if (!(violation(c) <= st.feasibility_tolerance * scale)) feasible = false;
       }
     }
     res.max_violation = worst_abs;
@@ -466,6 +469,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // --- 1. Bounds (|v| >= 1e20 is infinite) and row norms.
   bool contradictory = false;
   bool nan_bound = false;
+  bool non_finite = false;  // NaN or infinite entry in f, A or the lower triangle of H
+  for (int i = 0; i < n; ++i) non_finite |= !std::isfinite(f[i]);
   bool any_equality = false;
   for (int i = 0; i < n; ++i) {
     lo[i] = clean_lower(problem.variable_lower[i]);
@@ -489,13 +494,11 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     contradictory |= lo[c] > hi[c];
     any_equality |= lo[c] == hi[c];
   }
-  // Row norms ||a_j||_1 and 1 / ||a_j||_2, with the square roots and divisions in separate
-  // branch-free loops (packed sqrt / div), the zero-row test on the squared norm.
-  // norm2 holds ||a_j||_2^2; inv_norm2 (below) is 1 / ||a_j||_2.
+  // Row norms ||a_j||_1 (for the activation tolerance) and the non-zeros of each row; the
+  // first two are kept as (index, value) pairs, padded with (0, 0.0).
   int max_nnz = 0;
   for (int j = 0; j < m; ++j) {
     double s1 = 0.0;
-    double s2 = 0.0;
     int nnz = 0;
     sp_idx[j][0] = 0;
     sp_idx[j][1] = 0;
@@ -504,7 +507,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     for (int k = 0; k < n; ++k) {
       const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
       s1 += std::abs(a);
-      s2 += a * a;
       if (a != 0.0) {
         if (nnz < 2) {
           sp_idx[j][nnz] = k;
@@ -515,26 +517,30 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
     max_nnz = std::max(max_nnz, nnz);
     norm1[j] = s1;
-    norm2[j] = s2;
-  }
-  sparse_rows = max_nnz <= 2;
-  for (int j = 0; j < m; ++j) {
-    if (norm2[j] == 0.0) {
+    non_finite |= !std::isfinite(s1);  // an infinite or NaN entry of A
+    if (nnz == 0) {
       // A zero row constrains nothing but itself: lA <= 0 <= uA.
       if (lo[n + j] > 0.0 || hi[n + j] < 0.0) contradictory = true;
       pos[n + j] = -2;
       pen[n + j] = -kInf;
     }
   }
-  // 1 / ||a_j||_2 (0 for a zero row, which is never scored), as a separate branch-free loop
-  // (packed square roots and divisions).
-  for (int j = 0; j < m; ++j) {
-    const double s2 = norm2[j];
-    inv_norm2[j] = s2 > 0.0 ? 1.0 / std::sqrt(s2 > 0.0 ? s2 : 1.0) : 0.0;
+  sparse_rows = max_nnz <= 2;
+
+  const bool refactor = hessian == Hessian::changed || factor_n_ != n;
+  if (refactor) {
+    const double* h = problem.hessian.data();
+    for (int k = 0; k < n; ++k)
+      for (int i = k; i < n; ++i) non_finite |= !std::isfinite(h[i + k * n]);
+  }
+  if (nan_bound || non_finite) {
+    if (refactor) factor_n_ = -1;  // this H was not factorised: Hessian::unchanged must not reuse
+    for (int i = 0; i < n; ++i) x[i] = 0.0;
+    return finish(Status::invalid_problem, 0);
   }
 
   // --- 2. Factorisation of H (reused when unchanged).
-  if (hessian == Hessian::changed || factor_n_ != n) {
+  if (refactor) {
     if (!factorize<N>(problem.hessian.data(), n)) {
       factor_n_ = -1;
       for (int i = 0; i < n; ++i) x[i] = 0.0;
@@ -718,11 +724,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   };
   const auto is_equality = [&](int c) noexcept { return lo[c] == hi[c]; };
 
-  if (nan_bound) {
-    for (int i = 0; i < n; ++i) x[i] = 0.0;
-    return finish(Status::invalid_problem, 0);
-  }
-
   // --- 3. Start: forced prefix (warm set, then equalities), dual-feasibility repair, x.
   int q = 0;
   const auto force = [&](int c, int side) noexcept {
@@ -750,9 +751,15 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
   }
   // Unconstrained minimiser x0 = -L^-T (L^-1 f); L^-1 f kept in zw for the prefix below.
-  for (int j = 0; j < n; ++j) zw[j] = dot<N>(J0 + j * n, f, n);
-  for (int i = 0; i < n; ++i) x[i] = 0.0;
-  for (int j = 0; j < n; ++j) axpy<N>(-zw[j], J0 + j * n, x, n);
+  // L^-1 f = J0' f over each column's non-zero rows 0..j (compile-time lengths for fixed n).
+  if constexpr (N > 0) {
+    [&]<int... Js>(std::integer_sequence<int, Js...>) { ((zw[Js] = dot<Js + 1>(J0 + Js * N, f, 0)), ...); }
+    (std::make_integer_sequence<int, N>{});
+  } else {
+    for (int j = 0; j < n; ++j) zw[j] = dot<0>(J0 + j * n, f, j + 1);
+  }
+  to_x_space(zw, x);
+  for (int i = 0; i < n; ++i) x[i] = -x[i];
   if (q > 0) {
     // Prefix multipliers u = R^-1 (R^-T b + J1' f) (GI's equality-constrained pair, J1' f =
     // Q1' L^-1 f); the most negative inequality multiplier is dropped until none is negative;

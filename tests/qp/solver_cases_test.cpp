@@ -247,6 +247,45 @@ TEST(QpSolver, NotPositiveDefiniteHessianIsReported) {
   EXPECT_EQ(s.solve(p, Start::warm, Hessian::unchanged), Status::optimal);
 }
 
+TEST(QpSolver, NonFiniteDataIsInvalidNeverOptimal) {
+  // GIVEN a small feasible QP, then the same with one NaN or infinite entry in f, A or H
+  const auto base = [] {
+    Problem p = identity_qp(1, 1.0, 2.0);
+    p.variable_lower << -1, -1;
+    p.variable_upper << 1, 1;
+    p.constraint_matrix << 1, 1;
+    p.constraint_lower << -0.5;
+    p.constraint_upper << 0.5;
+    return p;
+  };
+  Solver s(2, 1);
+  ASSERT_EQ(s.solve(base()), Status::optimal);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double bad : {nan, inf, -inf}) {
+    for (int where = 0; where < 3; ++where) {
+      Problem p = base();
+      if (where == 0) p.gradient[1] = bad;
+      if (where == 1) p.constraint_matrix(0, 1) = bad;
+      if (where == 2) p.hessian(1, 0) = bad;  // lower triangle
+      // (the solve before it factorises another H, 4 I)
+      Problem other = base();
+      other.hessian *= 4.0;
+      ASSERT_EQ(s.solve(other), Status::optimal);
+      // THEN the status is invalid_problem, cold and warm, and a following good solve that
+      // claims an unchanged H refactorises (the bad problem's H was never factorised, and 4 I
+      // must not be reused)
+      EXPECT_EQ(s.solve(p), Status::invalid_problem) << "where " << where << " value " << bad;
+      EXPECT_EQ(s.solve(p, Start::warm), Status::invalid_problem) << "where " << where;
+      EXPECT_EQ(s.result().x.size(), 2);
+      EXPECT_EQ(s.result().x[0], 0.0);
+      EXPECT_EQ(s.result().x[1], 0.0);
+      ASSERT_EQ(s.solve(base(), Start::warm, Hessian::unchanged), Status::optimal);
+      EXPECT_LT(kkt_residuals(base(), s.result()).worst(), kKktTolerance);
+    }
+  }
+}
+
 TEST(QpSolver, IterationCapReportsLastIterateAndItsFeasibility) {
   // GIVEN a QP needing several iterations and a cap of 1
   test::Rng rng(11);

@@ -57,7 +57,9 @@ enum class Status : std::uint8_t {
   iteration_limit,        ///< cap reached; Result::x is the last iterate, see primal_feasible
   primal_infeasible,      ///< no x satisfies the constraints
   not_positive_definite,  ///< H is not (numerically) positive definite
-  invalid_problem,        ///< sizes inconsistent or above the solver's capacity, or NaN bounds
+  /// sizes inconsistent or above the solver's capacity, a NaN bound, or a NaN or infinite entry
+  /// in f, A or (when it is factorised) the lower triangle of H
+  invalid_problem,
 };
 
 /// Lower-case name of a status ("optimal", "iteration_limit", ...).
@@ -153,8 +155,8 @@ class Solver {
   std::vector<double> j_;
   std::vector<double> j1_;
   std::vector<double> r_;
-  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, h_, hz_, ax_, sax_, lo_, hi_, norm1_, norm2_,
-      rscale_, rhs_, score_, pen_, row_norm2_, j1_cross_, j1_row2_;
+  std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, h_, hz_, ax_, sax_, lo_, hi_, norm1_,
+      rhs_, score_, pen_, row_norm2_, j1_cross_, j1_row2_;
   std::vector<int> cand_;
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
