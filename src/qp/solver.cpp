@@ -332,7 +332,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) double row_norm2_loc[local_c ? M : 1];
   alignas(64) double j1_cross_loc[local_c ? M : 1];
   alignas(64) double j1_row2_loc[ln];
-  alignas(64) int cand_loc[lc];
+  alignas(64) int cand_loc[lc];  // bound candidates at [0, n), row candidates at [n, n + m)
   double* const Q = local_n ? j_loc : j_.data();  // Q1 (w = L'x space), columns 0..q-1
   double* const J1 = local_n ? j1_loc : j1_.data();  // J1 = L^-T Q1 (x space), same columns
   const double* const J0 = j0_.data();
@@ -837,12 +837,19 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const double vu = ax[j] - hi[c];
       score[c] = (vl > vu ? vl : vu) + pen[c];
     }
-    int ncand = 0;
-    for (int c = 0; c < nc; ++c) {
-      cand[ncand] = c;
-      ncand += static_cast<int>(score[c] > 0.0);
+    // Bound and row candidates in two lists (no type test per candidate).
+    int nbc = 0;
+    for (int i = 0; i < n; ++i) {
+      cand[nbc] = i;
+      nbc += static_cast<int>(score[i] > 0.0);
     }
-    if (!row_norms_ready && ncand > 0 && cand[ncand - 1] >= n) {
+    int* const row_cand = cand + n;
+    int nrc = 0;
+    for (int j = 0; j < m; ++j) {
+      row_cand[nrc] = j;
+      nrc += static_cast<int>(score[n + j] > 0.0);
+    }
+    if (nrc > 0 && !row_norms_ready) {
       // ||L^-1 a_j||^2 of every row, once per solve, on the first scan with a violated row (a
       // warm solve with nothing to add forms none).
       for (int j = 0; j < m; ++j) {
@@ -860,47 +867,52 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       }
       row_norms_ready = true;
     }
-    int p = -1;
-    int pside = 0;
-    double best_gain = 0.0;
-    for (int k = 0; k < ncand; ++k) {
-      const int c = cand[k];
-      const double viol = score[c];
-      const bool bound = c < n;
-      const int row = bound ? 0 : c - n;
-      const double value = bound ? x[c] : ax[row];
-      const bool lower = lo[c] - value > value - hi[c];
-      const double weight = bound ? 1.0 : norm1[row];
+    // Gain of a candidate with violation `viol` of its `lower` (or upper) side, tolerance weight
+    // ||a||_1, ||L^-1 n||^2 and ||J1' n||^2; 0 when the violation is within the tolerance.
+    const auto gain_of = [&](int c, double viol, bool lower, double weight, double norm2_w,
+                             double d1sq) noexcept {
       const double threshold = tol * (1.0 + weight * xinf + std::abs(lower ? lo[c] : hi[c]));
-      double norm2_w = 0.0;  // ||L^-1 n||^2
-      double d1sq = 0.0;     // ||J1' n||^2
-      if (bound) {
-        norm2_w = bound_norm2[c];
-        d1sq = j1_row2[c];
-      } else if (sparse_rows) {
-        const int i0 = sp_idx[row][0];
-        const int i1 = sp_idx[row][1];
-        const double v0 = sp_val[row][0];
-        const double v1 = sp_val[row][1];
-        norm2_w = row_norm2[row];
-        d1sq = v0 * v0 * j1_row2[i0] + v1 * v1 * j1_row2[i1] + 2.0 * v0 * v1 * j1_cross[row];
-      } else {
-        make_normal(c, 1);  // fills np
-        norm2_w = row_norm2[row];
-        for (int j = 0; j < q; ++j) {
-          const double e = dot<N>(J1 + j * n, np, n);
-          d1sq += e * e;
-        }
-      }
       const double d2 = norm2_w - d1sq;
       const double floor = dep2 * norm2_w;
       const double gain = viol * viol / (d2 > floor ? d2 : floor);
-      if (viol > threshold && gain > best_gain) {
-        best_gain = gain;
-        p = c;
-        pside = lower ? 1 : -1;
-      }
+      return viol > threshold ? gain : 0.0;
+    };
+    // First maximum, kept with selects instead of a data-dependent branch.
+    int p = -1;
+    bool p_lower = false;
+    double best_gain = 0.0;
+    const auto consider = [&](int c, double gain, bool lower) noexcept {
+      const bool better = gain > best_gain;
+      best_gain = better ? gain : best_gain;
+      p = better ? c : p;
+      p_lower = better ? lower : p_lower;
+    };
+    for (int k = 0; k < nbc; ++k) {
+      const int i = cand[k];
+      const bool lower = lo[i] - x[i] > x[i] - hi[i];
+      consider(i, gain_of(i, score[i], lower, 1.0, bound_norm2[i], j1_row2[i]), lower);
     }
+    for (int k = 0; k < nrc; ++k) {
+      const int j = row_cand[k];
+      const int c = n + j;
+      const bool lower = lo[c] - ax[j] > ax[j] - hi[c];
+      double d1sq = 0.0;  // ||J1' a_j||^2
+      if (sparse_rows) {
+        const int i0 = sp_idx[j][0];
+        const int i1 = sp_idx[j][1];
+        const double v0 = sp_val[j][0];
+        const double v1 = sp_val[j][1];
+        d1sq = v0 * v0 * j1_row2[i0] + v1 * v1 * j1_row2[i1] + 2.0 * v0 * v1 * j1_cross[j];
+      } else {
+        make_normal(c, 1);  // fills np
+        for (int col = 0; col < q; ++col) {
+          const double e = dot<N>(J1 + col * n, np, n);
+          d1sq += e * e;
+        }
+      }
+      consider(c, gain_of(c, score[c], lower, norm1[j], row_norm2[j], d1sq), lower);
+    }
+    const int pside = p_lower ? 1 : -1;
     if (p < 0) return finish(Status::optimal, q);
     if (it >= max_it) return finish(Status::iteration_limit, q);
 
