@@ -145,8 +145,7 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   j_.assign(n * n, 0.0);
   r_.assign(n * n, 0.0);
   for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &h_, &hz_, &rhs_}) v->assign(n + 1, 0.0);
-  for (auto* v : {&ax_, &sax_, &norm1_})
-    v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
+  for (auto* v : {&ax_, &sax_, &norm1_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
   j1_cross_.assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   j1_row2_.assign(n + 1, 0.0);
@@ -308,11 +307,16 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // Workspace: with compile-time sizes it lives on the stack, where the compiler can see that
   // none of it aliases the problem data, the result or each other (it then keeps values in
   // registers across the loops); the run-time-size kernel uses the members sized at construction.
+  // The fixed-size frame is aligned to a 4 KiB page (the first array): without that the time per
+  // solve depended on where the stack happened to lie (shifting the environment by 16 bytes moved
+  // rand_Np10 between 1.15 and 1.40 us, and about 40 % of the processes ran slow), which points at
+  // 4K aliasing of workspace stores with loads of the solver's heap arrays. Page-aligned, every
+  // stack position measured the same. It costs up to 4 KiB of extra stack per solve.
   constexpr bool local_n = N > 0;
   constexpr bool local_c = N > 0 && M > 0;
   constexpr int ln = local_n ? N : 1;
   constexpr int lc = local_c ? N + M : 1;
-  alignas(64) double j_loc[ln * ln];
+  alignas(local_n ? 4096 : 64) double j_loc[ln * ln];
   alignas(64) double j1_loc[ln * ln];
   alignas(64) double r_loc[ln * ln];
   alignas(64) double v_loc[11][ln + 1];
@@ -332,7 +336,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) double row_norm2_loc[local_c ? M : 1];
   alignas(64) double j1_cross_loc[local_c ? M : 1];
   alignas(64) double j1_row2_loc[ln];
-  alignas(64) int cand_loc[lc];  // bound candidates at [0, n), row candidates at [n, n + m)
+  alignas(64) int cand_loc[lc];                   // bound candidates at [0, n), row candidates at [n, n + m)
   double* const Q = local_n ? j_loc : j_.data();  // Q1 (w = L'x space), columns 0..q-1
   double* const J1 = local_n ? j1_loc : j1_.data();  // J1 = L^-T Q1 (x space), same columns
   const double* const J0 = j0_.data();
@@ -348,7 +352,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* g = local_n ? v_loc[6] : g_.data();
   double* bA = local_n ? v_loc[7] : rhs_.data();
   double* rinv = local_n ? v_loc[8] : rinv_.data();
-  double* mw = local_n ? v_loc[9] : h_.data();   // m = L^-1 n of the candidate
+  double* mw = local_n ? v_loc[9] : h_.data();    // m = L^-1 n of the candidate
   double* zw = local_n ? v_loc[10] : hz_.data();  // w-space direction m - Q1 d1; also L^-1 f
   double* ax = local_c ? c_loc[0] : ax_.data();
   double* sax = local_c ? c_loc[1] : sax_.data();
@@ -372,7 +376,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   const int max_it = st.max_iterations > 0 ? st.max_iterations : 5 * (n + m) + 10;
 
   bool row_norms_ready = false;  // row_norm2 formed (lazily, by the first scan with a violated row)
-  bool sparse_rows = false;  // every row has at most two non-zeros (sp_idx / sp_val valid)
+  bool sparse_rows = false;      // every row has at most two non-zeros (sp_idx / sp_val valid)
   // ax = A x, row by row with one register accumulator (same summation order over k as a
   // column-oriented product).
   const auto compute_ax = [&]() noexcept {
@@ -825,29 +829,27 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     const double tol = st.activation_tolerance;
     const double dep2 = st.dependency_tolerance * st.dependency_tolerance;
     // Violations, branch-free (+ pen: an active constraint gets -inf, a NaN value NaN), and the
-    // free constraints with a positive one listed in index order.
+    // free constraints with a positive one listed in index order, bounds and rows apart (no type
+    // test per candidate).
+    int nbc = 0;
     for (int i = 0; i < n; ++i) {
       const double vl = lo[i] - x[i];
       const double vu = x[i] - hi[i];
-      score[i] = (vl > vu ? vl : vu) + pen[i];
-    }
-    for (int j = 0; j < m; ++j) {
-      const int c = n + j;
-      const double vl = lo[c] - ax[j];
-      const double vu = ax[j] - hi[c];
-      score[c] = (vl > vu ? vl : vu) + pen[c];
-    }
-    // Bound and row candidates in two lists (no type test per candidate).
-    int nbc = 0;
-    for (int i = 0; i < n; ++i) {
+      const double v = (vl > vu ? vl : vu) + pen[i];
+      score[i] = v;
       cand[nbc] = i;
-      nbc += static_cast<int>(score[i] > 0.0);
+      nbc += static_cast<int>(v > 0.0);
     }
     int* const row_cand = cand + n;
     int nrc = 0;
     for (int j = 0; j < m; ++j) {
+      const int c = n + j;
+      const double vl = lo[c] - ax[j];
+      const double vu = ax[j] - hi[c];
+      const double v = (vl > vu ? vl : vu) + pen[c];
+      score[c] = v;
       row_cand[nrc] = j;
-      nrc += static_cast<int>(score[n + j] > 0.0);
+      nrc += static_cast<int>(v > 0.0);
     }
     if (nrc > 0 && !row_norms_ready) {
       // ||L^-1 a_j||^2 of every row, once per solve, on the first scan with a violated row (a
@@ -920,7 +922,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     double up = 0.0;
     const Normal nr = make_normal(p, pside);
     to_w_space(nr, mw);
-    const double nh = dot<N>(mw, mw, n);  // ||J' n||^2 = n'H^-1 n
+    // ||J' n||^2 = ||L^-1 n||^2, as cached for the scan (for a bound the same products as
+    // dot(mw, mw); for a row the scan formed it on this solve's first violated row).
+    const double nh = p < n ? bound_norm2[p] : row_norm2[p - n];
     for (;;) {
       const double nx = normal_dot(nr, x);
       bool dependent = false;
