@@ -5,21 +5,24 @@
 ///
 /// Solves   minimize 1/2 x'Hx + f'x   s.t.  lb <= x <= ub,  lA <= A x <= uA
 /// (H n x n SPD, A m x n). Implementation notes (see docs/qp-solver.md):
-///  - H = L L' is factorised once (Hessian::unchanged reuses it), with J0 = L^-T and the
-///    explicit inverse H^-1 = J0 J0'.
-///  - Active-set factorisation: GI's J = L^-T Q and R with  J' N_active = [R; 0]  (GI §3,
-///    eq. 3.2), but only the active part J1 = L^-T Q1 (n x q) is kept. GI uses J2 only through
-///    z = J2 J2' n = H^-1 n - J1 J1' n (the primal step direction) and ||J2' n||^2 = n'z, so a
-///    constraint addition is one Gram-Schmidt step in the H^-1 metric: d1 = J1' n, z = H^-1 n - J1 d1,
-///    new column z / sqrt(n'z) of J1 and [d1; sqrt(n'z)] of R (O(q n) instead of GI's O(n^2)
-///    Givens sweep over all of J; same iterates in exact arithmetic). When n'z is small against
-///    n'H^-1 n (cancellation), z is re-orthogonalised once and ||J2' n||^2 taken as z'Hz.
-///    A deletion re-triangularises R with Givens rotations applied to J1's columns (GI §4.2).
-///    Keeping a factor of N_A' H^-1 N_A instead of a full-space QR is the idea of the
-///    recursive-LDL' dual active-set method of Arnström, Bemporad & Axehill, "A dual active-set
-///    solver for embedded quadratic programming using recursive LDL' updates", IEEE TAC 67(8),
-///    2022, doi:10.1109/TAC.2022.3176430 (here R'R = N_A' H^-1 N_A).
-///  - Simple bounds are native: a bound's normal is e_i, so  H^-1 e_i  is a column of H^-1 and
+///  - H = L L' is factorised once (Hessian::unchanged reuses it), keeping J0 = L^-T, L^-1 and
+///    (H^-1)_ii = ||L^-1 e_i||^2.
+///  - Active-set factorisation, "partial J": GI's J = L^-T Q and R with  J' N_active = [R; 0]
+///    (GI §3, eq. 3.2), of which only the active part is kept, as Q1 (n x q, orthonormal) in the
+///    space w = L'x, where the Hessian is I and a normal n becomes m = L^-1 n. GI uses J2 only
+///    through J2 J2' n = L^-T (m - Q1 Q1' m), so a constraint addition is one Gram-Schmidt step:
+///    d1 = Q1' m, zw = m - Q1 d1, new column zw / ||zw|| of Q1 and [d1; ||zw||] of R, primal
+///    direction z = L^-T zw (O(q n) instead of GI's O(n^2) Givens sweep over all of J; the same
+///    iterates in exact arithmetic). zw is re-orthogonalised once when ||zw|| < ||m|| / sqrt 2.
+///    A deletion re-triangularises R with Givens rotations applied to Q1's columns (GI §4.2).
+///    Factoring the active normals in the H^-1 metric instead of keeping a full-space QR is also
+///    the idea of the recursive-LDL' dual active-set method of Arnström, Bemporad & Axehill,
+///    "A dual active-set solver for embedded quadratic programming using recursive LDL'
+///    updates", IEEE TAC 67(8), 2022, doi:10.1109/TAC.2022.3176430 (here R'R = N_A' H^-1 N_A).
+///  - The constraint added next is the violated one with the largest full-step dual gain
+///    s^2 / (2 ||J2' n||^2) (s the violation), from cached ||L^-1 n||^2 and ||J1' n||^2 kept per
+///    constraint with J1 = L^-T Q1; ties go to the first index, bounds before rows.
+///  - Simple bounds are native: a bound's normal is e_i, so  L^-1 e_i  is a column of L^-1 and
 ///    J1' e_i  a row of J1 (no A row, no products).
 ///  - Two-sided rows are one constraint: the violated side decides the orientation
 ///    (n = +a, b = lA for the lower side; n = -a, b = -uA for the upper side).
