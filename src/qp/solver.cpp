@@ -147,8 +147,9 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   for (auto* v : {&d_, &z_, &step_, &u_, &normal_, &x_, &g_, &rinv_, &h_, &hz_, &rhs_}) v->assign(n + 1, 0.0);
   for (auto* v : {&ax_, &sax_, &norm1_}) v->assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   lo_.assign(nc, 0.0);
-  j1_cross_.assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
+  j1_rowdot2_.assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   j1_row2_.assign(n + 1, 0.0);
+  arow_.assign(n + 1, 0.0);
   cand_.assign(nc, 0);
   row_norm2_.assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   score_.assign(nc, 0.0);
@@ -334,8 +335,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) double score_loc[lc];  // scaled violations of one scan
   alignas(64) double pen_loc[lc];
   alignas(64) double row_norm2_loc[local_c ? M : 1];
-  alignas(64) double j1_cross_loc[local_c ? M : 1];
+  alignas(64) double j1_rowdot2_loc[local_c ? M : 1];
   alignas(64) double j1_row2_loc[ln];
+  alignas(64) double arow_loc[ln];
   alignas(64) int cand_loc[lc];                   // bound candidates at [0, n), row candidates at [n, n + m)
   double* const Q = local_n ? j_loc : j_.data();  // Q1 (w = L'x space), columns 0..q-1
   double* const J1 = local_n ? j1_loc : j1_.data();  // J1 = L^-T Q1 (x space), same columns
@@ -363,9 +365,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* pen = local_c ? pen_loc : pen_.data();
   // ||L^-1 a_j||^2 of row j, formed on the row's first violation (-1: not yet).
   double* row_norm2 = local_c ? row_norm2_loc : row_norm2_.data();
-  double* j1_cross = local_c ? j1_cross_loc : j1_cross_.data();
+  double* j1_rowdot2 = local_c ? j1_rowdot2_loc : j1_rowdot2_.data();
   double* j1_row2 = local_n ? j1_row2_loc : j1_row2_.data();
-  int* cand = local_c ? cand_loc : cand_.data();  // violated free constraints of one scan
+  double* arow = local_n ? arow_loc : arow_.data();  // a dense row of A (scratch)
+  int* cand = local_c ? cand_loc : cand_.data();     // violated free constraints of one scan
   double* lo = local_c ? bnd_loc[0] : lo_.data();
   double* hi = local_c ? bnd_loc[1] : hi_.data();
   int* act = local_n ? act_loc : active_.data();
@@ -473,7 +476,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // --- 1. Bounds (|v| >= 1e20 is infinite) and row norms.
   bool contradictory = false;
   bool nan_bound = false;
-  bool non_finite = false;  // NaN or infinite entry in f, A or the lower triangle of H
+  bool non_finite = false;  // NaN or infinite entry in f or A (H: see the factorisation below)
   for (int i = 0; i < n; ++i) non_finite |= !std::isfinite(f[i]);
   bool any_equality = false;
   for (int i = 0; i < n; ++i) {
@@ -489,7 +492,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     pos[n + j] = -1;
     pen[n + j] = 0.0;
     row_norm2[j] = -1.0;
-    j1_cross[j] = 0.0;
+    j1_rowdot2[j] = 0.0;
   }
   // NaN / contradictory bounds and equalities in one branch-free pass.
   for (int c = 0; c < nc; ++c) {
@@ -532,11 +535,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   sparse_rows = max_nnz <= 2;
 
   const bool refactor = hessian == Hessian::changed || factor_n_ != n;
-  if (refactor) {
-    const double* h = problem.hessian.data();
-    for (int k = 0; k < n; ++k)
-      for (int i = k; i < n; ++i) non_finite |= !std::isfinite(h[i + k * n]);
-  }
   if (nan_bound || non_finite) {
     if (refactor) factor_n_ = -1;  // this H was not factorised: Hessian::unchanged must not reuse
     for (int i = 0; i < n; ++i) x[i] = 0.0;
@@ -546,9 +544,15 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // --- 2. Factorisation of H (reused when unchanged).
   if (refactor) {
     if (!factorize<N>(problem.hessian.data(), n)) {
+      // A NaN or infinite entry of the lower triangle always ends here (it reaches the pivot of
+      // its row), so H is only checked for one on this path.
       factor_n_ = -1;
+      const double* h = problem.hessian.data();
+      bool finite_h = true;
+      for (int k = 0; k < n; ++k)
+        for (int i = k; i < n; ++i) finite_h &= std::isfinite(h[i + k * n]);
       for (int i = 0; i < n; ++i) x[i] = 0.0;
-      return finish(Status::not_positive_definite, 0);
+      return finish(finite_h ? Status::not_positive_definite : Status::invalid_problem, 0);
     }
     factor_n_ = n;
   }
@@ -640,21 +644,28 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     return d2;
   };
   // Products of J1's rows kept for the choice of the next constraint (see the scan):
-  // j1_row2[i] = ||J1(i, :)||^2 = ||J1' e_i||^2 and, for sparse rows, j1_cross[j] = J1(i0, :) J1(i1, :)'
+  // j1_row2[i] = ||J1(i, :)||^2 = ||J1' e_i||^2 and, for sparse rows, j1_rowdot2[j] = J1(i0, :) J1(i1, :)'
   // at row j's two non-zero columns. An addition adds its column's terms; a deletion rotates
   // J1's columns, so they are recomputed from the q remaining columns.
   const auto add_j1_column = [&](int col) noexcept {
     const double* jc = J1 + col * n;
     for (int i = 0; i < n; ++i) j1_row2[i] += jc[i] * jc[i];
     if (sparse_rows) {
-      for (int j = 0; j < m; ++j) j1_cross[j] += jc[sp_idx[j][0]] * jc[sp_idx[j][1]];
+      for (int j = 0; j < m; ++j) {
+        const double t = jc[sp_idx[j][0]] * sp_val[j][0] + jc[sp_idx[j][1]] * sp_val[j][1];
+        j1_rowdot2[j] += t * t;
+      }
+    } else {
+      for (int j = 0; j < m; ++j) {
+        for (int k = 0; k < n; ++k) arow[k] = A[j + k * m];
+        const double t = dot<N>(jc, arow, n);
+        j1_rowdot2[j] += t * t;
+      }
     }
   };
   const auto recompute_j1_products = [&](int q_now) noexcept {
     for (int i = 0; i < n; ++i) j1_row2[i] = 0.0;
-    if (sparse_rows) {
-      for (int j = 0; j < m; ++j) j1_cross[j] = 0.0;
-    }
+    for (int j = 0; j < m; ++j) j1_rowdot2[j] = 0.0;
     for (int col = 0; col < q_now; ++col) add_j1_column(col);
   };
   // Append the constraint whose d1 is in d and w-space direction in zw, ||zw||^2 = d2:
@@ -855,17 +866,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       // ||L^-1 a_j||^2 of every row, once per solve, on the first scan with a violated row (a
       // warm solve with nothing to add forms none).
       for (int j = 0; j < m; ++j) {
-        if (sparse_rows) {
-          const int i0 = sp_idx[j][0];
-          const int i1 = sp_idx[j][1];
-          const double v0 = sp_val[j][0];
-          const double v1 = sp_val[j][1];
-          const double cross = dot<N>(Xl + i0 * n, Xl + i1 * n, n);
-          row_norm2[j] = v0 * v0 * bound_norm2[i0] + v1 * v1 * bound_norm2[i1] + 2.0 * v0 * v1 * cross;
-        } else {
-          to_w_space(make_normal(n + j, 1), mw);
-          row_norm2[j] = dot<N>(mw, mw, n);
-        }
+        to_w_space(make_normal(n + j, 1), mw);  // the same value on the sparse and dense paths
+        row_norm2[j] = dot<N>(mw, mw, n);
       }
       row_norms_ready = true;
     }
@@ -898,21 +900,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       const int j = row_cand[k];
       const int c = n + j;
       const bool lower = lo[c] - ax[j] > ax[j] - hi[c];
-      double d1sq = 0.0;  // ||J1' a_j||^2
-      if (sparse_rows) {
-        const int i0 = sp_idx[j][0];
-        const int i1 = sp_idx[j][1];
-        const double v0 = sp_val[j][0];
-        const double v1 = sp_val[j][1];
-        d1sq = v0 * v0 * j1_row2[i0] + v1 * v1 * j1_row2[i1] + 2.0 * v0 * v1 * j1_cross[j];
-      } else {
-        make_normal(c, 1);  // fills np
-        for (int col = 0; col < q; ++col) {
-          const double e = dot<N>(J1 + col * n, np, n);
-          d1sq += e * e;
-        }
-      }
-      consider(c, gain_of(c, score[c], lower, norm1[j], row_norm2[j], d1sq), lower);
+      consider(c, gain_of(c, score[c], lower, norm1[j], row_norm2[j], j1_rowdot2[j]), lower);
     }
     const int pside = p_lower ? 1 : -1;
     if (p < 0) return finish(Status::optimal, q);

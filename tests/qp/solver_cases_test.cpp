@@ -404,11 +404,9 @@ TEST(QpSolverInstances, EverySharedInstanceSolvesOptimalColdAndWarm) {
 
 // Rows with at most two non-zeros take the sparse (index, value) path; one extra dense row
 // that can never be violated (both sides infinite) sends the same problem down the dense path.
-// The directions and steps use the same products on both paths (the sparse ones are the dense
-// sums without their exact-zero terms), but the choice of the next constraint reads ||J1' a||^2
-// from per-row products on the sparse path and from dot products on the dense one, equal up to
-// rounding: on a near-tie the two may add constraints in another order (1 of these 100 QPs).
-// Both must reach the same (unique) x to rounding level, each certified by its KKT residuals.
+// The iterates must be the same bit for bit: the sparse products are the dense sums without
+// their exact-zero terms, including the per-row ||J1' a_j||^2 and ||L^-1 a_j||^2 that the choice
+// of the next constraint reads.
 TEST(QpSolver, SparseRowPathEqualsDensePath) {
   test::Rng rng(2026);
   for (int nc : {3, 10}) {
@@ -433,15 +431,14 @@ TEST(QpSolver, SparseRowPathEqualsDensePath) {
       ASSERT_EQ(b.solve(dense), Status::optimal);
       const Result& ra = a.result();
       const Result& rb = b.result();
-      // x is unique (H SPD); the multipliers need not be (the n = 30 instances have degenerate
-      // optima, with more active sides than independent normals), so both answers are certified
-      // independently instead.
-      const double xs = 1.0 + Eigen::VectorXd(ra.x).cwiseAbs().maxCoeff();
+      ASSERT_EQ(ra.iterations, rb.iterations) << "nc " << nc << " rep " << rep;
+      ASSERT_EQ(ra.active_set_size, rb.active_set_size);
+      for (int i = 0; i < ra.active_set_size; ++i) EXPECT_EQ(ra.active_set[i], rb.active_set[i]);
       for (int i = 0; i < n; ++i) {
-        EXPECT_NEAR(ra.x[i], rb.x[i], 1e-13 * xs) << "nc " << nc << " rep " << rep << " i " << i;
+        EXPECT_EQ(ra.x[i], rb.x[i]) << "nc " << nc << " rep " << rep << " i " << i;
+        EXPECT_EQ(ra.multipliers_variable[i], rb.multipliers_variable[i]);
       }
-      EXPECT_LT(kkt_residuals(p, ra).worst(), 1e-12) << "nc " << nc << " rep " << rep;
-      EXPECT_LT(kkt_residuals(dense, rb).worst(), 1e-12) << "nc " << nc << " rep " << rep;
+      for (int j = 0; j < m; ++j) EXPECT_EQ(ra.multipliers_constraint[j], rb.multipliers_constraint[j]);
       EXPECT_EQ(rb.multipliers_constraint[m], 0.0);
     }
   }
