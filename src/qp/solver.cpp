@@ -216,6 +216,7 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     // (unit lower): Y(i, :) = e_i' - sum_{k<i} U(i, k) Y(k, :), over c <= i (Y(k, c) = 0, c > k).
     double* J0 = j0_.data();
     alignas(64) double Y[N * N];
+    alignas(64) double col_norm2[N] = {};
     const auto inv_row = [&]<int i>() noexcept {
       constexpr int len = i + 1;
       alignas(64) double t[len];
@@ -230,13 +231,17 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
       for (int c = len; c < N; ++c) yi[c] = 0.0;
       const double sc = inv_sqrt_d[i];
       double* ji = J0 + i * N;
-      for (int c = 0; c < len; ++c) ji[c] = t[c] * sc;
+      for (int c = 0; c < len; ++c) {
+        const double v = t[c] * sc;
+        ji[c] = v;
+        col_norm2[c] += v * v;  // ||L^-1 e_c||^2, summed over the rows i >= c in order
+      }
       for (int c = len; c < N; ++c) ji[c] = 0.0;
     };
     [&]<int... Is>(std::integer_sequence<int, Is...>) { (inv_row.template operator()<Is>(), ...); }
     (std::make_integer_sequence<int, N>{});
     transpose_into<N>(J0, linv_.data(), n);
-    column_norms<N>(linv_.data(), bound_norm2_.data(), n);
+    std::copy(col_norm2, col_norm2 + N, bound_norm2_.data());
     return true;
   }
   // Left-looking column Cholesky on the lower triangle, in full-length column operations
@@ -910,8 +915,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     double up = 0.0;
     const Normal nr = make_normal(p, pside);
     to_w_space(nr, mw);
-    // ||J' n||^2 = ||L^-1 n||^2, as cached for the scan (for a bound the same products as
-    // dot(mw, mw); for a row the scan formed it on this solve's first violated row).
+    // ||J' n||^2 = ||L^-1 n||^2, as cached for the scan (bounds: by the factorisation; rows: by
+    // the scan on this solve's first violated row).
     const double nh = p < n ? bound_norm2[p] : row_norm2[p - n];
     for (;;) {
       const double nx = normal_dot(nr, x);
