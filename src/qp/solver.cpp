@@ -430,16 +430,21 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
     if (!ax_current) compute_ax();
     // A NaN value (or an infinite one at an infinite bound) counts as infinitely violated.
-    const auto violation = [&](int c) noexcept {
-      const double value = c < n ? x[c] : ax[c - n];
+    const auto violation_of = [&](int c, double value) noexcept {
       const double vl = lo[c] - value;
       const double vu = value - hi[c];
       const double v = vl > vu ? vl : vu;
       return v > 0.0 ? v : (v == v ? 0.0 : kInf);
     };
+    const auto violation = [&](int c) noexcept { return violation_of(c, c < n ? x[c] : ax[c - n]); };
+    // Bounds and rows in separate loops (no select on the value's source: packed).
     double worst_abs = 0.0;
-    for (int c = 0; c < nc; ++c) {
-      const double viol = violation(c);
+    for (int i = 0; i < n; ++i) {
+      const double viol = violation_of(i, x[i]);
+      worst_abs = viol > worst_abs ? viol : worst_abs;
+    }
+    for (int j = 0; j < m; ++j) {
+      const double viol = violation_of(n + j, ax[j]);
       worst_abs = viol > worst_abs ? viol : worst_abs;
     }
     bool feasible = true;
