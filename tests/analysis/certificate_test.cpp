@@ -21,6 +21,17 @@ CertificateProblem hover_mpc_problem() {
   return p;
 }
 
+/// The hover model's local model (ts = 0.2 s, zoh) and the unconstrained MPC gain at Np = 10.
+struct HoverLoop {
+  DiscreteAffineModel model;
+  FeedbackGain gain;
+};
+HoverLoop hover_loop() {
+  const FuzzyModel hover = FuzzyModel::hover(QuadrotorParams::paper(), 0.2, Discretisation::zoh);
+  Condenser condenser(CondenserConfig::from(MpcConfig{}));
+  return {hover.local_model(0), unconstrained_feedback(condenser, hover.local_model(0), 10)};
+}
+
 TEST(Certificate, MpcGainOnTheHoverModelIsCertifiedWithAZeroBoundWithoutDisturbance) {
   const CertificateProblem problem = hover_mpc_problem();
   const StabilityCertificate c = certify(problem, CertificateOptions{});
@@ -45,10 +56,9 @@ TEST(Certificate, ZeroGainOnTheDoubleIntegratorsIsNotCertified) {
 }
 
 TEST(Certificate, DestabilisingGainIsNotCertifiedAndTheMpcGainIs) {
-  const FuzzyModel hover = FuzzyModel::hover(QuadrotorParams::paper(), 0.2, Discretisation::zoh);
-  Condenser condenser(CondenserConfig::from(MpcConfig{}));
-  const FeedbackGain k = unconstrained_feedback(condenser, hover.local_model(0), 10);
-  const auto& m = hover.local_model(0);
+  const HoverLoop loop = hover_loop();
+  const auto& m = loop.model;
+  const FeedbackGain& k = loop.gain;
   const VertexCertificate good = certify_vertex(m.a, m.b, k, CertificateOptions{}, 0.5);
   EXPECT_TRUE(good.certified);
   EXPECT_GT(good.gamma, good.gamma_min);
@@ -59,10 +69,9 @@ TEST(Certificate, DestabilisingGainIsNotCertifiedAndTheMpcGainIs) {
 }
 
 TEST(Certificate, UltimateBoundGrowsLinearlyWithTheDisturbanceRate) {
-  const FuzzyModel hover = FuzzyModel::hover(QuadrotorParams::paper(), 0.2, Discretisation::zoh);
-  Condenser condenser(CondenserConfig::from(MpcConfig{}));
-  const FeedbackGain k = unconstrained_feedback(condenser, hover.local_model(0), 10);
-  const auto& m = hover.local_model(0);
+  const HoverLoop loop = hover_loop();
+  const auto& m = loop.model;
+  const FeedbackGain& k = loop.gain;
   CertificateOptions o;
   o.disturbance_rate = 0.01;
   const double b1 = certify_vertex(m.a, m.b, k, o, 0.5).ultimate_bound;
