@@ -52,6 +52,26 @@ inline double dot(const double* a, const double* b, int n_rt) {
   return s0 + s1;
 }
 
+// ||c0 p0 + c1 p1||^2 for two vectors of length n: the products, sums and two-accumulator order of
+// dot<N>(v, v) applied to v = c0 p0 + c1 p1, so the same value as forming v first.
+template <int N>
+inline double combined_norm2(const double* c0, double p0, const double* c1, double p1, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  Lanes2 acc = {0.0, 0.0};
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    const Lanes2 t = load2(c0 + i) * p0 + load2(c1 + i) * p1;
+    acc += t * t;
+  }
+  double s0 = acc[0];
+  const double s1 = acc[1];
+  if (i < n) {
+    const double t = c0[i] * p0 + c1[i] * p1;
+    s0 += t * t;
+  }
+  return s0 + s1;
+}
+
 template <int N>
 inline void axpy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
   const int n = size_of<N>(n_rt);
@@ -138,6 +158,10 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
 
   const auto n = static_cast<std::size_t>(max_n_);
   const auto nc = static_cast<std::size_t>(max_n_) + static_cast<std::size_t>(max_m_);
+  row_structure_.a.assign(static_cast<std::size_t>(max_m_) * n, 0.0);
+  row_structure_.index.assign(2 * static_cast<std::size_t>(max_m_), 0);
+  row_structure_.value.assign(2 * static_cast<std::size_t>(max_m_), 0.0);
+  row_structure_.norm1.assign(static_cast<std::size_t>(max_m_), 0.0);
   j0_.assign(n * n, 0.0);
   linv_.assign(n * n, 0.0);
   bound_norm2_.assign(n, 0.0);
@@ -512,31 +536,62 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     any_equality |= lo[c] == hi[c];
   }
   // Row norms ||a_j||_1 (for the activation tolerance) and the non-zeros of each row; the
-  // first two are kept as (index, value) pairs, padded with (0, 0.0).
+  // first two are kept as (index, value) pairs, padded with (0, 0.0). This analysis is kept for the
+  // last finite A and reused while A is bitwise the same (the MPC's rate rows never change): one
+  // memcmp of A instead of a pass with a branch per entry.
   int max_nnz = 0;
-  for (int j = 0; j < m; ++j) {
-    double s1 = 0.0;
-    int nnz = 0;
-    sp_idx[j][0] = 0;
-    sp_idx[j][1] = 0;
-    sp_val[j][0] = 0.0;
-    sp_val[j][1] = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
-      s1 += std::abs(a);
-      if (a != 0.0) {
-        if (nnz < 2) {
-          sp_idx[j][nnz] = k;
-          sp_val[j][nnz] = a;
-        }
-        ++nnz;
-      }
+  RowStructure& rs_cache = row_structure_;
+  const auto a_bytes = static_cast<std::size_t>(m) * static_cast<std::size_t>(n) * sizeof(double);
+  if (m > 0 && rs_cache.rows == m && rs_cache.cols == n && std::memcmp(A, rs_cache.a.data(), a_bytes) == 0) {
+    for (int j = 0; j < m; ++j) {
+      sp_idx[j][0] = rs_cache.index[2 * j];
+      sp_idx[j][1] = rs_cache.index[2 * j + 1];
+      sp_val[j][0] = rs_cache.value[2 * j];
+      sp_val[j][1] = rs_cache.value[2 * j + 1];
+      norm1[j] = rs_cache.norm1[j];
     }
-    max_nnz = std::max(max_nnz, nnz);
-    norm1[j] = s1;
-    non_finite |= !std::isfinite(s1);  // an infinite or NaN entry of A
-    if (nnz == 0) {
-      // A zero row constrains nothing but itself: lA <= 0 <= uA.
+    max_nnz = rs_cache.max_nnz;
+  } else {
+    for (int j = 0; j < m; ++j) {
+      double s1 = 0.0;
+      int nnz = 0;
+      sp_idx[j][0] = 0;
+      sp_idx[j][1] = 0;
+      sp_val[j][0] = 0.0;
+      sp_val[j][1] = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
+        s1 += std::abs(a);
+        if (a != 0.0) {
+          if (nnz < 2) {
+            sp_idx[j][nnz] = k;
+            sp_val[j][nnz] = a;
+          }
+          ++nnz;
+        }
+      }
+      max_nnz = std::max(max_nnz, nnz);
+      norm1[j] = s1;
+      non_finite |= !std::isfinite(s1);  // an infinite or NaN entry of A
+    }
+    rs_cache.rows = -1;
+    if (m > 0 && !non_finite) {
+      std::memcpy(rs_cache.a.data(), A, a_bytes);
+      for (int j = 0; j < m; ++j) {
+        rs_cache.index[2 * j] = sp_idx[j][0];
+        rs_cache.index[2 * j + 1] = sp_idx[j][1];
+        rs_cache.value[2 * j] = sp_val[j][0];
+        rs_cache.value[2 * j + 1] = sp_val[j][1];
+        rs_cache.norm1[j] = norm1[j];
+      }
+      rs_cache.max_nnz = max_nnz;
+      rs_cache.rows = m;
+      rs_cache.cols = n;
+    }
+  }
+  // A zero row (||a_j||_1 = 0 for a finite row) constrains nothing but itself: lA <= 0 <= uA.
+  for (int j = 0; j < m; ++j) {
+    if (norm1[j] == 0.0) {
       if (lo[n + j] > 0.0 || hi[n + j] < 0.0) contradictory = true;
       pos[n + j] = -2;
       pen[n + j] = -kInf;
@@ -876,8 +931,15 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       // ||L^-1 a_j||^2 of every row, once per solve, on the first scan with a violated row (a
       // warm solve with nothing to add forms none).
       for (int j = 0; j < m; ++j) {
-        to_w_space(make_normal(n + j, 1), mw);  // the same value on the sparse and dense paths
-        row_norm2[j] = dot<N>(mw, mw, n);
+        if (sparse_rows) {
+          // ||L^-1 a_j||^2 from the row's two columns of L^-1: the value of the dense path's
+          // dot(mw, mw) (see combined_norm2), without forming mw.
+          row_norm2[j] =
+              combined_norm2<N>(Xl + sp_idx[j][0] * n, sp_val[j][0], Xl + sp_idx[j][1] * n, sp_val[j][1], n);
+        } else {
+          to_w_space(make_normal(n + j, 1), mw);
+          row_norm2[j] = dot<N>(mw, mw, n);
+        }
       }
       row_norms_ready = true;
     }

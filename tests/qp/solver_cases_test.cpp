@@ -450,6 +450,43 @@ TEST(QpSolver, SparseRowPathEqualsDensePath) {
 namespace afmpc::qp {
 namespace {
 
+// The solver keeps the structure of the last A (non-zeros, ||a_j||_1) and reuses it while A is
+// bitwise the same. A solver that has seen another A must give exactly the answer of a fresh one,
+// whether A changed its values, its sparsity (here to a dense row) or gained a zero row.
+TEST(QpSolver, RowStructureIsReusedOnlyForTheSameA) {
+  test::Rng rng(77);
+  for (int rep = 0; rep < 20; ++rep) {
+    const Problem base = test::mpc_shaped_qp(rng, 3);
+    Problem scaled = base;  // same sparsity, other values
+    scaled.constraint_matrix(4, 1) *= 2.0;
+    Problem dense = base;  // row 5 gets three more non-zeros
+    for (int k = 6; k < 9; ++k) dense.constraint_matrix(5, k) = 0.25;
+    Problem zero_row = base;  // row 2 vanishes; its bounds still admit 0
+    zero_row.constraint_matrix.row(2).setZero();
+    zero_row.constraint_lower[2] = -1.0;
+    zero_row.constraint_upper[2] = 1.0;
+    Problem contradictory = zero_row;  // and now they do not: lA > 0
+    contradictory.constraint_lower[2] = 0.5;
+    Solver reused(9, 9);
+    const std::initializer_list<const Problem*> sequence = {&base,     &scaled,        &base, &dense,
+                                                            &zero_row, &contradictory, &base};
+    for (const Problem* p : sequence) {
+      Solver fresh(9, 9);
+      const Status expected = fresh.solve(*p);
+      ASSERT_EQ(reused.solve(*p), expected) << "rep " << rep;
+      const Result& a = reused.result();
+      const Result& b = fresh.result();
+      ASSERT_EQ(a.iterations, b.iterations) << "rep " << rep;
+      for (int i = 0; i < 9; ++i) {
+        EXPECT_EQ(a.x[i], b.x[i]) << "rep " << rep << " i " << i;
+        EXPECT_EQ(a.multipliers_variable[i], b.multipliers_variable[i]);
+        EXPECT_EQ(a.multipliers_constraint[i], b.multipliers_constraint[i]);
+      }
+    }
+    EXPECT_EQ(reused.solve(contradictory), Status::primal_infeasible);
+  }
+}
+
 // The scan lists the violated free constraints and adds the one with the largest full-step dual
 // gain s^2 / ||J2' n||^2, first index on ties, bounds before rows. With H = I, f = 0 and
 // separable constraints (mutually orthogonal normals) ||J2' n|| = ||n||, so the gain is the square

@@ -125,7 +125,8 @@ class Solver {
   /// Solve `problem` (n <= max_variables, m <= max_constraints, else Status::invalid_problem).
   /// Start::warm uses the previous solve's final active set when n and m are unchanged.
   /// Hessian::unchanged reuses the factorisation of the previous H (same n required; the
-  /// caller guarantees H is unchanged). Only the lower triangle of H is read.
+  /// caller guarantees H is unchanged). Only the lower triangle of H is read. The analysis of A (its
+  /// non-zeros and ||a_j||_1) is reused while A is bitwise the same as the last finite A seen.
   Status solve(const Problem& problem, Start start = Start::cold,
                Hessian hessian = Hessian::changed) noexcept;
 
@@ -146,6 +147,19 @@ class Solver {
   int max_m_;
   Settings settings_;
   Result result_;
+
+  // Structure of the last finite A (reused while A is bitwise the same): per row the first two
+  // non-zeros as (index, value) pairs, padded with (0, 0.0), and ||a_j||_1.
+  struct RowStructure {
+    std::vector<double> a;      // copy of A, column-major, rows x cols
+    std::vector<int> index;     // 2 per row
+    std::vector<double> value;  // 2 per row
+    std::vector<double> norm1;
+    int rows = -1;  // -1: nothing kept
+    int cols = -1;
+    int max_nnz = 0;  // largest non-zero count of a row
+  };
+  RowStructure row_structure_;
 
   // Factorisation: J0 = L^-T (upper) and its transpose L^-1, column-major with leading
   // dimension n; L lives only in factorize().
