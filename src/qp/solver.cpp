@@ -678,17 +678,28 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   };
   // Direction of a candidate constraint with w-space normal mw = L^-1 n, ||mw||^2 = nh (GI §3 in
   // the partial-J form, one classical Gram-Schmidt step):
-  //   d1 = Q1' m  (= J1' n),   zw = m - Q1 d1  (L^-T zw = J2 J2' n),   returns ||zw||^2 = ||J2' n||^2.
-  // Classical Gram-Schmidt loses orthogonality in proportion to ||m|| / ||zw||: when
-  // ||zw|| < ||m|| / sqrt(2) zw is projected once more and the coefficients are added to d1
-  // (the "twice is enough" criterion of Kahan and Parlett; Giraud, Langou, Rozloznik, Comput.
-  // Math. Appl. 50 (2005) 1069-1075). Without it the KKT residuals on the shared instances grow
-  // from ~1e-15 to ~1e-12 (thresholds 1e-4, 1e-2, 0.1, 0.5 give 7.4e-13, 4.2e-14, 4.4e-15,
-  // 4.4e-15 on rand_Np10). `dependent` is GI's "z = 0" case:
-  // ||J2' n|| <= dependency_tolerance * ||J' n||.
-  constexpr double kReorthogonalise = 0.5;
-  const auto direction = [&](int q, double nh, bool& dependent) noexcept {
-    for (int j = 0; j < q; ++j) d[j] = dot<N>(Q + j * n, mw, n);
+  //   d1 = Q1' m = J1' n,   zw = m - Q1 d1  (L^-T zw = J2 J2' n),   returns ||zw||^2 = ||J2' n||^2.
+  // d1 is read from J1's rows (it does not wait for m), zw needs m.
+  // Classical Gram-Schmidt loses orthogonality in proportion to ||m|| / ||zw||, so zw is projected
+  // once more, and the coefficients added to d1, when ||zw|| < ||m|| / kappa, kappa^2 = 10 (the
+  // kappa criterion; kappa = sqrt 2 in Daniel, Gragg, Kaufman, Stewart, Math. Comp. 30 (1976)
+  // 772-795, kappa = 10 in Rutishauser; two passes suffice: Giraud, Langou, Rozloznik, Comput.
+  // Math. Appl. 50 (2005) 1069-1075). On rand_Np3 (cold) kappa^2 = 2 / 10 / 100 re-project 54 / 24
+  // / 1.3 % of the additions, with worst KKT residuals 1.9e-15 / 9.4e-15 / 6.1e-14; 10 is about 8 %
+  // faster than 2 there. With no second pass the residuals reach ~1e-12. `dependent` is GI's
+  // "z = 0" case: ||J2' n|| <= dependency_tolerance * ||J' n||.
+  constexpr double kReorthogonalise = 0.1;
+  const auto direction = [&](const Normal& nr, int q, double nh, bool& dependent) noexcept {
+    // d1 = Q1' m = Q1' L^-1 n = J1' n: for a bound a (signed) entry of each column of J1, for a
+    // sparse row two; the dense path sums J1's column against n (the same value for a sparse row:
+    // the other terms are zeros).
+    if (nr.kind == 0) {
+      for (int j = 0; j < q; ++j) d[j] = nr.p0 * J1[nr.i0 + j * n];
+    } else if (nr.kind == 1) {
+      for (int j = 0; j < q; ++j) d[j] = nr.p0 * J1[nr.i0 + j * n] + nr.p1 * J1[nr.i1 + j * n];
+    } else {
+      for (int j = 0; j < q; ++j) d[j] = dot<N>(J1 + j * n, np, n);
+    }
     for (int i = 0; i < n; ++i) zw[i] = mw[i];
     for (int j = 0; j < q; ++j) axpy<N>(-d[j], Q + j * n, zw, n);
     if (q >= n) {
@@ -810,9 +821,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     if (pos[c] != -1 || q >= n) return false;
     const double b = side > 0 ? lo[c] : -hi[c];
     if (!std::isfinite(b)) return false;
-    to_w_space(make_normal(c, side), mw);
+    const Normal nr = make_normal(c, side);
+    to_w_space(nr, mw);
     bool dependent = false;
-    const double d2 = direction(q, dot<N>(mw, mw, n), dependent);
+    const double d2 = direction(nr, q, dot<N>(mw, mw, n), dependent);
     if (dependent) return false;  // dependent on the prefix so far
     to_x_space(zw, z);
     add(q, c, side, b, 0.0, d2);
@@ -988,7 +1000,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     for (;;) {
       const double nx = normal_dot(nr, x);
       bool dependent = false;
-      const double d2 = direction(q, nh, dependent);
+      const double d2 = direction(nr, q, nh, dependent);
       back_solve(q, d, rs);
       // Dual step length: first inequality multiplier to reach zero.
       double t1 = kInf;

@@ -11,9 +11,10 @@
 ///    (GI §3, eq. 3.2), of which only the active part is kept, as Q1 (n x q, orthonormal) in the
 ///    space w = L'x, where the Hessian is I and a normal n becomes m = L^-1 n. GI uses J2 only
 ///    through J2 J2' n = L^-T (m - Q1 Q1' m), so a constraint addition is one Gram-Schmidt step:
-///    d1 = Q1' m, zw = m - Q1 d1, new column zw / ||zw|| of Q1 and [d1; ||zw||] of R, primal
-///    direction z = L^-T zw (O(q n) instead of GI's O(n^2) Givens sweep over all of J; the same
-///    iterates in exact arithmetic). zw is re-orthogonalised once when ||zw|| < ||m|| / sqrt 2.
+///    d1 = Q1' m = J1' n (a row of J1 for a bound), zw = m - Q1 d1, new column zw / ||zw|| of Q1
+///    and [d1; ||zw||] of R, primal direction z = L^-T zw (O(q n) instead of GI's O(n^2) Givens
+///    sweep over all of J; the same iterates in exact arithmetic). zw is re-orthogonalised once
+///    when ||zw|| < ||m|| / sqrt 10.
 ///    A deletion re-triangularises R with Givens rotations applied to Q1's columns (GI §4.2).
 ///    Factoring the active normals in the H^-1 metric instead of keeping a full-space QR is also
 ///    the idea of the recursive-LDL' dual active-set method of Arnström, Bemporad & Axehill,
