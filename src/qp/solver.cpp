@@ -78,6 +78,20 @@ inline void axpy(double alpha, const double* __restrict x, double* __restrict y,
   for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
 }
 
+// y += x .* x, element-wise (x and y distinct: packed).
+template <int N>
+inline void add_squares(const double* __restrict x, double* __restrict y, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  for (int i = 0; i < n; ++i) y[i] += x[i] * x[i];
+}
+
+// y = x (x and y distinct: packed).
+template <int N>
+inline void copy(const double* __restrict x, double* __restrict y, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  for (int i = 0; i < n; ++i) y[i] = x[i];
+}
+
 // y = alpha x (x and y distinct).
 template <int N>
 inline void scale_copy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
@@ -700,7 +714,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     } else {
       for (int j = 0; j < q; ++j) d[j] = dot<N>(J1 + j * n, np, n);
     }
-    for (int i = 0; i < n; ++i) zw[i] = mw[i];
+    copy<N>(mw, zw, n);
     for (int j = 0; j < q; ++j) axpy<N>(-d[j], Q + j * n, zw, n);
     if (q >= n) {
       dependent = true;
@@ -725,7 +739,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // J1's columns, so they are recomputed from the q remaining columns.
   const auto add_j1_column = [&](int col) noexcept {
     const double* jc = J1 + col * n;
-    for (int i = 0; i < n; ++i) j1_row2[i] += jc[i] * jc[i];
+    add_squares<N>(jc, j1_row2, n);
     if (sparse_rows) {
       for (int j = 0; j < m; ++j) {
         const double t = jc[sp_idx[j][0]] * sp_val[j][0] + jc[sp_idx[j][1]] * sp_val[j][1];
