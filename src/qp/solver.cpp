@@ -6,12 +6,17 @@
 #include "afmpc/qp/solver.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace afmpc::qp {
 
@@ -113,6 +118,35 @@ inline void rotate(double c, double s, double* __restrict a, double* __restrict 
   }
 }
 
+// Violations of up to 64 constraints with values v: score[k] = max(lo[k] - v[k], v[k] - hi[k]) +
+// pen[k] (the scalar expression, element by element, in pairs), and the mask of the k with
+// score[k] > 0 (a NaN score never sets its bit).
+inline std::uint64_t violations(const double* lo, const double* hi, const double* v, const double* pen,
+                                int count, double* score) {
+  std::uint64_t mask = 0;
+  int k = 0;
+  for (; k + 1 < count; k += 2) {
+    const Lanes2 vk = load2(v + k);
+    const Lanes2 vl = load2(lo + k) - vk;
+    const Lanes2 vu = vk - load2(hi + k);
+    const Lanes2 sk = (vl > vu ? vl : vu) + load2(pen + k);
+    std::memcpy(score + k, &sk, sizeof sk);
+#if defined(__SSE2__)
+    const auto bits = static_cast<unsigned>(_mm_movemask_pd(_mm_cmpgt_pd(sk, _mm_setzero_pd())));
+#else
+    const auto bits = static_cast<unsigned>(sk[0] > 0.0) | (static_cast<unsigned>(sk[1] > 0.0) << 1U);
+#endif
+    mask |= static_cast<std::uint64_t>(bits) << k;
+  }
+  if (k < count) {
+    const double vl = lo[k] - v[k];
+    const double vu = v[k] - hi[k];
+    score[k] = (vl > vu ? vl : vu) + pen[k];
+    mask |= static_cast<std::uint64_t>(score[k] > 0.0) << k;
+  }
+  return mask;
+}
+
 // X = L^-1 = J0' (column-major, full: the zeros above the diagonal are stored too), so that the
 // w-space normal  m = L^-1 e_p  of a bound is the contiguous column X(:, p).
 template <int N>
@@ -188,7 +222,6 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   j1_rowdot2_.assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   j1_row2_.assign(n + 1, 0.0);
   arow_.assign(n + 1, 0.0);
-  cand_.assign(nc, 0);
   row_norm2_.assign(static_cast<std::size_t>(max_m_) + 1, 0.0);
   score_.assign(nc, 0.0);
   pen_.assign(nc, 0.0);
@@ -381,8 +414,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) double j1_rowdot2_loc[local_c ? M : 1];
   alignas(64) double j1_row2_loc[ln];
   alignas(64) double arow_loc[ln];
-  alignas(64) int cand_loc[lc];                   // bound candidates at [0, n), row candidates at [n, n + m)
-  double* const Q = local_n ? j_loc : j_.data();  // Q1 (w = L'x space), columns 0..q-1
+  double* const Q = local_n ? j_loc : j_.data();     // Q1 (w = L'x space), columns 0..q-1
   double* const J1 = local_n ? j1_loc : j1_.data();  // J1 = L^-T Q1 (x space), same columns
   const double* const J0 = j0_.data();
   const double* const Xl = linv_.data();  // L^-1
@@ -411,7 +443,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   double* j1_rowdot2 = local_c ? j1_rowdot2_loc : j1_rowdot2_.data();
   double* j1_row2 = local_n ? j1_row2_loc : j1_row2_.data();
   double* arow = local_n ? arow_loc : arow_.data();  // a dense row of A (scratch)
-  int* cand = local_c ? cand_loc : cand_.data();     // violated free constraints of one scan
   double* lo = local_c ? bnd_loc[0] : lo_.data();
   double* hi = local_c ? bnd_loc[1] : hi_.data();
   int* act = local_n ? act_loc : active_.data();
@@ -930,30 +961,25 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     }
     const double tol = st.activation_tolerance;
     const double dep2 = st.dependency_tolerance * st.dependency_tolerance;
-    // Violations, branch-free (+ pen: an active constraint gets -inf, a NaN value NaN), and the
-    // free constraints with a positive one listed in index order, bounds and rows apart (no type
-    // test per candidate).
-    int nbc = 0;
-    for (int i = 0; i < n; ++i) {
-      const double vl = lo[i] - x[i];
-      const double vu = x[i] - hi[i];
-      const double v = (vl > vu ? vl : vu) + pen[i];
-      score[i] = v;
-      cand[nbc] = i;
-      nbc += static_cast<int>(v > 0.0);
+    // Violations, branch-free and packed (+ pen: an active constraint gets -inf, a NaN value NaN),
+    // and the masks of the free constraints with a positive one, bounds and rows apart, in blocks of
+    // 64 (one block each for the default size).
+    constexpr int kBlock = 64;
+    std::uint64_t bound_mask[(kMaxVariables + kBlock - 1) / kBlock] = {};
+    std::uint64_t row_mask[(kMaxConstraints + kBlock - 1) / kBlock] = {};
+    bool any_row = false;
+    for (int b = 0; b * kBlock < n; ++b) {
+      const int first = b * kBlock;
+      bound_mask[b] = violations(lo + first, hi + first, x + first, pen + first, std::min(kBlock, n - first),
+                                 score + first);
     }
-    int* const row_cand = cand + n;
-    int nrc = 0;
-    for (int j = 0; j < m; ++j) {
-      const int c = n + j;
-      const double vl = lo[c] - ax[j];
-      const double vu = ax[j] - hi[c];
-      const double v = (vl > vu ? vl : vu) + pen[c];
-      score[c] = v;
-      row_cand[nrc] = j;
-      nrc += static_cast<int>(v > 0.0);
+    for (int b = 0; b * kBlock < m; ++b) {
+      const int first = b * kBlock;
+      row_mask[b] = violations(lo + n + first, hi + n + first, ax + first, pen + n + first,
+                               std::min(kBlock, m - first), score + n + first);
+      any_row |= row_mask[b] != 0;
     }
-    if (nrc > 0 && !row_norms_ready) {
+    if (any_row && !row_norms_ready) {
       // ||L^-1 a_j||^2 of every row, once per solve, on the first scan with a violated row (a
       // warm solve with nothing to add forms none).
       for (int j = 0; j < m; ++j) {
@@ -989,16 +1015,20 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       p = better ? c : p;
       p_lower = better ? lower : p_lower;
     };
-    for (int k = 0; k < nbc; ++k) {
-      const int i = cand[k];
-      const bool lower = lo[i] - x[i] > x[i] - hi[i];
-      consider(i, gain_of(i, score[i], lower, 1.0, bound_norm2[i], j1_row2[i]), lower);
+    for (int b = 0; b * kBlock < n; ++b) {
+      for (std::uint64_t bits = bound_mask[b]; bits != 0; bits &= bits - 1) {
+        const int i = b * kBlock + std::countr_zero(bits);
+        const bool lower = lo[i] - x[i] > x[i] - hi[i];
+        consider(i, gain_of(i, score[i], lower, 1.0, bound_norm2[i], j1_row2[i]), lower);
+      }
     }
-    for (int k = 0; k < nrc; ++k) {
-      const int j = row_cand[k];
-      const int c = n + j;
-      const bool lower = lo[c] - ax[j] > ax[j] - hi[c];
-      consider(c, gain_of(c, score[c], lower, norm1[j], row_norm2[j], j1_rowdot2[j]), lower);
+    for (int b = 0; b * kBlock < m; ++b) {
+      for (std::uint64_t bits = row_mask[b]; bits != 0; bits &= bits - 1) {
+        const int j = b * kBlock + std::countr_zero(bits);
+        const int c = n + j;
+        const bool lower = lo[c] - ax[j] > ax[j] - hi[c];
+        consider(c, gain_of(c, score[c], lower, norm1[j], row_norm2[j], j1_rowdot2[j]), lower);
+      }
     }
     const int pside = p_lower ? 1 : -1;
     if (p < 0) return finish(Status::optimal, q);

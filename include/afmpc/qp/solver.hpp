@@ -175,7 +175,6 @@ class Solver {
   std::vector<double> r_;
   std::vector<double> d_, z_, step_, u_, normal_, x_, g_, rinv_, h_, hz_, ax_, sax_, lo_, hi_, norm1_, rhs_,
       score_, pen_, row_norm2_, j1_rowdot2_, j1_row2_, arow_;
-  std::vector<int> cand_;
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
   std::vector<int> position_;      // active position per constraint, -1 inactive, -2 ignored
