@@ -97,6 +97,14 @@ inline void copy(const double* __restrict x, double* __restrict y, int n_rt) {
   for (int i = 0; i < n; ++i) y[i] = x[i];
 }
 
+// y = a p + b r, element-wise (y distinct from a and b: packed).
+template <int N>
+inline void combine(const double* __restrict a, double p, const double* __restrict b, double r,
+                    double* __restrict y, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  for (int i = 0; i < n; ++i) y[i] = a[i] * p + b[i] * r;
+}
+
 // y = alpha x (x and y distinct).
 template <int N>
 inline void scale_copy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
@@ -118,11 +126,32 @@ inline void rotate(double c, double s, double* __restrict a, double* __restrict 
   }
 }
 
+// max_i |x_i| over n entries (a NaN entry is skipped), in pairs.
+template <int N>
+inline double max_abs(const double* x, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  Lanes2 acc = {0.0, 0.0};
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    const Lanes2 v = load2(x + i);
+    const Lanes2 a = v < 0.0 ? -v : v;
+    acc = a > acc ? a : acc;
+  }
+  double r = acc[1] > acc[0] ? acc[1] : acc[0];
+  if (i < n) {
+    const double a = std::abs(x[i]);
+    r = a > r ? a : r;
+  }
+  return r;
+}
+
 // Violations of up to 64 constraints with values v: score[k] = max(lo[k] - v[k], v[k] - hi[k]) +
 // pen[k] (the scalar expression, element by element, in pairs), and the mask of the k with
 // score[k] > 0 (a NaN score never sets its bit).
+template <int C>
 inline std::uint64_t violations(const double* lo, const double* hi, const double* v, const double* pen,
-                                int count, double* score) {
+                                int count_rt, double* score) {
+  const int count = C > 0 ? C : count_rt;
   std::uint64_t mask = 0;
   int k = 0;
   for (; k + 1 < count; k += 2) {
@@ -702,7 +731,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     if (nr.kind == 1) {
       const double* c0 = Xl + nr.i0 * n;
       const double* c1 = Xl + nr.i1 * n;
-      for (int i = 0; i < n; ++i) out[i] = c0[i] * nr.p0 + c1[i] * nr.p1;
+      combine<N>(c0, nr.p0, c1, nr.p1, out, n);
       return;
     }
     for (int i = 0; i < n; ++i) out[i] = 0.0;
@@ -954,30 +983,27 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // first index, bounds before rows.
     compute_ax();
     ax_current = true;
-    double xinf = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double v = std::abs(x[i]);
-      xinf = v > xinf ? v : xinf;  // a maxsd, not a branch (std::max by reference is one)
-    }
+    const double xinf = max_abs<N>(x, n);
     const double tol = st.activation_tolerance;
     const double dep2 = st.dependency_tolerance * st.dependency_tolerance;
     // Violations, branch-free and packed (+ pen: an active constraint gets -inf, a NaN value NaN),
     // and the masks of the free constraints with a positive one, bounds and rows apart, in blocks of
     // 64 (one block each for the default size).
     constexpr int kBlock = 64;
-    std::uint64_t bound_mask[(kMaxVariables + kBlock - 1) / kBlock] = {};
+    static_assert(kMaxVariables <= kBlock, "the bounds' candidates fit one mask");
+    const std::uint64_t bound_mask = violations<N>(lo, hi, x, pen, n, score);
     std::uint64_t row_mask[(kMaxConstraints + kBlock - 1) / kBlock] = {};
     bool any_row = false;
-    for (int b = 0; b * kBlock < n; ++b) {
-      const int first = b * kBlock;
-      bound_mask[b] = violations(lo + first, hi + first, x + first, pen + first, std::min(kBlock, n - first),
-                                 score + first);
-    }
-    for (int b = 0; b * kBlock < m; ++b) {
-      const int first = b * kBlock;
-      row_mask[b] = violations(lo + n + first, hi + n + first, ax + first, pen + n + first,
-                               std::min(kBlock, m - first), score + n + first);
-      any_row |= row_mask[b] != 0;
+    if constexpr (M > 0 && M <= kBlock) {
+      row_mask[0] = violations<M>(lo + n, hi + n, ax, pen + n, m, score + n);
+      any_row = row_mask[0] != 0;
+    } else {
+      for (int b = 0; b * kBlock < m; ++b) {
+        const int first = b * kBlock;
+        row_mask[b] = violations<0>(lo + n + first, hi + n + first, ax + first, pen + n + first,
+                                    std::min(kBlock, m - first), score + n + first);
+        any_row |= row_mask[b] != 0;
+      }
     }
     if (any_row && !row_norms_ready) {
       // ||L^-1 a_j||^2 of every row, once per solve, on the first scan with a violated row (a
@@ -1015,12 +1041,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       p = better ? c : p;
       p_lower = better ? lower : p_lower;
     };
-    for (int b = 0; b * kBlock < n; ++b) {
-      for (std::uint64_t bits = bound_mask[b]; bits != 0; bits &= bits - 1) {
-        const int i = b * kBlock + std::countr_zero(bits);
-        const bool lower = lo[i] - x[i] > x[i] - hi[i];
-        consider(i, gain_of(i, score[i], lower, 1.0, bound_norm2[i], j1_row2[i]), lower);
-      }
+    for (std::uint64_t bits = bound_mask; bits != 0; bits &= bits - 1) {
+      const int i = std::countr_zero(bits);
+      const bool lower = lo[i] - x[i] > x[i] - hi[i];
+      consider(i, gain_of(i, score[i], lower, 1.0, bound_norm2[i], j1_row2[i]), lower);
     }
     for (int b = 0; b * kBlock < m; ++b) {
       for (std::uint64_t bits = row_mask[b]; bits != 0; bits &= bits - 1) {
