@@ -105,6 +105,32 @@ inline void combine(const double* __restrict a, double p, const double* __restri
   for (int i = 0; i < n; ++i) y[i] = a[i] * p + b[i] * r;
 }
 
+// acc[p] += vk * U(2p .. 2p+1, K) for the row pairs p <= K / 2 of column K (see upper_times).
+template <int K>
+inline void add_upper_column(const double* col, double vk, Lanes2* acc) {
+  for (int p = 0; 2 * p <= K; ++p) acc[p] += vk * load2(col + 2 * p);
+}
+
+// out = U v for an upper-triangular U of compile-time order N (column-major, the zeros below the
+// diagonal stored): the columns from the last to the first, with the partial sums of each pair of
+// rows kept in a register. Row r sums the columns k >= r in decreasing k, as the axpy sweep of the
+// run-time kernel does; the second row of a pair also adds the stored zero U(2p + 1, 2p).
+template <int N>
+inline void upper_times(const double* U, const double* v, double* out) {
+  constexpr int pairs = N / 2;
+  Lanes2 acc[pairs > 0 ? pairs : 1];
+  double tail = 0.0;
+  const double* last = U + (N - 1) * N;
+  for (int p = 0; p < pairs; ++p) acc[p] = v[N - 1] * load2(last + 2 * p);
+  if constexpr (N % 2 == 1) tail = v[N - 1] * last[N - 1];
+  [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
+    (add_upper_column<N - 2 - Ks>(U + (N - 2 - Ks) * N, v[N - 2 - Ks], acc), ...);
+  }
+  (std::make_integer_sequence<int, N - 1>{});
+  for (int p = 0; p < pairs; ++p) std::memcpy(out + 2 * p, &acc[p], sizeof acc[p]);
+  if constexpr (N % 2 == 1) out[N - 1] = tail;
+}
+
 // y = alpha x (x and y distinct).
 template <int N>
 inline void scale_copy(double alpha, const double* __restrict x, double* __restrict y, int n_rt) {
@@ -740,13 +766,10 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // out = L^-T v = J0 v (x-space image of a w-space vector): the columns of J0 in decreasing
   // order, column k over its non-zero rows 0..k only (compile-time lengths for fixed n).
   const auto to_x_space = [&](const double* v, double* out) noexcept {
-    scale_copy<N>(v[n - 1], J0 + (n - 1) * n, out, n);
     if constexpr (N > 0) {
-      [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
-        ((axpy<N - 1 - Ks>(v[N - 2 - Ks], J0 + (N - 2 - Ks) * N, out, 0)), ...);
-      }
-      (std::make_integer_sequence<int, N - 1>{});
+      upper_times<N>(J0, v, out);
     } else {
+      scale_copy<0>(v[n - 1], J0 + (n - 1) * n, out, n);
       for (int k = n - 2; k >= 0; --k) axpy<0>(v[k], J0 + k * n, out, k + 1);
     }
   };
