@@ -93,6 +93,17 @@ void run_bench(const BenchOptions& o) {
               samples_us.size());
   std::printf("time per solve [us]: median %.3f  p99 %.3f  max %.3f\n", percentile(samples_us, 0.5),
               percentile(samples_us, 0.99), percentile(samples_us, 1.0));
+  // Each QP's fastest repetition, averaged over the file: interference (another process, an
+  // interrupt) only ever adds time, so this is the steadiest figure for comparing two builds on
+  // a shared machine (with --reps >= 10). The median and p99 above are the figures of record.
+  double best_sum = 0.0;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    double best = samples_us[k];
+    for (int rep = 1; rep < o.reps; ++rep)
+      best = std::min(best, samples_us[static_cast<std::size_t>(rep) * problems.size() + k]);
+    best_sum += best;
+  }
+  std::printf("fastest repetition per QP [us]: mean %.3f\n", best_sum / static_cast<double>(problems.size()));
   std::printf("iterations: mean %.2f  max %d\n",
               static_cast<double>(iterations) / static_cast<double>(problems.size()), max_iterations);
   std::printf("status:");
