@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -26,7 +27,7 @@ struct BenchOptions {
 double percentile(std::vector<double> samples, double q) {
   if (samples.empty()) return 0.0;
   std::sort(samples.begin(), samples.end());
-  const auto index = static_cast<std::size_t>(q * static_cast<double>(samples.size() - 1) + 0.5);
+  const auto index = static_cast<std::size_t>(std::lround(q * static_cast<double>(samples.size() - 1)));
   return samples[std::min(index, samples.size() - 1)];
 }
 
