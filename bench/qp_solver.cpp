@@ -1,5 +1,6 @@
 // QP solver benchmarks on the shared instance files (docs/qp-solver.md):
-//  - Cold: every QP from scratch, including the factorisation of H.
+//  - Cold: every QP from scratch, including the factorisation of H (split into independent
+//    blocks where H and A allow it, qp::Settings::decompose; the _whole variants never split).
 //  - Warm: each QP from the previous one's active set, Hessian::unchanged when H repeats.
 //  - Floor: one in-place Cholesky factorisation of the same H plus the solve with f
 //    (the cost of the unconstrained minimiser, the least any method can do).
@@ -60,8 +61,9 @@ std::vector<Problem> mpc_shaped(int nc, int count) {
   return out;
 }
 
-void run_cold(benchmark::State& state, const std::vector<Problem>& qps) {
-  afmpc::qp::Solver solver(qps[0].num_variables(), qps[0].num_constraints());
+void run_cold(benchmark::State& state, const std::vector<Problem>& qps, bool decompose = true) {
+  afmpc::qp::Solver solver(qps[0].num_variables(), qps[0].num_constraints(),
+                           afmpc::qp::Settings{.decompose = decompose});
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(solver.solve(qps[k]));
@@ -100,6 +102,9 @@ void run_floor(benchmark::State& state, const std::vector<Problem>& qps) {
 void BM_Cold_rand_Np3(benchmark::State& s) { run_cold(s, instances("rand_Np3.qps")); }
 void BM_Cold_rand_Np10(benchmark::State& s) { run_cold(s, instances("rand_Np10.qps")); }
 void BM_Cold_rand_Np20(benchmark::State& s) { run_cold(s, instances("rand_Np20.qps")); }
+void BM_Cold_rand_Np3_whole(benchmark::State& s) { run_cold(s, instances("rand_Np3.qps"), false); }
+void BM_Cold_rand_Np10_whole(benchmark::State& s) { run_cold(s, instances("rand_Np10.qps"), false); }
+void BM_Cold_rand_Np20_whole(benchmark::State& s) { run_cold(s, instances("rand_Np20.qps"), false); }
 void BM_Warm_cl_Np10(benchmark::State& s) { run_warm(s, instances("cl_Np10.qps")); }
 void BM_Warm_cl_Np20(benchmark::State& s) { run_warm(s, instances("cl_Np20.qps")); }
 void BM_Cold_cl_Np10(benchmark::State& s) { run_cold(s, instances("cl_Np10.qps")); }
@@ -117,6 +122,9 @@ void BM_Floor_mpc_n30(benchmark::State& s) {
 BENCHMARK(BM_Cold_rand_Np3);
 BENCHMARK(BM_Cold_rand_Np10);
 BENCHMARK(BM_Cold_rand_Np20);
+BENCHMARK(BM_Cold_rand_Np3_whole);
+BENCHMARK(BM_Cold_rand_Np10_whole);
+BENCHMARK(BM_Cold_rand_Np20_whole);
 BENCHMARK(BM_Warm_cl_Np10);
 BENCHMARK(BM_Warm_cl_Np20);
 BENCHMARK(BM_Cold_cl_Np10);

@@ -21,6 +21,7 @@ struct BenchOptions {
   bool cold = false;
   bool warm = false;
   int reps = 1;
+  bool whole = false;
   std::string solutions;
 };
 
@@ -61,7 +62,7 @@ void run_bench(const BenchOptions& o) {
     same_h[k] = problems[k].hessian.rows() == problems[k - 1].hessian.rows() &&
                 problems[k].hessian == problems[k - 1].hessian;
   }
-  qp::Solver solver(max_n, max_m);
+  qp::Solver solver(max_n, max_m, qp::Settings{.decompose = !o.whole});
   std::vector<double> samples_us;
   samples_us.reserve(problems.size() * static_cast<std::size_t>(o.reps));
   std::vector<qp::Result> first_rep(problems.size());
@@ -81,17 +82,21 @@ void run_bench(const BenchOptions& o) {
   double worst_kkt = 0.0;
   long iterations = 0;
   int max_iterations = 0;
+  long blocks = 0;
+  int max_blocks = 0;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     const auto& r = first_rep[k];
     ++counts[static_cast<std::size_t>(r.status)];
     iterations += r.iterations;
     max_iterations = std::max(max_iterations, r.iterations);
+    blocks += r.blocks;
+    max_blocks = std::max(max_blocks, r.blocks);
     if (r.status == qp::Status::optimal)
       worst_kkt = std::max(worst_kkt, qp::kkt_residuals(problems[k], r).worst());
   }
   std::printf("file: %s (%zu QPs, n <= %d, m <= %d)\n", o.file.c_str(), problems.size(), max_n, max_m);
-  std::printf("mode: %s, reps: %d, samples: %zu\n", warm ? "warm" : "cold (incl. factorisation)", o.reps,
-              samples_us.size());
+  std::printf("mode: %s%s, reps: %d, samples: %zu\n", warm ? "warm" : "cold (incl. factorisation)",
+              o.whole ? ", whole (not split into blocks)" : "", o.reps, samples_us.size());
   std::printf("time per solve [us]: median %.3f  p99 %.3f  max %.3f\n", percentile(samples_us, 0.5),
               percentile(samples_us, 0.99), percentile(samples_us, 1.0));
   // Each QP's fastest repetition, averaged over the file: interference (another process, an
@@ -107,6 +112,8 @@ void run_bench(const BenchOptions& o) {
   std::printf("fastest repetition per QP [us]: mean %.3f\n", best_sum / static_cast<double>(problems.size()));
   std::printf("iterations: mean %.2f  max %d\n",
               static_cast<double>(iterations) / static_cast<double>(problems.size()), max_iterations);
+  std::printf("blocks: mean %.2f  max %d\n",
+              static_cast<double>(blocks) / static_cast<double>(problems.size()), max_blocks);
   std::printf("status:");
   for (std::size_t s = 0; s < counts.size(); ++s) {
     if (counts[s] > 0) std::printf(" %s %d", qp::to_string(static_cast<qp::Status>(s)), counts[s]);
@@ -139,6 +146,8 @@ void add_qp_commands(CLI::App& app) {
   bench->add_flag("--warm", options->warm, "solve each QP from the previous one's active set")
       ->excludes(cold);
   bench->add_option("--reps", options->reps, "repetitions of the whole file")->check(CLI::Range(1, 1000000));
+  bench->add_flag("--whole", options->whole,
+                  "solve every QP as one block (qp::Settings::decompose = false), never split");
   bench->add_option("--solutions", options->solutions, "write status, iterations and x of each QP here");
   bench->callback([options]() { run_bench(*options); });
 }

@@ -152,6 +152,15 @@ inline void rotate(double c, double s, double* __restrict a, double* __restrict 
   }
 }
 
+// first ? a : b on the bit patterns, so that it cannot become a branch: the scan's choice of side
+// is data-dependent and mispredicts (one such branch, on 17 of every QP's rand_Np3 scans, made the
+// solve 19 % slower; docs/qp-solver.md, round 7).
+inline double select(bool first, double a, double b) {
+  const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(first);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
+                               (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
 // max_i |x_i| over n entries (a NaN entry is skipped), in pairs.
 template <int N>
 inline double max_abs(const double* x, int n_rt) {
@@ -199,6 +208,23 @@ inline std::uint64_t violations(const double* lo, const double* hi, const double
     score[k] = (vl > vu ? vl : vu) + pen[k];
     mask |= static_cast<std::uint64_t>(score[k] > 0.0) << k;
   }
+  return mask;
+}
+
+// Bit i set for each entry v[i] != 0 of n <= 64 entries (a NaN counts as non-zero), in pairs.
+inline std::uint64_t nonzero_mask(const double* v, int n) {
+  std::uint64_t mask = 0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    const Lanes2 x = load2(v + i);
+#if defined(__SSE2__)
+    const auto bits = static_cast<unsigned>(_mm_movemask_pd(_mm_cmpneq_pd(x, _mm_setzero_pd())));
+#else
+    const auto bits = static_cast<unsigned>(x[0] != 0.0) | (static_cast<unsigned>(x[1] != 0.0) << 1U);
+#endif
+    mask |= static_cast<std::uint64_t>(bits) << i;
+  }
+  if (i < n) mask |= static_cast<std::uint64_t>(v[i] != 0.0 ? 1 : 0) << i;
   return mask;
 }
 
@@ -286,13 +312,35 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   position_.assign(nc, -1);
   prev_active_.assign(n + 1, 0);
   prev_side_.assign(n + 1, 0);
+  warm_constraint_.assign(n + 1, 0);
+  warm_side_.assign(n + 1, 0);
+  block_warm_constraint_.assign(n + 1, 0);
+  block_warm_side_.assign(n + 1, 0);
+  const auto m_sz = static_cast<std::size_t>(max_m_);
+  h_coupling_.assign(n, 0);
+  mask_a_.assign(m_sz * n, 0.0);
+  row_mask_.assign(m_sz + 1, 0);
+  block_of_.assign(n, 0);
+  row_block_.assign(m_sz + 1, 0);
+  identity_.resize(std::max(n, m_sz) + 1);
+  for (std::size_t i = 0; i < identity_.size(); ++i) identity_[i] = static_cast<int>(i);
+  block_variables_.assign(n, 0);
+  block_rows_.assign(m_sz + 1, 0);
+  local_index_.assign(n + m_sz, 0);
+  block_h_.assign(n * n, 0.0);
+  split_a_.assign(m_sz * n, 0.0);
+  split_index_.assign(2 * m_sz + 2, 0);
+  split_value_.assign(2 * m_sz + 2, 0.0);
+  split_norm1_.assign(m_sz + 1, 0.0);
+  for (auto* v : {&block_f_, &block_lb_, &block_ub_}) v->assign(n, 0.0);
+  for (auto* v : {&block_la_, &block_ua_}) v->assign(m_sz + 1, 0.0);
   result_.x.setZero(max_n_);
   result_.multipliers_variable.setZero(max_n_);
   result_.multipliers_constraint.setZero(max_m_);
 }
 
 template <int N>
-bool Solver::factorize(const double* h, int n_rt) noexcept {
+bool Solver::factorize(const double* h, int n_rt, double* j0, double* linv, double* bound_norm2) noexcept {
   const int n = size_of<N>(n_rt);
   // All work happens in local arrays: the compiler then knows they alias nothing (with the
   // member workspace it had to assume they might, and every inner-loop update went through
@@ -340,7 +388,7 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     if (!ok) return false;
     // J0 = L^-T = U^-T D^-1/2: column i of J0 = row i of L^-1 = D_i^-1/2 Y(i, :) with Y = U^-1
     // (unit lower): Y(i, :) = e_i' - sum_{k<i} U(i, k) Y(k, :), over c <= i (Y(k, c) = 0, c > k).
-    double* J0 = j0_.data();
+    double* J0 = j0;
     alignas(64) double Y[N * N];
     alignas(64) double col_norm2[N] = {};
     const auto inv_row = [&]<int i>() noexcept {
@@ -366,8 +414,8 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     };
     [&]<int... Is>(std::integer_sequence<int, Is...>) { (inv_row.template operator()<Is>(), ...); }
     (std::make_integer_sequence<int, N>{});
-    transpose_into<N>(J0, linv_.data(), n);
-    std::copy(col_norm2, col_norm2 + N, bound_norm2_.data());
+    transpose_into<N>(J0, linv, n);
+    std::copy(col_norm2, col_norm2 + N, bound_norm2);
     return true;
   }
   // Left-looking column Cholesky on the lower triangle, in full-length column operations
@@ -402,7 +450,7 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
   // J0 = L^-T, column i of J0 = row i of X = L^-1, by forward substitution on whole rows:
   // X(i,:) = (e_i' - sum_{k<i} L(i,k) X(k,:)) / L(i,i). X(k, c) = 0 for c > k, so each entry
   // sees the same operations in the same order as the entry-wise recurrence.
-  double* J0 = j0_.data();
+  double* J0 = j0;
   for (int i = 0; i < n; ++i) {
     double* ji = J0 + i * n;
     for (int c = 0; c < n; ++c) t[c] = c == i ? 1.0 : 0.0;
@@ -416,26 +464,52 @@ bool Solver::factorize(const double* h, int n_rt) noexcept {
     const double inv = inv_diag[i];
     for (int c = 0; c < n; ++c) ji[c] = t[c] * inv;
   }
-  transpose_into<N>(J0, linv_.data(), n);
-  column_norms<N>(linv_.data(), bound_norm2_.data(), n);
+  transpose_into<N>(J0, linv, n);
+  column_norms<N>(linv, bound_norm2, n);
   return true;
 }
 
+// Empty result for n variables and m rows (compile-time sizes where known: fixed-length stores).
 template <int N, int M>
-Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian) noexcept {
-  const int n = size_of<N>(problem.num_variables());
-  const int m = size_of<M>(problem.num_constraints());
-  const int nc = n + m;
+void Solver::clear_result(int n_rt, int m_rt) noexcept {
+  const int n = size_of<N>(n_rt);
+  const int m = size_of<M>(m_rt);
   Result& res = result_;
   res.iterations = 0;
   res.warm_start_constraints = 0;
-  res.x.resize(n);
+  res.blocks = 1;
+  res.x.setZero(n);
   res.multipliers_variable.setZero(n);
   res.multipliers_constraint.setZero(m);
+  std::fill_n(res.activity_variable.begin(), n, Activity::inactive);
+  std::fill_n(res.activity_constraint.begin(), m, Activity::inactive);
   res.active_set_size = 0;
+  res.max_violation = 0.0;
+  res.primal_feasible = true;
+  prev_fill_ = 0;
+}
 
-  const double* A = problem.constraint_matrix.data();
-  const double* f = problem.gradient.data();
+template <int N, int M>
+Status Solver::solve_kernel(Block& block) noexcept {
+  const View& problem = block.qp;
+  const int n = size_of<N>(problem.n);
+  const int m = size_of<M>(problem.m);
+  const int nc = n + m;
+  // The result of the whole problem, into which this block writes its entries (solve() has
+  // cleared it); global(c) is the whole problem's index of local constraint c.
+  Result& res = result_;
+  const int* const gvar = block.variable;
+  const int* const grow = block.row;
+  const auto global = [&](int c) noexcept { return c < n ? gvar[c] : block.total_n + grow[c - n]; };
+  int warm_kept = 0;
+  if (block.clear_result) clear_result<N, M>(n, m);
+  // Dual iterations of this block, added to the result once by finish: a store to the result on
+  // every iteration can fall on the same address modulo 4 KiB as a workspace load of the
+  // page-aligned frame and stall it (4K aliasing; measured +19 % on rand_Np3, docs/qp-solver.md).
+  int it = 0;
+
+  const double* A = problem.a;
+  const double* f = problem.f;
   // Workspace: with compile-time sizes it lives on the stack, where the compiler can see that
   // none of it aliases the problem data, the result or each other (it then keeps values in
   // registers across the loops); the run-time-size kernel uses the members sized at construction.
@@ -471,9 +545,9 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   alignas(64) double arow_loc[ln];
   double* const Q = local_n ? j_loc : j_.data();     // Q1 (w = L'x space), columns 0..q-1
   double* const J1 = local_n ? j1_loc : j1_.data();  // J1 = L^-T Q1 (x space), same columns
-  const double* const J0 = j0_.data();
-  const double* const Xl = linv_.data();  // L^-1
-  const double* const bound_norm2 = bound_norm2_.data();
+  const double* const J0 = block.j0;
+  const double* const Xl = block.linv;  // L^-1
+  const double* const bound_norm2 = block.bound_norm2;
   double* R = local_n ? r_loc : r_.data();
   double* d = local_n ? v_loc[0] : d_.data();
   double* z = local_n ? v_loc[1] : z_.data();
@@ -505,7 +579,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   int* pos = local_c ? pos_loc : position_.data();
   bool ax_current = false;  // ax = A x for the current x
   const Settings& st = settings_;
-  const int max_it = st.max_iterations > 0 ? st.max_iterations : 5 * (n + m) + 10;
+  const int max_it = block.max_iterations;
 
   bool row_norms_ready = false;  // row_norm2 formed (lazily, by the first scan with a violated row)
   bool sparse_rows = false;      // every row has at most two non-zeros (sp_idx / sp_val valid)
@@ -524,31 +598,31 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   };
   const auto finish = [&](Status status, int q) noexcept {
     // Multipliers in the qp-format.md convention: lambda = -side * u.
+    // (solve() has set the whole result to zero multipliers and inactive constraints.)
     for (int i = 0; i < q; ++i) {
       const int c = act[i];
       const double lambda = -static_cast<double>(sd[i]) * u[i];
       if (c < n) {
-        res.multipliers_variable[c] = lambda;
+        res.multipliers_variable[gvar[c]] = lambda;
       } else {
-        res.multipliers_constraint[c - n] = lambda;
+        res.multipliers_constraint[grow[c - n]] = lambda;
       }
     }
-    for (int i = 0; i < n; ++i) res.x[i] = x[i];
-    // Activities: all inactive, then the q active ones.
-    std::fill_n(res.activity_variable.begin(), n, Activity::inactive);
-    std::fill_n(res.activity_constraint.begin(), m, Activity::inactive);
+    for (int i = 0; i < n; ++i) res.x[gvar[i]] = x[i];
     for (int i = 0; i < q; ++i) {
       const int c = act[i];
       const Activity a =
           lo[c] == hi[c] ? Activity::equality : (sd[i] > 0 ? Activity::lower : Activity::upper);
       if (c < n) {
-        res.activity_variable[static_cast<std::size_t>(c)] = a;
+        res.activity_variable[static_cast<std::size_t>(gvar[c])] = a;
       } else {
-        res.activity_constraint[static_cast<std::size_t>(c - n)] = a;
+        res.activity_constraint[static_cast<std::size_t>(grow[c - n])] = a;
       }
-      res.active_set[static_cast<std::size_t>(i)] = c;
+      res.active_set[static_cast<std::size_t>(res.active_set_size) + static_cast<std::size_t>(i)] = global(c);
     }
-    res.active_set_size = q;
+    res.active_set_size += q;
+    res.warm_start_constraints += warm_kept;
+    res.iterations += it;
     // Feasibility of the returned x (scaling of KktResiduals::primal_feasibility). The absolute
     // violations come first; every scale is >= 1, so when none exceeds the tolerance the scaled
     // test cannot fail and the |A| |x| pass is skipped (same result as the full test).
@@ -589,21 +663,15 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         if (!(violation(c) <= st.feasibility_tolerance * scale)) feasible = false;
       }
     }
-    res.max_violation = worst_abs;
-    res.primal_feasible = feasible;
-    res.status = status;
-    // Warm-start memory.
-    if (status == Status::optimal || status == Status::iteration_limit) {
-      prev_q_ = q;
-      prev_n_ = n;
-      prev_m_ = m;
-      for (int i = 0; i < q; ++i) {
-        prev_active_[static_cast<std::size_t>(i)] = act[i];
-        prev_side_[static_cast<std::size_t>(i)] = sd[i];
-      }
-    } else {
-      prev_q_ = -1;
+    res.max_violation = worst_abs > res.max_violation ? worst_abs : res.max_violation;
+    res.primal_feasible = res.primal_feasible && feasible;
+    // Warm-start memory (solve() keeps it only when every block ends optimal or at the cap).
+    for (int i = 0; i < q; ++i) {
+      const auto slot = static_cast<std::size_t>(prev_fill_) + static_cast<std::size_t>(i);
+      prev_active_[slot] = global(act[i]);
+      prev_side_[slot] = sd[i];
     }
+    prev_fill_ += q;
     return status;
   };
 
@@ -614,15 +682,15 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   for (int i = 0; i < n; ++i) non_finite |= !std::isfinite(f[i]);
   bool any_equality = false;
   for (int i = 0; i < n; ++i) {
-    lo[i] = clean_lower(problem.variable_lower[i]);
-    hi[i] = clean_upper(problem.variable_upper[i]);
+    lo[i] = clean_lower(problem.lb[i]);
+    hi[i] = clean_upper(problem.ub[i]);
     pos[i] = -1;
     pen[i] = 0.0;
     j1_row2[i] = 0.0;
   }
   for (int j = 0; j < m; ++j) {
-    lo[n + j] = clean_lower(problem.constraint_lower[j]);
-    hi[n + j] = clean_upper(problem.constraint_upper[j]);
+    lo[n + j] = clean_lower(problem.la[j]);
+    hi[n + j] = clean_upper(problem.ua[j]);
     pos[n + j] = -1;
     pen[n + j] = 0.0;
     row_norm2[j] = -1.0;
@@ -638,19 +706,28 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   // Row norms ||a_j||_1 (for the activation tolerance) and the non-zeros of each row; the
   // first two are kept as (index, value) pairs, padded with (0, 0.0). This analysis is kept for the
   // last finite A and reused while A is bitwise the same (the MPC's rate rows never change): one
-  // memcmp of A instead of a pass with a branch per entry.
+  // memcmp of A instead of a pass with a branch per entry (for the whole problem's A only; a
+  // block's copy of its rows is analysed afresh).
   int max_nnz = 0;
   RowStructure& rs_cache = row_structure_;
   const auto a_bytes = static_cast<std::size_t>(m) * static_cast<std::size_t>(n) * sizeof(double);
-  if (m > 0 && rs_cache.rows == m && rs_cache.cols == n && std::memcmp(A, rs_cache.a.data(), a_bytes) == 0) {
+  const bool keep = block.keep_row_structure;
+  const auto use_rows = [&](const int* index, const double* value, const double* norms, int nnz) noexcept {
     for (int j = 0; j < m; ++j) {
-      sp_idx[j][0] = rs_cache.index[2 * j];
-      sp_idx[j][1] = rs_cache.index[2 * j + 1];
-      sp_val[j][0] = rs_cache.value[2 * j];
-      sp_val[j][1] = rs_cache.value[2 * j + 1];
-      norm1[j] = rs_cache.norm1[j];
+      sp_idx[j][0] = index[2 * j];
+      sp_idx[j][1] = index[2 * j + 1];
+      sp_val[j][0] = value[2 * j];
+      sp_val[j][1] = value[2 * j + 1];
+      norm1[j] = norms[j];
     }
-    max_nnz = rs_cache.max_nnz;
+    max_nnz = nnz;
+  };
+  if (block.row_index != nullptr) {
+    use_rows(block.row_index, block.row_value, block.row_norm1,
+             block.row_max_nnz);  // a block's (finite) rows
+  } else if (keep && m > 0 && rs_cache.rows == m && rs_cache.cols == n &&
+             std::memcmp(A, rs_cache.a.data(), a_bytes) == 0) {
+    use_rows(rs_cache.index.data(), rs_cache.value.data(), rs_cache.norm1.data(), rs_cache.max_nnz);
   } else {
     for (int j = 0; j < m; ++j) {
       double s1 = 0.0;
@@ -674,8 +751,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       norm1[j] = s1;
       non_finite |= !std::isfinite(s1);  // an infinite or NaN entry of A
     }
-    rs_cache.rows = -1;
-    if (m > 0 && !non_finite) {
+    if (keep) rs_cache.rows = -1;
+    if (keep && m > 0 && !non_finite) {
       std::memcpy(rs_cache.a.data(), A, a_bytes);
       for (int j = 0; j < m; ++j) {
         rs_cache.index[2 * j] = sp_idx[j][0];
@@ -699,27 +776,26 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   }
   sparse_rows = max_nnz <= 2;
 
-  const bool refactor = hessian == Hessian::changed || factor_n_ != n;
+  const bool refactor = block.refactor;
+  block.factor_ok = !refactor;  // this H is not factorised yet: Hessian::unchanged must not reuse
   if (nan_bound || non_finite) {
-    if (refactor) factor_n_ = -1;  // this H was not factorised: Hessian::unchanged must not reuse
     for (int i = 0; i < n; ++i) x[i] = 0.0;
     return finish(Status::invalid_problem, 0);
   }
 
   // --- 2. Factorisation of H (reused when unchanged).
   if (refactor) {
-    if (!factorize<N>(problem.hessian.data(), n)) {
+    if (!factorize<N>(problem.h, n, block.j0, block.linv, block.bound_norm2)) {
       // A NaN or infinite entry of the lower triangle always ends here (it reaches the pivot of
       // its row), so H is only checked for one on this path.
-      factor_n_ = -1;
-      const double* h = problem.hessian.data();
+      const double* h = problem.h;
       bool finite_h = true;
       for (int k = 0; k < n; ++k)
         for (int i = k; i < n; ++i) finite_h &= std::isfinite(h[i + k * n]);
       for (int i = 0; i < n; ++i) x[i] = 0.0;
       return finish(finite_h ? Status::not_positive_definite : Status::invalid_problem, 0);
     }
-    factor_n_ = n;
+    block.factor_ok = true;
   }
 
   // Oriented normal n of constraint c (side +1: n = a, b = lower; side -1: n = -a, b = -upper),
@@ -927,12 +1003,8 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     add(q, c, side, b, 0.0, d2);
     return true;
   };
-  if (start == Start::warm && prev_q_ >= 0 && prev_n_ == n && prev_m_ == m) {
-    for (int i = 0; i < prev_q_; ++i) {
-      if (force(prev_active_[static_cast<std::size_t>(i)], prev_side_[static_cast<std::size_t>(i)])) {
-        ++res.warm_start_constraints;
-      }
-    }
+  for (int i = 0; i < block.warm_size; ++i) {
+    if (force(block.warm_constraint[i], block.warm_side[i])) ++warm_kept;
   }
   if (!contradictory && any_equality) {
     for (int c = 0; c < nc; ++c) {
@@ -974,7 +1046,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
       }
       if (worst < 0) break;
       drop(q, worst);
-      if (res.warm_start_constraints > 0) --res.warm_start_constraints;
+      if (warm_kept > 0) --warm_kept;
       if (q == 0) break;
     }
     if (q > 0) {
@@ -988,7 +1060,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
   if (contradictory) return finish(Status::primal_infeasible, q);
 
   // --- 4. Goldfarb-Idnani dual iterations.
-  int it = 0;
   for (;;) {
     // GI step 1, the choice of the violated constraint to add. Any violated constraint keeps the
     // method convergent; this one takes the constraint with the largest dual-objective gain of a
@@ -1048,7 +1119,7 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
     // ||a||_1, ||L^-1 n||^2 and ||J1' n||^2; 0 when the violation is within the tolerance.
     const auto gain_of = [&](int c, double viol, bool lower, double weight, double norm2_w,
                              double d1sq) noexcept {
-      const double threshold = tol * (1.0 + weight * xinf + std::abs(lower ? lo[c] : hi[c]));
+      const double threshold = tol * (1.0 + weight * xinf + std::abs(select(lower, lo[c], hi[c])));
       const double d2 = norm2_w - d1sq;
       const double floor = dep2 * norm2_w;
       const double gain = viol * viol / (d2 > floor ? d2 : floor);
@@ -1113,7 +1184,6 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         return finish(Status::primal_infeasible, q);
       }
       ++it;
-      ++res.iterations;
       if (!dependent) {
         to_x_space(zw, z);  // z = J2 J2' n = L^-T (m - Q1 d1)
         axpy<N>(t, z, x, n);
@@ -1132,14 +1202,334 @@ Status Solver::solve_kernel(const Problem& problem, Start start, Hessian hessian
         const double lambda = -static_cast<double>(pside) * up;
         finish(Status::iteration_limit, q);
         if (p < n) {
-          res.multipliers_variable[p] = lambda;
+          res.multipliers_variable[gvar[p]] = lambda;
         } else {
-          res.multipliers_constraint[p - n] = lambda;
+          res.multipliers_constraint[grow[p - n]] = lambda;
         }
         return Status::iteration_limit;
       }
     }
   }
+}
+
+Status Solver::run_kernel(Block& block) noexcept {
+  // Compile-time sizes for the default MPC (Nc = 3: n = 9, 9 rate rows); run-time otherwise.
+  // One axis of the hover-model MPC (a block of the split default QP): n = 3, m = 3.
+  if (block.qp.n == 9) return block.qp.m == 9 ? solve_kernel<9, 9>(block) : solve_kernel<9, 0>(block);
+  if (block.qp.n == 3 && block.qp.m == 3) return solve_kernel<3, 3>(block);
+  return solve_kernel<0, 0>(block);
+}
+
+void Solver::end_solve(Status status, int n, int m) noexcept {
+  result_.status = status;
+  const bool keep = status == Status::optimal || status == Status::iteration_limit;
+  prev_q_ = keep ? prev_fill_ : -1;
+  prev_n_ = n;
+  prev_m_ = m;
+}
+
+int Solver::iteration_cap(int n, int m) const noexcept {
+  return settings_.max_iterations > 0 ? settings_.max_iterations : 5 * (n + m) + 10;
+}
+
+Status Solver::solve_whole(const Problem& problem, Hessian hessian) noexcept {
+  const int n = problem.num_variables();
+  const int m = problem.num_constraints();
+  Block block;
+  block.clear_result = true;
+  block.qp = View{n,
+                  m,
+                  problem.hessian.data(),
+                  problem.gradient.data(),
+                  problem.constraint_matrix.data(),
+                  problem.variable_lower.data(),
+                  problem.variable_upper.data(),
+                  problem.constraint_lower.data(),
+                  problem.constraint_upper.data()};
+  block.variable = identity_.data();
+  block.row = identity_.data();
+  block.total_n = n;
+  block.j0 = j0_.data();
+  block.linv = linv_.data();
+  block.bound_norm2 = bound_norm2_.data();
+  block.refactor = hessian == Hessian::changed || factor_n_ != n || factor_blocks_ != 1;
+  block.warm_constraint = warm_constraint_.data();
+  block.warm_side = warm_side_.data();
+  block.warm_size = warm_size_;
+  block.max_iterations = iteration_cap(n, m);
+  block.keep_row_structure = true;
+  const Status status = run_kernel(block);
+  if (block.refactor) {
+    factor_n_ = block.factor_ok ? n : -1;
+    factor_blocks_ = 1;
+  }
+  end_solve(status, n, m);
+  return status;
+}
+
+namespace {
+
+// Connected components of a graph on n <= 64 nodes given as neighbour masks (g[i] has bit k when
+// i and k are coupled): component of each node, numbered in the order of their lowest node.
+int label_components(const std::uint64_t* g, int n, int* component) noexcept {
+  std::uint64_t remaining = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  int count = 0;
+  while (remaining != 0) {
+    std::uint64_t comp = remaining & (~remaining + 1);  // lowest remaining node
+    std::uint64_t frontier = comp;
+    while (frontier != 0) {
+      const int i = std::countr_zero(frontier);
+      frontier &= frontier - 1;
+      const std::uint64_t fresh = g[i] & ~comp;
+      comp |= fresh;
+      frontier |= fresh;
+    }
+    for (std::uint64_t bits = comp; bits != 0; bits &= bits - 1) component[std::countr_zero(bits)] = count;
+    remaining &= ~comp;
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+int Solver::find_blocks(const Problem& problem) noexcept {
+  const int n = problem.num_variables();
+  const int m = problem.num_constraints();
+  std::uint64_t* hc = h_coupling_.data();
+  bool h_same = false;  // the coupling pattern of H is the one the layout was built from
+  {
+    // The lower triangle's pattern (the only part of H that is read). A full first column (the
+    // fuzzy model's H) already connects every variable.
+    const double* h = problem.hessian.data();
+    const std::uint64_t all = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+    const std::uint64_t first_column = nonzero_mask(h, n) | 1;  // a NaN couples
+    if (first_column == all) {
+      h_connected_ = true;
+      h_pattern_n_ = -1;
+      return 1;
+    }
+    // pattern[i]: bit i, and bit k for every H_ik != 0 of the lower triangle (i > k) or of its
+    // mirror image (i < k).
+    std::uint64_t pattern[kMaxVariables];
+    for (int i = 0; i < n; ++i) pattern[i] = std::uint64_t{1} << i;
+    for (int k = 0; k < n; ++k) {
+      const std::uint64_t below = (k == 0 ? first_column : nonzero_mask(h + k * n, n)) & (all << (k + 1));
+      pattern[k] |= below;
+      for (std::uint64_t bits = below; bits != 0; bits &= bits - 1)
+        pattern[std::countr_zero(bits)] |= std::uint64_t{1} << k;
+    }
+    h_same = h_pattern_n_ == n && std::equal(pattern, pattern + n, hc);
+    if (!h_same) {
+      std::copy(pattern, pattern + n, hc);
+      h_pattern_n_ = n;
+      int* block_of = block_of_.data();
+      h_connected_ = label_components(hc, n, block_of) == 1;
+    }
+  }
+  if (h_connected_) return 1;
+  // Rows: the non-zero pattern of each, kept while A is bitwise the same.
+  const double* A = problem.constraint_matrix.data();
+  const auto a_bytes = static_cast<std::size_t>(m) * static_cast<std::size_t>(n) * sizeof(double);
+  const bool a_same =
+      m == 0 || (mask_rows_ == m && mask_cols_ == n && std::memcmp(A, mask_a_.data(), a_bytes) == 0);
+  if (!a_same) {
+    bool finite = true;
+    for (int j = 0; j < m; ++j) {
+      std::uint64_t mask = 0;
+      for (int k = 0; k < n; ++k) {
+        const double a = A[j + k * m];
+        mask |= static_cast<std::uint64_t>(a != 0.0 ? 1 : 0) << k;
+        finite &= std::isfinite(a);
+      }
+      row_mask_[static_cast<std::size_t>(j)] = mask;
+    }
+    std::memcpy(mask_a_.data(), A, a_bytes);
+    mask_rows_ = m;
+    mask_cols_ = n;
+    a_finite_ = finite;
+  }
+  if (m > 0 && !a_finite_) return 1;  // a bad entry: the whole problem's solve reports it
+  if (h_same && a_same && layout_n_ == n && layout_m_ == m) return layout_blocks_;
+
+  // A new layout. Components of H's pattern merged by the rows.
+  layout_n_ = -1;
+  std::uint64_t g[kMaxVariables];
+  for (int i = 0; i < n; ++i) g[i] = hc[i];
+  for (int j = 0; j < m; ++j) {
+    const std::uint64_t r = row_mask_[static_cast<std::size_t>(j)];
+    if (std::popcount(r) < 2) continue;
+    for (std::uint64_t bits = r; bits != 0; bits &= bits - 1) g[std::countr_zero(bits)] |= r;
+  }
+  int* block_of = block_of_.data();
+  const int blocks = label_components(g, n, block_of);
+  if (blocks == 1) {
+    layout_blocks_ = 1;
+  } else {
+    for (int j = 0; j < m; ++j) {
+      const std::uint64_t r = row_mask_[static_cast<std::size_t>(j)];
+      row_block_[static_cast<std::size_t>(j)] =
+          r != 0 ? block_of[std::countr_zero(r)] : 0;  // a zero row: block 0
+    }
+    build_layout(A, n, m, blocks);
+  }
+  layout_n_ = n;
+  layout_m_ = m;
+  return layout_blocks_;
+}
+
+Solver::Extent Solver::extent(int block) const noexcept {
+  const auto b = static_cast<std::size_t>(block);
+  return Extent{var_start_[b + 1] - var_start_[b], row_start_[b + 1] - row_start_[b],
+                block_variables_.data() + var_start_[b], block_rows_.data() + row_start_[b]};
+}
+
+void Solver::build_layout(const double* A, int n, int m, int blocks) noexcept {
+  layout_blocks_ = blocks;
+  // Variables and rows grouped by block (increasing within each), and their local indices.
+  std::fill_n(var_start_.begin(), blocks + 1, 0);
+  std::fill_n(row_start_.begin(), blocks + 1, 0);
+  for (int i = 0; i < n; ++i)
+    ++var_start_[static_cast<std::size_t>(block_of_[static_cast<std::size_t>(i)]) + 1];
+  for (int j = 0; j < m; ++j)
+    ++row_start_[static_cast<std::size_t>(row_block_[static_cast<std::size_t>(j)]) + 1];
+  for (std::size_t b = 0; b < static_cast<std::size_t>(blocks); ++b) {
+    var_start_[b + 1] += var_start_[b];
+    row_start_[b + 1] += row_start_[b];
+  }
+  std::array<int, kMaxVariables> var_fill{};
+  std::array<int, kMaxVariables> row_fill{};
+  std::copy_n(var_start_.begin(), blocks, var_fill.begin());
+  std::copy_n(row_start_.begin(), blocks, row_fill.begin());
+  for (int i = 0; i < n; ++i) {
+    const auto b = static_cast<std::size_t>(block_of_[static_cast<std::size_t>(i)]);
+    local_index_[static_cast<std::size_t>(i)] = var_fill[b] - var_start_[b];
+    block_variables_[static_cast<std::size_t>(var_fill[b]++)] = i;
+  }
+  for (int j = 0; j < m; ++j) {
+    const auto b = static_cast<std::size_t>(row_block_[static_cast<std::size_t>(j)]);
+    local_index_[static_cast<std::size_t>(max_n_) + static_cast<std::size_t>(j)] =
+        row_fill[b] - row_start_[b];
+    block_rows_[static_cast<std::size_t>(row_fill[b]++)] = j;
+  }
+  // Each block's rows (column-major, mb x nb) and their analysis, as the kernel's: ||a_j||_1 and
+  // the first two non-zeros as (local index, value) pairs, padded with (0, 0.0).
+  std::size_t a_offset = 0;
+  for (int b = 0; b < blocks; ++b) {
+    const auto bs = static_cast<std::size_t>(b);
+    const auto [nb, mb, vars, rows] = extent(b);
+    double* ab = split_a_.data() + a_offset;
+    int max_nnz = 0;
+    for (int jj = 0; jj < mb; ++jj) {
+      const auto r = static_cast<std::size_t>(row_start_[bs]) + static_cast<std::size_t>(jj);
+      int* index = split_index_.data() + 2 * r;
+      double* value = split_value_.data() + 2 * r;
+      index[0] = index[1] = 0;
+      value[0] = value[1] = 0.0;
+      double s1 = 0.0;
+      int nnz = 0;
+      for (int kk = 0; kk < nb; ++kk) {
+        const double a = A[rows[jj] + static_cast<std::ptrdiff_t>(vars[kk]) * m];
+        ab[jj + kk * mb] = a;
+        s1 += std::abs(a);
+        if (a != 0.0) {
+          if (nnz < 2) {
+            index[nnz] = kk;
+            value[nnz] = a;
+          }
+          ++nnz;
+        }
+      }
+      split_norm1_[r] = s1;
+      max_nnz = std::max(max_nnz, nnz);
+    }
+    block_max_nnz_[bs] = max_nnz;
+    a_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(mb);
+  }
+}
+
+Status Solver::solve_split(const Problem& problem, int blocks) noexcept {
+  const int n = problem.num_variables();
+  const int m = problem.num_constraints();
+  clear_result<0, 0>(n, m);
+  Result& res = result_;
+  res.blocks = blocks;
+  const double* h = problem.hessian.data();
+  const double* f = problem.gradient.data();
+  const int cap = iteration_cap(n, m);
+  Status status = Status::optimal;
+  bool factors_ok = true;
+  std::size_t factor_offset = 0;
+  std::size_t a_offset = 0;
+  for (int b = 0; b < blocks; ++b) {
+    const auto bs = static_cast<std::size_t>(b);
+    const auto [nb, mb, vars, rows] = extent(b);
+    // This block's part of the problem.
+    for (int k = 0; k < nb; ++k) {
+      const double* hk = h + static_cast<std::ptrdiff_t>(vars[k]) * n;
+      double* hb = block_h_.data() + static_cast<std::ptrdiff_t>(k) * nb;
+      for (int i = 0; i < nb; ++i) hb[i] = hk[vars[i]];
+    }
+    for (int k = 0; k < nb; ++k) {
+      block_f_[static_cast<std::size_t>(k)] = f[vars[k]];
+      block_lb_[static_cast<std::size_t>(k)] = problem.variable_lower[vars[k]];
+      block_ub_[static_cast<std::size_t>(k)] = problem.variable_upper[vars[k]];
+    }
+    for (int j = 0; j < mb; ++j) {
+      block_la_[static_cast<std::size_t>(j)] = problem.constraint_lower[rows[j]];
+      block_ua_[static_cast<std::size_t>(j)] = problem.constraint_upper[rows[j]];
+    }
+    // The previous active set's constraints of this block, in order, in local indices.
+    int warm = 0;
+    for (int i = 0; i < warm_size_; ++i) {
+      const int c = warm_constraint_[static_cast<std::size_t>(i)];
+      const bool mine = c < n ? block_of_[static_cast<std::size_t>(c)] == b
+                              : row_block_[static_cast<std::size_t>(c - n)] == b;
+      if (!mine) continue;
+      block_warm_constraint_[static_cast<std::size_t>(warm)] =
+          c < n ? local_index_[static_cast<std::size_t>(c)]
+                : nb + local_index_[static_cast<std::size_t>(max_n_ + c - n)];
+      block_warm_side_[static_cast<std::size_t>(warm)] = warm_side_[static_cast<std::size_t>(i)];
+      ++warm;
+    }
+    Block block;
+    block.qp = View{nb,
+                    mb,
+                    block_h_.data(),
+                    block_f_.data(),
+                    split_a_.data() + a_offset,
+                    block_lb_.data(),
+                    block_ub_.data(),
+                    block_la_.data(),
+                    block_ua_.data()};
+    block.variable = vars;
+    block.row = rows;
+    block.total_n = n;
+    block.j0 = j0_.data() + factor_offset;
+    block.linv = linv_.data() + factor_offset;
+    block.bound_norm2 = bound_norm2_.data() + var_start_[bs];
+    block.refactor = true;
+    block.warm_constraint = block_warm_constraint_.data();
+    block.warm_side = block_warm_side_.data();
+    block.warm_size = warm;
+    block.max_iterations = cap - res.iterations;
+    const auto r0 = static_cast<std::size_t>(row_start_[bs]);
+    block.row_index = split_index_.data() + 2 * r0;
+    block.row_value = split_value_.data() + 2 * r0;
+    block.row_norm1 = split_norm1_.data() + r0;
+    block.row_max_nnz = block_max_nnz_[bs];
+    const Status s = run_kernel(block);
+    status = std::max(status, s);  // the worse of the two (Status is ordered by severity)
+    factors_ok = factors_ok && block.factor_ok;
+    factor_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(nb);
+    a_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(mb);
+  }
+  // The blocks' factors are kept only for the next split solve, which refactorises anyway; a
+  // solve with Hessian::unchanged is solved whole and factorises the whole H first.
+  factor_n_ = factors_ok ? n : -1;
+  factor_blocks_ = blocks;
+  end_solve(status, n, m);
+  return status;
 }
 
 Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexcept {
@@ -1156,14 +1546,32 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
     result_.warm_start_constraints = 0;
     result_.primal_feasible = false;
     result_.active_set_size = 0;
+    result_.blocks = 1;
     prev_q_ = -1;
     return Status::invalid_problem;
   }
-  // Compile-time sizes for the default MPC (Nc = 3: n = 9, 9 rate rows); run-time otherwise.
-  if (n == 9) {
-    return m == 9 ? solve_kernel<9, 9>(problem, start, hessian) : solve_kernel<9, 0>(problem, start, hessian);
+  // The previous final active set, copied: the kernels write the new one as they go.
+  warm_size_ = 0;
+  if (start == Start::warm && prev_q_ >= 0 && prev_n_ == n && prev_m_ == m) {
+    std::copy_n(prev_active_.begin(), prev_q_, warm_constraint_.begin());
+    std::copy_n(prev_side_.begin(), prev_q_, warm_side_.begin());
+    warm_size_ = prev_q_;
   }
-  return solve_kernel<0, 0>(problem, start, hessian);
+  // Split only when H is factorised anyway: that is where the split pays (three 3 x 3
+  // factorisations instead of one 9 x 9, and active-set steps of length 3). A warm solve that
+  // reuses the factorisation has little active-set work left, and the fixed cost of each block's
+  // solve would outweigh it (docs/qp-solver.md, round 7).
+  const bool factorise = hessian == Hessian::changed || factor_n_ != n;
+  if (settings_.decompose && factorise) {
+    const int blocks = find_blocks(problem);
+    if (blocks > 1) {
+      const Status status = solve_split(problem, blocks);
+      // Faults (a bad entry, an H that is not positive definite) are reported by the whole
+      // problem's solve, so they read the same with and without the decomposition.
+      if (status != Status::invalid_problem && status != Status::not_positive_definite) return status;
+    }
+  }
+  return solve_whole(problem, hessian);
 }
 
 }  // namespace afmpc::qp

@@ -510,9 +510,11 @@ TEST(QpSolver, ConstraintChoiceIsFirstMaximumBoundsBeforeRows) {
     p.constraint_lower[8] = 0.5;
     p.constraint_matrix(3, 2) = 1.0;  // inactive row
     p.constraint_lower[3] = -1.0;
-    Solver s(n, m);
+    // H = I splits into one block per variable; the kernel's order is that of one block.
+    Solver s(n, m, Settings{.decompose = false});
     ASSERT_EQ(s.solve(p), Status::optimal) << n << " " << m;
     const Result& r = s.result();
+    EXPECT_EQ(r.blocks, 1);
     const std::vector<int> expected = {n + 0, 0, 3, n + 2, n + 4, n + 6, n + 8};
     ASSERT_EQ(r.active_set_size, static_cast<int>(expected.size())) << n << " " << m;
     for (std::size_t i = 0; i < expected.size(); ++i)

@@ -37,6 +37,12 @@
 ///    dual feasible. This is a valid starting S-pair for GI, so the method converges to the
 ///    optimum of the new QP whatever the previous set was.
 ///
+///  - Independent blocks (Settings::decompose): when H is factorised, the connected components of
+///    the variables' coupling graph (H's lower triangle and the rows of A) are solved as separate
+///    QPs by the same kernel. The pattern of H is scanned every such solve (a full first column
+///    ends the scan: one block); the rows' patterns and the split's layout are kept while A is
+///    bitwise the same.
+///
 /// Multiplier sign convention (qp-format.md): lambda > 0 means the upper side is active,
 /// lambda < 0 the lower side, and  H x + f + lambda_box + A' lambda_A = 0  at the optimum.
 #include <Eigen/Core>
@@ -90,6 +96,18 @@ struct Settings {
   double dependency_tolerance = 1e-11;
   /// H is not positive definite when a Cholesky pivot is <= this * max_i H_ii.
   double pivot_tolerance = 1e-14;
+  /// Solve independent blocks separately when H is factorised (Hessian::changed, or no kept
+  /// factorisation). The variables are split into the connected components of their coupling
+  /// graph (x_i and x_k are coupled by a non-zero H_ik of the lower triangle, or by a row of A in
+  /// which both have a non-zero entry); each component, with its bounds and the rows that touch
+  /// it, is a QP of its own (a zero row goes with the first), and the answers are combined:
+  /// iterations and kept warm-start constraints add up, max_iterations caps their sum, and the
+  /// status is the most severe of the blocks' (Status is ordered by severity). Faults
+  /// (invalid_problem, not_positive_definite) are reported by the whole problem's solve, as with
+  /// decompose = false. The hover-model MPC QP splits into its three axes; the fuzzy model's H
+  /// couples them. A solve with Hessian::unchanged is always one QP (its factorisation is reused
+  /// and the split's fixed cost per block would not pay). false: always one QP.
+  bool decompose = true;
 };
 
 /// Per-constraint activity in the final active set.
@@ -101,14 +119,17 @@ struct Result {
   /// Dual iterations (constraint additions and deletions of the GI loop). The warm-start
   /// prefix (re-adding the previous active set) is counted in warm_start_constraints instead.
   int iterations = 0;
-  int warm_start_constraints = 0;           ///< constraints kept from the previous active set
+  int warm_start_constraints = 0;  ///< constraints kept from the previous active set
+  /// Independent blocks the QP was solved as (Settings::decompose); 1 when not split.
+  int blocks = 1;
   VariableVector x;                         ///< primal solution (or last iterate), n
   VariableVector multipliers_variable;      ///< bound multipliers, n (qp-format.md sign convention)
   ConstraintVector multipliers_constraint;  ///< general-constraint multipliers, m
   bool primal_feasible = false;             ///< x satisfies all constraints within tolerance
   double max_violation = 0.0;               ///< largest absolute constraint violation of x
-  /// Final active set in the order it was built: index i < n is the bound on x_i, index n + j
-  /// is row j of A. Only the first active_set_size entries are meaningful.
+  /// Final active set in the order it was built (block after block when split): index i < n is
+  /// the bound on x_i, index n + j is row j of A. Only the first active_set_size entries are
+  /// meaningful.
   std::array<int, kMaxVariables> active_set{};
   int active_set_size = 0;
   std::array<Activity, kMaxVariables> activity_variable{};      ///< first n entries meaningful
@@ -139,10 +160,65 @@ class Solver {
   void reset_warm_start() noexcept { prev_q_ = -1; }
 
  private:
+  // A QP as column-major arrays: the problem's own data, or a copy of one block's.
+  struct View {
+    int n = 0;
+    int m = 0;
+    const double* h = nullptr;
+    const double* f = nullptr;
+    const double* a = nullptr;
+    const double* lb = nullptr;
+    const double* ub = nullptr;
+    const double* la = nullptr;
+    const double* ua = nullptr;
+  };
+  // One kernel call: a block's QP, where its answers go in the whole problem's result, where its
+  // factorisation is kept, its warm-start set and its share of the iteration budget.
+  struct Block {
+    View qp;
+    const int* variable = nullptr;  // index in the whole problem of local variable i
+    const int* row = nullptr;       // index in the whole problem of local row j
+    int total_n = 0;                // n of the whole problem (active-set index of row j: total_n + row[j])
+    double* j0 = nullptr;           // factorisation storage: J0 = L^-T, L^-1, ||L^-1 e_i||^2
+    double* linv = nullptr;
+    double* bound_norm2 = nullptr;
+    bool refactor = true;                  // factorise H (else the storage holds this H's factors)
+    bool factor_ok = false;                // out: the storage holds this H's factors
+    const int* warm_constraint = nullptr;  // warm-start set in local indices, in order
+    const std::int8_t* warm_side = nullptr;
+    int warm_size = 0;
+    int max_iterations = 0;           // iterations this block may take
+    bool keep_row_structure = false;  // use (and update) row_structure_
+    bool clear_result = false;        // start from an empty result (the whole problem's only block)
+    // The rows' analysis, when done already (a block's rows): as in RowStructure, per local row.
+    const int* row_index = nullptr;
+    const double* row_value = nullptr;
+    const double* row_norm1 = nullptr;
+    int row_max_nnz = 0;
+  };
   template <int N, int M>
-  Status solve_kernel(const Problem& problem, Start start, Hessian hessian) noexcept;
+  Status solve_kernel(Block& block) noexcept;
   template <int N>
-  bool factorize(const double* h, int n_rt) noexcept;
+  bool factorize(const double* h, int n_rt, double* j0, double* linv, double* bound_norm2) noexcept;
+  // Connected components of the coupling graph (Settings::decompose) into block_of_ and
+  // row_block_, and the layout of the split (build_layout); returns their number.
+  int find_blocks(const Problem& problem) noexcept;
+  void build_layout(const double* A, int n, int m, int blocks) noexcept;
+  // Block `block` of the layout: its numbers of variables and rows and their indices.
+  struct Extent {
+    int n;
+    int m;
+    const int* variables;
+    const int* rows;
+  };
+  [[nodiscard]] Extent extent(int block) const noexcept;
+  Status solve_whole(const Problem& problem, Hessian hessian) noexcept;
+  Status solve_split(const Problem& problem, int blocks) noexcept;
+  Status run_kernel(Block& block) noexcept;
+  template <int N, int M>
+  void clear_result(int n_rt, int m_rt) noexcept;
+  void end_solve(Status status, int n, int m) noexcept;
+  [[nodiscard]] int iteration_cap(int n, int m) const noexcept;
 
   int max_n_;
   int max_m_;
@@ -178,12 +254,51 @@ class Solver {
   std::vector<int> active_;        // constraint index per active position
   std::vector<std::int8_t> side_;  // +1: lower side (n = +a), -1: upper side (n = -a)
   std::vector<int> position_;      // active position per constraint, -1 inactive, -2 ignored
-  // Warm-start memory.
+  // Warm-start memory: the last final active set (indices of the whole problem) and the copy a
+  // solve reads it from while the kernels write the new one.
   std::vector<int> prev_active_;
   std::vector<std::int8_t> prev_side_;
   int prev_q_ = -1;
   int prev_n_ = -1;
   int prev_m_ = -1;
+  int prev_fill_ = 0;
+  std::vector<int> warm_constraint_;
+  std::vector<std::int8_t> warm_side_;
+  int warm_size_ = 0;
+  std::vector<int> block_warm_constraint_;
+  std::vector<std::int8_t> block_warm_side_;
+  // Decomposition: the coupling pattern of the last H (one bit mask per variable), the row masks
+  // of the last A (reused while A is bitwise the same) and the blocks found.
+  std::vector<std::uint64_t> h_coupling_;
+  bool h_connected_ = false;
+  std::vector<double> mask_a_;
+  std::vector<std::uint64_t> row_mask_;
+  int mask_rows_ = -1;
+  int mask_cols_ = -1;
+  std::vector<int> block_of_;   // block of each variable
+  std::vector<int> row_block_;  // block of each row (0 for a zero row)
+  int factor_blocks_ = 0;       // blocks the kept factorisation is of (1: the whole H)
+  std::vector<int> identity_;   // 0, 1, 2, ...: the index maps of an unsplit solve
+  // The split layout, kept while the patterns of H and A and the values of A are the same:
+  // variables and rows grouped by block (increasing within a block), each block's rows copied out
+  // of A (at offset sum of nb mb of the blocks before) with their analysis (local column indices).
+  int layout_blocks_ = 0;
+  int layout_n_ = -1;
+  int layout_m_ = -1;
+  int h_pattern_n_ = -1;  // h_coupling_ holds the pattern of an H of this size that is not connected
+  bool a_finite_ = true;  // every entry of the kept A (mask_a_) is finite
+  std::array<int, kMaxVariables + 1> var_start_{};
+  std::array<int, kMaxVariables + 1> row_start_{};
+  std::array<int, kMaxVariables> block_max_nnz_{};
+  std::vector<int> block_variables_;
+  std::vector<int> block_rows_;
+  std::vector<int> local_index_;  // index of a variable (or row, after max_n_) within its block
+  std::vector<double> split_a_;
+  std::vector<int> split_index_;
+  std::vector<double> split_value_;
+  std::vector<double> split_norm1_;
+  // One block's H, f and bounds, copied out of the problem.
+  std::vector<double> block_h_, block_f_, block_lb_, block_ub_, block_la_, block_ua_;
 };
 
 /// Scaled KKT residuals of a (problem, result) pair, computed independently of the solver
