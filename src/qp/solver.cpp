@@ -328,6 +328,9 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   block_rows_.assign(m_sz + 1, 0);
   local_index_.assign(n + m_sz, 0);
   block_h_.assign(n * n, 0.0);
+  block_j0_.assign(n * n, 0.0);
+  block_linv_.assign(n * n, 0.0);
+  block_bound_norm2_.assign(n, 0.0);
   split_a_.assign(m_sz * n, 0.0);
   split_index_.assign(2 * m_sz + 2, 0);
   split_value_.assign(2 * m_sz + 2, 0.0);
@@ -1252,7 +1255,8 @@ Status Solver::solve_whole(const Problem& problem, Hessian hessian) noexcept {
   block.j0 = j0_.data();
   block.linv = linv_.data();
   block.bound_norm2 = bound_norm2_.data();
-  block.refactor = hessian == Hessian::changed || factor_n_ != n || factor_blocks_ != 1;
+  block.refactor = hessian == Hessian::changed || factor_n_ != n;
+  if (!block.refactor && factor_blocks_ > 1) assemble_factors(n);  // the blocks' factors, kept
   block.warm_constraint = warm_constraint_.data();
   block.warm_side = warm_side_.data();
   block.warm_size = warm_size_;
@@ -1265,6 +1269,33 @@ Status Solver::solve_whole(const Problem& problem, Hessian hessian) noexcept {
   }
   end_solve(status, n, m);
   return status;
+}
+
+void Solver::assemble_factors(int n) noexcept {
+  // H is block diagonal up to the order of its variables, and Cholesky fills in only within a
+  // connected component (eliminating a variable couples its neighbours, which are in its
+  // component). So L, and L^-1, are the blocks' factors in place, zeros elsewhere: a block's
+  // variables keep their relative order, and the other components' zeros add nothing to its
+  // entries.
+  std::fill_n(j0_.begin(), static_cast<std::ptrdiff_t>(n) * n, 0.0);
+  std::fill_n(linv_.begin(), static_cast<std::ptrdiff_t>(n) * n, 0.0);
+  std::size_t factor_offset = 0;
+  for (int b = 0; b < factor_blocks_; ++b) {
+    const auto [nb, mb, vars, rows] = extent(b);
+    const double* bj0 = block_j0_.data() + factor_offset;
+    const double* blinv = block_linv_.data() + factor_offset;
+    const double* bnorm2 = block_bound_norm2_.data() + var_start_[static_cast<std::size_t>(b)];
+    for (int k = 0; k < nb; ++k) {
+      const std::ptrdiff_t column = static_cast<std::ptrdiff_t>(vars[k]) * n;
+      for (int i = 0; i < nb; ++i) {
+        j0_[static_cast<std::size_t>(column + vars[i])] = bj0[i + k * nb];
+        linv_[static_cast<std::size_t>(column + vars[i])] = blinv[i + k * nb];
+      }
+      bound_norm2_[static_cast<std::size_t>(vars[k])] = bnorm2[k];
+    }
+    factor_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(nb);
+  }
+  factor_blocks_ = 1;
 }
 
 namespace {
@@ -1505,9 +1536,9 @@ Status Solver::solve_split(const Problem& problem, int blocks) noexcept {
     block.variable = vars;
     block.row = rows;
     block.total_n = n;
-    block.j0 = j0_.data() + factor_offset;
-    block.linv = linv_.data() + factor_offset;
-    block.bound_norm2 = bound_norm2_.data() + var_start_[bs];
+    block.j0 = block_j0_.data() + factor_offset;
+    block.linv = block_linv_.data() + factor_offset;
+    block.bound_norm2 = block_bound_norm2_.data() + var_start_[bs];
     block.refactor = true;
     block.warm_constraint = block_warm_constraint_.data();
     block.warm_side = block_warm_side_.data();
@@ -1524,8 +1555,8 @@ Status Solver::solve_split(const Problem& problem, int blocks) noexcept {
     factor_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(nb);
     a_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(mb);
   }
-  // The blocks' factors are kept only for the next split solve, which refactorises anyway; a
-  // solve with Hessian::unchanged is solved whole and factorises the whole H first.
+  // The blocks' factors are kept; a solve with Hessian::unchanged is solved whole and assembles
+  // the whole H's factors from them (assemble_factors).
   factor_n_ = factors_ok ? n : -1;
   factor_blocks_ = blocks;
   end_solve(status, n, m);

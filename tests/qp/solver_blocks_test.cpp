@@ -1183,5 +1183,39 @@ TEST(QpSolverBlocks, ConnectedQpIsSolvedWholeBitForBit) {
   }
 }
 
+TEST(QpSolverBlocks, UnchangedHessianAfterASplitSolveReusesTheBlocksFactors) {
+  // GIVEN a split solve (Hessian::changed) WHEN the next QP has the same H (Hessian::unchanged,
+  // solved whole from the blocks' factors put in place) THEN its answer is that of a solver that
+  // factorised the whole H itself: to rounding for random blocks (block and whole factorisations
+  // may use different kernels), bit for bit for the hover MPC's 3 x 3 axes at n = 9 (the same
+  // LDL' arithmetic: the other axes' entries are exact zeros).
+  for (int trial = 0; trial < 200; ++trial) {
+    Rng rng(test::trial_seed(kSeed + 9, static_cast<std::uint64_t>(trial)));
+    const bool mpc = trial % 4 == 0;
+    const Problem first = mpc ? axis_split_mpc(rng, 3) : random_block_qp(rng).problem;
+    Problem second = first;
+    for (int i = 0; i < second.num_variables(); ++i) second.gradient[i] += rng.uniform(-1.0, 1.0) * 100.0;
+    const int n = first.num_variables();
+    const int m = first.num_constraints();
+    Solver split(n, m, with_decompose(true));
+    Solver whole(n, m, with_decompose(false));
+    ASSERT_EQ(split.solve(first), Status::optimal) << "trial " << trial;
+    ASSERT_GE(split.result().blocks, 2) << "trial " << trial;
+    ASSERT_EQ(whole.solve(first), Status::optimal) << "trial " << trial;
+    ASSERT_EQ(split.solve(second, Start::cold, Hessian::unchanged), Status::optimal) << "trial " << trial;
+    ASSERT_EQ(whole.solve(second, Start::cold, Hessian::unchanged), Status::optimal) << "trial " << trial;
+    const Result& a = split.result();
+    const Result& b = whole.result();
+    EXPECT_EQ(a.blocks, 1);
+    ASSERT_LT(kkt_residuals(second, a).worst(), kKktTolerance) << "trial " << trial;
+    if (mpc) {
+      ASSERT_EQ(a.iterations, b.iterations) << "trial " << trial;
+      for (int i = 0; i < n; ++i) ASSERT_EQ(a.x[i], b.x[i]) << "trial " << trial << " i " << i;
+    } else {
+      ASSERT_TRUE(same_solution(second, a, b, 1e-9, 1e-8)) << "trial " << trial;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace afmpc::qp

@@ -215,6 +215,8 @@ class Solver {
   Status solve_whole(const Problem& problem, Hessian hessian) noexcept;
   Status solve_split(const Problem& problem, int blocks) noexcept;
   Status run_kernel(Block& block) noexcept;
+  // The whole H's factors (j0_, linv_, bound_norm2_) from the kept blocks' (H unchanged since).
+  void assemble_factors(int n) noexcept;
   template <int N, int M>
   void clear_result(int n_rt, int m_rt) noexcept;
   void end_solve(Status status, int n, int m) noexcept;
@@ -277,8 +279,10 @@ class Solver {
   int mask_cols_ = -1;
   std::vector<int> block_of_;   // block of each variable
   std::vector<int> row_block_;  // block of each row (0 for a zero row)
-  int factor_blocks_ = 0;       // blocks the kept factorisation is of (1: the whole H)
-  std::vector<int> identity_;   // 0, 1, 2, ...: the index maps of an unsplit solve
+  int factor_blocks_ = 0;       // blocks the kept factorisation is of (1: the whole H in j0_, linv_, ...)
+  // The blocks' factorisations of the last split solve, block after block (nb x nb each).
+  std::vector<double> block_j0_, block_linv_, block_bound_norm2_;
+  std::vector<int> identity_;  // 0, 1, 2, ...: the index maps of an unsplit solve
   // The split layout, kept while the patterns of H and A and the values of A are the same:
   // variables and rows grouped by block (increasing within a block), each block's rows copied out
   // of A (at offset sum of nb mb of the blocks before) with their analysis (local column indices).
