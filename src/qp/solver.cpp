@@ -1340,19 +1340,21 @@ int Solver::find_blocks(const Problem& problem) noexcept {
       h_pattern_n_ = -1;
       return 1;
     }
-    // pattern[i]: bit i, and bit k for every H_ik != 0 of the lower triangle (i > k) or of its
-    // mirror image (i < k).
-    std::uint64_t pattern[kMaxVariables];
-    for (int i = 0; i < n; ++i) pattern[i] = std::uint64_t{1} << i;
-    for (int k = 0; k < n; ++k) {
-      const std::uint64_t below = (k == 0 ? first_column : nonzero_mask(h + k * n, n)) & (all << (k + 1));
-      pattern[k] |= below;
-      for (std::uint64_t bits = below; bits != 0; bits &= bits - 1)
-        pattern[std::countr_zero(bits)] |= std::uint64_t{1} << k;
-    }
-    h_same = h_pattern_n_ == n && std::equal(pattern, pattern + n, hc);
+    // The non-zeros below the diagonal, column by column, compared with the kept ones.
+    std::uint64_t below[kMaxVariables];
+    below[0] = first_column & (all << 1);
+    for (int k = 1; k < n; ++k) below[k] = nonzero_mask(h + k * n, n) & (all << (k + 1));
+    h_same = h_pattern_n_ == n && std::equal(below, below + n, h_below_.begin());
     if (!h_same) {
-      std::copy(pattern, pattern + n, hc);
+      // hc[i]: bit i, and bit k for every H_ik != 0 of the lower triangle (i > k) or of its mirror
+      // image (i < k).
+      std::copy(below, below + n, h_below_.begin());
+      for (int i = 0; i < n; ++i) hc[i] = std::uint64_t{1} << i;
+      for (int k = 0; k < n; ++k) {
+        hc[k] |= below[k];
+        for (std::uint64_t bits = below[k]; bits != 0; bits &= bits - 1)
+          hc[std::countr_zero(bits)] |= std::uint64_t{1} << k;
+      }
       h_pattern_n_ = n;
       int* block_of = block_of_.data();
       h_connected_ = label_components(hc, n, block_of) == 1;

@@ -272,6 +272,7 @@ class Solver {
   // Decomposition: the coupling pattern of the last H (one bit mask per variable), the row masks
   // of the last A (reused while A is bitwise the same) and the blocks found.
   std::vector<std::uint64_t> h_coupling_;
+  std::array<std::uint64_t, kMaxVariables> h_below_{};  // column k: bits i > k with H_ik != 0
   bool h_connected_ = false;
   std::vector<double> mask_a_;
   std::vector<std::uint64_t> row_mask_;
