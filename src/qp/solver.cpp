@@ -23,6 +23,18 @@ namespace afmpc::qp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// `noexcept` and always-inline for a lambda (the two compilers want them in opposite orders). The
+// kernel's largest lambdas (finish, add, drop) are inlined so that no closure of references to its
+// locals has to be built on every call: that was ~220 instructions of each kernel call, 11 ns of a
+// warm solve and 3 times that of a split one.
+#if defined(__clang__)
+#define AFMPC_NOEXCEPT_INLINE __attribute__((always_inline)) noexcept
+#elif defined(__GNUC__)
+#define AFMPC_NOEXCEPT_INLINE noexcept __attribute__((always_inline))
+#else
+#define AFMPC_NOEXCEPT_INLINE noexcept
+#endif
 constexpr double kInfiniteBound = 1e20;
 
 inline double clean_lower(double v) { return v <= -kInfiniteBound ? -kInf : v; }
@@ -599,7 +611,7 @@ Status Solver::solve_kernel(Block& block) noexcept {
       ax[j] = acc;
     }
   };
-  const auto finish = [&](Status status, int q) noexcept {
+  const auto finish = [&](Status status, int q) AFMPC_NOEXCEPT_INLINE {
     // Multipliers in the qp-format.md convention: lambda = -side * u.
     // (solve() has set the whole result to zero multipliers and inactive constraints.)
     for (int i = 0; i < q; ++i) {
@@ -922,27 +934,28 @@ Status Solver::solve_kernel(Block& block) noexcept {
   };
   // Append the constraint whose d1 is in d and w-space direction in zw, ||zw||^2 = d2:
   // Q1(:, q) = zw / sqrt(d2), R(:, q) = [d1; sqrt(d2)].
-  const auto add = [&](int& q, int c, int side, double b, double multiplier, double d2) noexcept {
-    const double hd = std::sqrt(d2);
-    const double ihd = 1.0 / hd;
-    scale_copy<N>(ihd, zw, Q + q * n, n);
-    scale_copy<N>(ihd, z, J1 + q * n, n);  // z = L^-T zw
-    add_j1_column(q);
-    double* rc = R + q * n;
-    for (int i = 0; i < q; ++i) rc[i] = d[i];
-    rc[q] = hd;
-    rinv[q] = ihd;
-    act[q] = c;
-    sd[q] = static_cast<std::int8_t>(side);
-    bA[q] = b;
-    u[q] = multiplier;
-    pos[c] = q;
-    pen[c] = -kInf;
-    ++q;
-  };
+  const auto add = [&](int& q, int c, int side, double b, double multiplier, double d2)
+                       AFMPC_NOEXCEPT_INLINE {
+                         const double hd = std::sqrt(d2);
+                         const double ihd = 1.0 / hd;
+                         scale_copy<N>(ihd, zw, Q + q * n, n);
+                         scale_copy<N>(ihd, z, J1 + q * n, n);  // z = L^-T zw
+                         add_j1_column(q);
+                         double* rc = R + q * n;
+                         for (int i = 0; i < q; ++i) rc[i] = d[i];
+                         rc[q] = hd;
+                         rinv[q] = ihd;
+                         act[q] = c;
+                         sd[q] = static_cast<std::int8_t>(side);
+                         bA[q] = b;
+                         u[q] = multiplier;
+                         pos[c] = q;
+                         pen[c] = -kInf;
+                         ++q;
+                       };
   // Remove active position k: shift R's columns left, restore triangularity with rotations of
   // rows (k, k+1), ... applied to Q1's columns (GI §4.2); column q-1 of Q1 is then discarded.
-  const auto drop = [&](int& q, int k) noexcept {
+  const auto drop = [&](int& q, int k) AFMPC_NOEXCEPT_INLINE {
     pos[act[k]] = -1;
     pen[act[k]] = 0.0;
     for (int c = k; c + 1 < q; ++c) {
@@ -1215,12 +1228,30 @@ Status Solver::solve_kernel(Block& block) noexcept {
   }
 }
 
+namespace {
+
+// The sizes with a compile-time kernel (run_kernel): the default MPC (Nc = 3: n = 9, 9 rate rows
+// or any m) and one axis of the hover-model MPC (a block of the split default QP: n = m = 3).
+bool fixed_size_kernel(int n, int m) noexcept { return n == 9 || (n == 3 && m == 3); }
+
+}  // namespace
+
 Status Solver::run_kernel(Block& block) noexcept {
-  // Compile-time sizes for the default MPC (Nc = 3: n = 9, 9 rate rows); run-time otherwise.
-  // One axis of the hover-model MPC (a block of the split default QP): n = 3, m = 3.
   if (block.qp.n == 9) return block.qp.m == 9 ? solve_kernel<9, 9>(block) : solve_kernel<9, 0>(block);
   if (block.qp.n == 3 && block.qp.m == 3) return solve_kernel<3, 3>(block);
   return solve_kernel<0, 0>(block);
+}
+
+bool Solver::split_pays(int n, int m, int blocks) const noexcept {
+  // At these sizes a compile-time kernel is worth more than the split: the whole n = 9 QP is not
+  // split into a block without one (the fuzzy model's H at rest, for example, splits into roll and
+  // pitch, n = 6, and yaw; split it took 0.55 us against 0.41 us whole, 0 iterations).
+  if (!fixed_size_kernel(n, m)) return true;
+  for (int b = 0; b < blocks; ++b) {
+    const Extent e = extent(b);
+    if (!fixed_size_kernel(e.n, e.m)) return false;
+  }
+  return true;
 }
 
 void Solver::end_solve(Status status, int n, int m) noexcept {
@@ -1597,7 +1628,7 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
   const bool factorise = hessian == Hessian::changed || factor_n_ != n;
   if (settings_.decompose && factorise) {
     const int blocks = find_blocks(problem);
-    if (blocks > 1) {
+    if (blocks > 1 && split_pays(n, m, blocks)) {
       const Status status = solve_split(problem, blocks);
       // Faults (a bad entry, an H that is not positive definite) are reported by the whole
       // problem's solve, so they read the same with and without the decomposition.

@@ -94,6 +94,31 @@ int component_count(const Problem& p) {
   return count;
 }
 
+/// The sizes the solver has a compile-time kernel for: n = 9 (any m) and n = m = 3.
+bool fixed_size(int n, int m) { return n == 9 || (n == 3 && m == 3); }
+
+/// Blocks a solve that factorises H is split into (Settings::decompose): the components, except
+/// that a QP of a size with a compile-time kernel stays whole unless every component has one too
+/// (the hover MPC's n = m = 3 axes). A row goes with the component of its first non-zero, a zero
+/// row with component 0.
+int split_blocks(const Problem& p) {
+  int count = 0;
+  const std::vector<int> label = component_labels(p, count);
+  if (count == 1 || !fixed_size(p.num_variables(), p.num_constraints())) return count;
+  std::vector<int> vars(static_cast<std::size_t>(count), 0);
+  std::vector<int> rows(static_cast<std::size_t>(count), 0);
+  for (int i = 0; i < p.num_variables(); ++i)
+    ++vars[static_cast<std::size_t>(label[static_cast<std::size_t>(i)])];
+  for (int j = 0; j < p.num_constraints(); ++j) {
+    int first = 0;
+    while (first < p.num_variables() && p.constraint_matrix(j, first) == 0.0) ++first;
+    ++rows[first < p.num_variables() ? static_cast<std::size_t>(label[static_cast<std::size_t>(first)]) : 0];
+  }
+  for (int c = 0; c < count; ++c)
+    if (!fixed_size(vars[static_cast<std::size_t>(c)], rows[static_cast<std::size_t>(c)])) return 1;
+  return count;
+}
+
 /// One component as a QP of its own: its variables and the rows touching them, both ascending.
 struct SubQp {
   Problem problem;
@@ -329,14 +354,15 @@ TEST(QpSolverBlocks, RandomBlockDiagonalQpsMatchTheUndecomposedSolve) {
     Rng rng(test::trial_seed(kSeed, static_cast<std::uint64_t>(trial)));
     const BlockQp qp = random_block_qp(rng);
     const Problem& p = qp.problem;
-    const int components = component_count(p);
-    EXPECT_EQ(components, qp.parts) << "trial " << trial;  // each random part has a dense H
-    separable += components > 1;
+    EXPECT_EQ(component_count(p), qp.parts) << "trial " << trial;  // each random part has a dense H
+    const int components = split_blocks(p);
+    separable += component_count(p) > 1;
     ASSERT_EQ(whole.solve(p), Status::optimal) << "trial " << trial;
     ASSERT_EQ(decomposed.solve(p), Status::optimal) << "trial " << trial;
     const Result& rd = decomposed.result();
     const Result& rw = whole.result();
-    EXPECT_EQ(rd.blocks, components) << "trial " << trial;
+    EXPECT_EQ(rd.blocks, components) << "trial " << trial << " n " << p.num_variables() << " m "
+                                     << p.num_constraints();
     EXPECT_EQ(rw.blocks, 1) << "trial " << trial;
     ASSERT_TRUE(same_solution(p, rd, rw, 1e-9, 1e-8)) << "trial " << trial;
     ASSERT_TRUE(active_set_consistent(p, rd)) << "trial " << trial;
@@ -503,7 +529,7 @@ TEST(QpSolverBlocks, ManySmallBlocksAtFullCapacity) {
     Eigen::MatrixXd h = p.hessian.triangularView<Eigen::Lower>();
     h += p.hessian.triangularView<Eigen::StrictlyLower>().transpose();
     p.hessian = h;
-    const int components = component_count(p);
+    const int components = split_blocks(p);
     most = std::max(most, components);
     ASSERT_EQ(off.solve(p), Status::optimal) << "trial " << trial;
     ASSERT_EQ(s.solve(p, Start::warm), Status::optimal) << "trial " << trial;
@@ -896,7 +922,7 @@ TEST(QpSolverBlocks, WarmStartAcrossDecomposedSolvesMatchesColdInFewerIterations
     Rng rng(test::trial_seed(kSeed + 4, static_cast<std::uint64_t>(seq)));
     BlockQp qp = random_block_qp(rng, 5);
     Problem& p = qp.problem;
-    const int blocks = component_count(p);
+    const int blocks = split_blocks(p);
     warm.reset_warm_start();
     warm_kept.reset_warm_start();
     for (int step = 0; step < 15; ++step) {
@@ -1070,7 +1096,7 @@ TEST(QpSolverBlocks, HessianUnchangedAndWarmStartSurviveCouplingChanges) {
       ASSERT_EQ(cold_unchanged.solve(p, Start::cold, h), Status::optimal) << where;
       ASSERT_EQ(warm_changed.solve(p, Start::warm, Hessian::changed), Status::optimal) << where;
       ASSERT_EQ(mixed.solve(p, Start::warm, hm), Status::optimal) << where;
-      const int components = component_count(p);
+      const int components = split_blocks(p);
       EXPECT_EQ(fresh.result().blocks, components) << where;
       EXPECT_EQ(warm_changed.result().blocks, components) << where;
       EXPECT_EQ(s.result().blocks, expected_blocks(h, components)) << where;
@@ -1189,10 +1215,13 @@ TEST(QpSolverBlocks, UnchangedHessianAfterASplitSolveReusesTheBlocksFactors) {
   // factorised the whole H itself: to rounding for random blocks (block and whole factorisations
   // may use different kernels), bit for bit for the hover MPC's 3 x 3 axes at n = 9 (the same
   // LDL' arithmetic: the other axes' entries are exact zeros).
+  int split_trials = 0;
   for (int trial = 0; trial < 200; ++trial) {
     Rng rng(test::trial_seed(kSeed + 9, static_cast<std::uint64_t>(trial)));
     const bool mpc = trial % 4 == 0;
     const Problem first = mpc ? axis_split_mpc(rng, 3) : random_block_qp(rng).problem;
+    if (split_blocks(first) < 2) continue;  // solved whole (n = 9 with a block of another size)
+    ++split_trials;
     Problem second = first;
     for (int i = 0; i < second.num_variables(); ++i) second.gradient[i] += rng.uniform(-1.0, 1.0) * 100.0;
     const int n = first.num_variables();
@@ -1200,7 +1229,7 @@ TEST(QpSolverBlocks, UnchangedHessianAfterASplitSolveReusesTheBlocksFactors) {
     Solver split(n, m, with_decompose(true));
     Solver whole(n, m, with_decompose(false));
     ASSERT_EQ(split.solve(first), Status::optimal) << "trial " << trial;
-    ASSERT_GE(split.result().blocks, 2) << "trial " << trial;
+    ASSERT_EQ(split.result().blocks, split_blocks(first)) << "trial " << trial;
     ASSERT_EQ(whole.solve(first), Status::optimal) << "trial " << trial;
     ASSERT_EQ(split.solve(second, Start::cold, Hessian::unchanged), Status::optimal) << "trial " << trial;
     ASSERT_EQ(whole.solve(second, Start::cold, Hessian::unchanged), Status::optimal) << "trial " << trial;
@@ -1214,6 +1243,32 @@ TEST(QpSolverBlocks, UnchangedHessianAfterASplitSolveReusesTheBlocksFactors) {
     } else {
       ASSERT_TRUE(same_solution(second, a, b, 1e-9, 1e-8)) << "trial " << trial;
     }
+  }
+  EXPECT_GE(split_trials, 150);
+}
+
+TEST(QpSolverBlocks, NineVariablesAreSplitOnlyIntoThreeByThreeBlocks) {
+  // GIVEN n = 9 (the compile-time kernel's size) whose H couples roll and pitch (6 variables) but
+  // not yaw (3) WHEN it is factorised THEN it is solved whole (a 6-variable block would run the
+  // slower run-time-size kernel); the same two components at n = 12 (no compile-time kernel for
+  // the whole) are split. Both answers equal the undecomposed solve's.
+  for (const int nc : {3, 4}) {
+    Rng rng(kSeed + 10 + static_cast<std::uint64_t>(nc));
+    Problem p = axis_split_mpc(rng, nc);
+    const Eigen::MatrixXd hb = test::random_spd(rng, 2 * nc, 0.05) * 1000.0;
+    for (int k = 0; k < nc; ++k)
+      for (int l = 0; l < nc; ++l)
+        for (int a = 0; a < 2; ++a)
+          for (int b = 0; b < 2; ++b) p.hessian(3 * k + a, 3 * l + b) = hb(2 * k + a, 2 * l + b);
+    ASSERT_EQ(component_count(p), 2);
+    const int n = 3 * nc;
+    Solver s(n, n, with_decompose(true));
+    Solver off(n, n, with_decompose(false));
+    ASSERT_EQ(s.solve(p), Status::optimal);
+    ASSERT_EQ(off.solve(p), Status::optimal);
+    EXPECT_EQ(s.result().blocks, nc == 3 ? 1 : 2) << "n " << n;
+    EXPECT_EQ(split_blocks(p), nc == 3 ? 1 : 2) << "n " << n;
+    EXPECT_TRUE(same_solution(p, s.result(), off.result(), 1e-9, kInfinity)) << "n " << n;
   }
 }
 

@@ -104,9 +104,12 @@ struct Settings {
   /// iterations and kept warm-start constraints add up, max_iterations caps their sum, and the
   /// status is the most severe of the blocks' (Status is ordered by severity). Faults
   /// (invalid_problem, not_positive_definite) are reported by the whole problem's solve, as with
-  /// decompose = false. The hover-model MPC QP splits into its three axes; the fuzzy model's H
-  /// couples them. A solve with Hessian::unchanged is always one QP (its factorisation is reused
-  /// and the split's fixed cost per block would not pay). false: always one QP.
+  /// decompose = false. A QP of a size with a compile-time kernel (n = 9, and n = m = 3) is split
+  /// only into blocks that have one too: the hover-model MPC QP splits into its three n = m = 3
+  /// axes; the fuzzy model's H couples them (at rest it may split off yaw, and then stays whole).
+  /// A solve with Hessian::unchanged is always one QP: it reuses the factorisation (after a split
+  /// solve, the blocks' factors put in place), and the split's fixed cost per block would not pay.
+  /// false: always one QP.
   bool decompose = true;
 };
 
@@ -215,6 +218,8 @@ class Solver {
   Status solve_whole(const Problem& problem, Hessian hessian) noexcept;
   Status solve_split(const Problem& problem, int blocks) noexcept;
   Status run_kernel(Block& block) noexcept;
+  // Whether solving the found blocks apart is expected to be faster than solving the whole QP.
+  [[nodiscard]] bool split_pays(int n, int m, int blocks) const noexcept;
   // The whole H's factors (j0_, linv_, bound_norm2_) from the kept blocks' (H unchanged since).
   void assemble_factors(int n) noexcept;
   template <int N, int M>
