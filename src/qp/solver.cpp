@@ -165,8 +165,8 @@ inline void rotate(double c, double s, double* __restrict a, double* __restrict 
 }
 
 // first ? a : b on the bit patterns, so that it cannot become a branch: the scan's choice of side
-// is data-dependent and mispredicts (one such branch, on 17 of every QP's rand_Np3 scans, made the
-// solve 19 % slower; docs/qp-solver.md, round 7).
+// is data-dependent. When GCC compiled it as a branch, cachegrind's branch simulation counted 17
+// more mispredictions per rand_Np3 QP and the solve was 19 % slower (docs/qp-solver.md, round 7).
 inline double select(bool first, double a, double b) {
   const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(first);
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
@@ -518,9 +518,7 @@ Status Solver::solve_kernel(Block& block) noexcept {
   const auto global = [&](int c) noexcept { return c < n ? gvar[c] : block.total_n + grow[c - n]; };
   int warm_kept = 0;
   if (block.clear_result) clear_result<N, M>(n, m);
-  // Dual iterations of this block, added to the result once by finish: a store to the result on
-  // every iteration can fall on the same address modulo 4 KiB as a workspace load of the
-  // page-aligned frame and stall it (4K aliasing; measured +19 % on rand_Np3, docs/qp-solver.md).
+  // Dual iterations of this block (its share of the cap), added to the result by finish.
   int it = 0;
 
   const double* A = problem.a;
