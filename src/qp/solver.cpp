@@ -1581,7 +1581,12 @@ Status Solver::solve_split(const Problem& problem, int blocks) noexcept {
     block.row_norm1 = split_norm1_.data() + r0;
     block.row_max_nnz = block_max_nnz_[bs];
     const Status s = run_kernel(block);
-    status = std::max(status, s);  // the worse of the two (Status is ordered by severity)
+    static_assert(Status::optimal < Status::iteration_limit &&
+                      Status::iteration_limit < Status::primal_infeasible &&
+                      Status::primal_infeasible < Status::not_positive_definite &&
+                      Status::not_positive_definite < Status::invalid_problem,
+                  "Status is ordered by severity");
+    status = std::max(status, s);  // the worse of the two
     factors_ok = factors_ok && block.factor_ok;
     factor_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(nb);
     a_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(mb);

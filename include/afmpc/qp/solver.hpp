@@ -62,6 +62,7 @@ inline constexpr int kMaxConstraints = 192;
 using VariableVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxVariables, 1>;
 using ConstraintVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxConstraints, 1>;
 
+/// Ordered by severity: a split solve (Settings::decompose) reports the largest of its blocks'.
 enum class Status : std::uint8_t {
   optimal,                ///< KKT point found
   iteration_limit,        ///< cap reached; Result::x is the last iterate, see primal_feasible
