@@ -240,6 +240,29 @@ inline std::uint64_t nonzero_mask(const double* v, int n) {
   return mask;
 }
 
+// Row j of a column-major matrix with `rows` rows and `cols` columns: ||a_j||_1 (summed in column
+// order) into norm1 and its first two non-zeros as (column, value) pairs into index / value,
+// padded with (0, 0.0); returns the row's number of non-zeros.
+inline int analyse_row(const double* a, int j, int rows, int cols, int* index, double* value, double& norm1) {
+  double s1 = 0.0;
+  int nnz = 0;
+  index[0] = index[1] = 0;
+  value[0] = value[1] = 0.0;
+  for (int k = 0; k < cols; ++k) {
+    const double v = a[j + static_cast<std::ptrdiff_t>(k) * rows];
+    s1 += std::abs(v);
+    if (v != 0.0) {
+      if (nnz < 2) {
+        index[nnz] = k;
+        value[nnz] = v;
+      }
+      ++nnz;
+    }
+  }
+  norm1 = s1;
+  return nnz;
+}
+
 // X = L^-1 = J0' (column-major, full: the zeros above the diagonal are stored too), so that the
 // w-space normal  m = L^-1 e_p  of a bound is the contiguous column X(:, p).
 template <int N>
@@ -329,7 +352,6 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   block_warm_constraint_.assign(n + 1, 0);
   block_warm_side_.assign(n + 1, 0);
   const auto m_sz = static_cast<std::size_t>(max_m_);
-  h_coupling_.assign(n, 0);
   mask_a_.assign(m_sz * n, 0.0);
   row_mask_.assign(m_sz + 1, 0);
   block_of_.assign(n, 0);
@@ -743,26 +765,8 @@ Status Solver::solve_kernel(Block& block) noexcept {
     use_rows(rs_cache.index.data(), rs_cache.value.data(), rs_cache.norm1.data(), rs_cache.max_nnz);
   } else {
     for (int j = 0; j < m; ++j) {
-      double s1 = 0.0;
-      int nnz = 0;
-      sp_idx[j][0] = 0;
-      sp_idx[j][1] = 0;
-      sp_val[j][0] = 0.0;
-      sp_val[j][1] = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double a = A[j + static_cast<std::ptrdiff_t>(k) * m];
-        s1 += std::abs(a);
-        if (a != 0.0) {
-          if (nnz < 2) {
-            sp_idx[j][nnz] = k;
-            sp_val[j][nnz] = a;
-          }
-          ++nnz;
-        }
-      }
-      max_nnz = std::max(max_nnz, nnz);
-      norm1[j] = s1;
-      non_finite |= !std::isfinite(s1);  // an infinite or NaN entry of A
+      max_nnz = std::max(max_nnz, analyse_row(A, j, m, n, sp_idx[j], sp_val[j], norm1[j]));
+      non_finite |= !std::isfinite(norm1[j]);  // an infinite or NaN entry of A
     }
     if (keep) rs_cache.rows = -1;
     if (keep && m > 0 && !non_finite) {
@@ -1331,6 +1335,17 @@ namespace {
 
 // Connected components of a graph on n <= 64 nodes given as neighbour masks (g[i] has bit k when
 // i and k are coupled): component of each node, numbered in the order of their lowest node.
+// g[i]: bit i, and bit k for every H_ik != 0 of the lower triangle (i > k, bit i of below[k]) or of
+// its mirror image (i < k): the neighbour masks of H's coupling graph.
+void symmetric_pattern(const std::uint64_t* below, int n, std::uint64_t* g) noexcept {
+  for (int i = 0; i < n; ++i) g[i] = std::uint64_t{1} << i;
+  for (int k = 0; k < n; ++k) {
+    g[k] |= below[k];
+    for (std::uint64_t bits = below[k]; bits != 0; bits &= bits - 1)
+      g[std::countr_zero(bits)] |= std::uint64_t{1} << k;
+  }
+}
+
 int label_components(const std::uint64_t* g, int n, int* component) noexcept {
   std::uint64_t remaining = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
   int count = 0;
@@ -1356,7 +1371,6 @@ int label_components(const std::uint64_t* g, int n, int* component) noexcept {
 int Solver::find_blocks(const Problem& problem) noexcept {
   const int n = problem.num_variables();
   const int m = problem.num_constraints();
-  std::uint64_t* hc = h_coupling_.data();
   bool h_same = false;  // the coupling pattern of H is the one the layout was built from
   {
     // The lower triangle's pattern (the only part of H that is read). A full first column (the
@@ -1375,18 +1389,11 @@ int Solver::find_blocks(const Problem& problem) noexcept {
     for (int k = 1; k < n; ++k) below[k] = nonzero_mask(h + k * n, n) & (all << (k + 1));
     h_same = h_pattern_n_ == n && std::equal(below, below + n, h_below_.begin());
     if (!h_same) {
-      // hc[i]: bit i, and bit k for every H_ik != 0 of the lower triangle (i > k) or of its mirror
-      // image (i < k).
       std::copy(below, below + n, h_below_.begin());
-      for (int i = 0; i < n; ++i) hc[i] = std::uint64_t{1} << i;
-      for (int k = 0; k < n; ++k) {
-        hc[k] |= below[k];
-        for (std::uint64_t bits = below[k]; bits != 0; bits &= bits - 1)
-          hc[std::countr_zero(bits)] |= std::uint64_t{1} << k;
-      }
       h_pattern_n_ = n;
-      int* block_of = block_of_.data();
-      h_connected_ = label_components(hc, n, block_of) == 1;
+      std::uint64_t hc[kMaxVariables];
+      symmetric_pattern(below, n, hc);
+      h_connected_ = label_components(hc, n, block_of_.data()) == 1;
     }
   }
   if (h_connected_) return 1;
@@ -1417,7 +1424,7 @@ int Solver::find_blocks(const Problem& problem) noexcept {
   // A new layout. Components of H's pattern merged by the rows.
   layout_n_ = -1;
   std::uint64_t g[kMaxVariables];
-  for (int i = 0; i < n; ++i) g[i] = hc[i];
+  symmetric_pattern(h_below_.data(), n, g);
   for (int j = 0; j < m; ++j) {
     const std::uint64_t r = row_mask_[static_cast<std::size_t>(j)];
     if (std::popcount(r) < 2) continue;
@@ -1481,29 +1488,15 @@ void Solver::build_layout(const double* A, int n, int m, int blocks) noexcept {
     const auto bs = static_cast<std::size_t>(b);
     const auto [nb, mb, vars, rows] = extent(b);
     double* ab = split_a_.data() + a_offset;
+    for (int kk = 0; kk < nb; ++kk) {
+      const double* ak = A + static_cast<std::ptrdiff_t>(vars[kk]) * m;
+      for (int jj = 0; jj < mb; ++jj) ab[jj + kk * mb] = ak[rows[jj]];
+    }
     int max_nnz = 0;
     for (int jj = 0; jj < mb; ++jj) {
       const auto r = static_cast<std::size_t>(row_start_[bs]) + static_cast<std::size_t>(jj);
-      int* index = split_index_.data() + 2 * r;
-      double* value = split_value_.data() + 2 * r;
-      index[0] = index[1] = 0;
-      value[0] = value[1] = 0.0;
-      double s1 = 0.0;
-      int nnz = 0;
-      for (int kk = 0; kk < nb; ++kk) {
-        const double a = A[rows[jj] + static_cast<std::ptrdiff_t>(vars[kk]) * m];
-        ab[jj + kk * mb] = a;
-        s1 += std::abs(a);
-        if (a != 0.0) {
-          if (nnz < 2) {
-            index[nnz] = kk;
-            value[nnz] = a;
-          }
-          ++nnz;
-        }
-      }
-      split_norm1_[r] = s1;
-      max_nnz = std::max(max_nnz, nnz);
+      max_nnz = std::max(max_nnz, analyse_row(ab, jj, mb, nb, split_index_.data() + 2 * r,
+                                              split_value_.data() + 2 * r, split_norm1_[r]));
     }
     block_max_nnz_[bs] = max_nnz;
     a_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(mb);

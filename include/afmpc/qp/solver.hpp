@@ -275,9 +275,8 @@ class Solver {
   int warm_size_ = 0;
   std::vector<int> block_warm_constraint_;
   std::vector<std::int8_t> block_warm_side_;
-  // Decomposition: the coupling pattern of the last H (one bit mask per variable), the row masks
-  // of the last A (reused while A is bitwise the same) and the blocks found.
-  std::vector<std::uint64_t> h_coupling_;
+  // Decomposition: the pattern of the last H that was not connected, the row masks of the last A
+  // (reused while A is bitwise the same) and the blocks found.
   std::array<std::uint64_t, kMaxVariables> h_below_{};  // column k: bits i > k with H_ik != 0
   bool h_connected_ = false;
   std::vector<double> mask_a_;
@@ -296,7 +295,7 @@ class Solver {
   int layout_blocks_ = 0;
   int layout_n_ = -1;
   int layout_m_ = -1;
-  int h_pattern_n_ = -1;  // h_coupling_ holds the pattern of an H of this size that is not connected
+  int h_pattern_n_ = -1;  // h_below_ holds the pattern of an H of this size that is not connected
   bool a_finite_ = true;  // every entry of the kept A (mask_a_) is finite
   std::array<int, kMaxVariables + 1> var_start_{};
   std::array<int, kMaxVariables + 1> row_start_{};
