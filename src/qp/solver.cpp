@@ -735,7 +735,8 @@ Status Solver::solve_kernel(Block& block) noexcept {
   for (int c = 0; c < nc; ++c) {
     nan_bound |= std::isnan(lo[c]);
     nan_bound |= std::isnan(hi[c]);
-    contradictory |= lo[c] > hi[c];
+    // lo > hi, or a side no finite value meets (lo = +inf, hi = -inf): inf - inf is NaN.
+    contradictory |= !(lo[c] - hi[c] <= 0.0);
     any_equality |= lo[c] == hi[c];
   }
   // Row norms ||a_j||_1 (for the activation tolerance) and the non-zeros of each row; the
@@ -1256,12 +1257,27 @@ bool Solver::split_pays(int n, int m, int blocks) const noexcept {
   return true;
 }
 
-void Solver::end_solve(Status status, int n, int m) noexcept {
+Status Solver::end_solve(Status status, int n, int m) noexcept {
+  // An iterate that overflowed (finite data, e.g. f = 1e201 against H = 1e-112: the unconstrained
+  // minimiser the dual method starts from is infinite, and no bound can be added from there) is
+  // no answer: invalid_problem with an empty result, never `optimal` with an infinite x.
+  // x_i - x_i is 0 for a finite entry and NaN otherwise (a packed sum without -ffast-math).
+  if (status == Status::optimal || status == Status::iteration_limit) {
+    const double* x = result_.x.data();
+    double probe = 0.0;
+    for (int i = 0; i < n; ++i) probe += x[i] - x[i];
+    if (probe != 0.0) {
+      clear_result<0, 0>(n, m);
+      result_.primal_feasible = false;
+      status = Status::invalid_problem;
+    }
+  }
   result_.status = status;
   const bool keep = status == Status::optimal || status == Status::iteration_limit;
   prev_q_ = keep ? prev_fill_ : -1;
   prev_n_ = n;
   prev_m_ = m;
+  return status;
 }
 
 int Solver::iteration_cap(int n, int m) const noexcept {
@@ -1300,8 +1316,7 @@ Status Solver::solve_whole(const Problem& problem, Hessian hessian) noexcept {
     factor_n_ = block.factor_ok ? n : -1;
     factor_blocks_ = 1;
   }
-  end_solve(status, n, m);
-  return status;
+  return end_solve(status, n, m);
 }
 
 void Solver::assemble_factors(int n) noexcept {
@@ -1588,8 +1603,7 @@ Status Solver::solve_split(const Problem& problem, int blocks) noexcept {
   // the whole H's factors from them (assemble_factors).
   factor_n_ = factors_ok ? n : -1;
   factor_blocks_ = blocks;
-  end_solve(status, n, m);
-  return status;
+  return end_solve(status, n, m);
 }
 
 Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexcept {

@@ -286,6 +286,57 @@ TEST(QpSolver, NonFiniteDataIsInvalidNeverOptimal) {
   }
 }
 
+TEST(QpSolver, OverflowingSolutionIsInvalidNeverOptimal) {
+  // GIVEN finite data whose minimiser overflows: x = -f / H = -1e201 / 1e-112 (found by the
+  // qp_reader fuzz target, fuzz/regressions/qp_reader/optimal_with_overflowing_x.qp)
+  const double inf = std::numeric_limits<double>::infinity();
+  Problem p = Problem::sized(1, 0);
+  p.hessian(0, 0) = 1e-112;
+  p.gradient[0] = 1e201;
+  Solver s(1, 0);
+  // THEN invalid_problem with x = 0, never optimal with an infinite x: unbounded, and also with a
+  // lower bound (the dual method starts from the unconstrained minimiser, which is already
+  // infinite, so no bound can be added from there)
+  for (const double lower : {-inf, -1e300, -1.0}) {
+    p.variable_lower[0] = lower;
+    EXPECT_EQ(s.solve(p), Status::invalid_problem) << lower;
+    EXPECT_EQ(s.result().x[0], 0.0) << lower;
+    EXPECT_EQ(s.result().active_set_size, 0) << lower;
+  }
+  // The same QP scaled into range is solved: H = 1, f = 10 against x >= -1 gives x = -1.
+  p.hessian(0, 0) = 1.0;
+  p.gradient[0] = 10.0;
+  ASSERT_EQ(s.solve(p), Status::optimal);
+  EXPECT_EQ(s.result().x[0], -1.0);
+  // With the split (two such variables, uncoupled) it is reported as by the whole solve.
+  Problem two = Problem::sized(2, 0);
+  two.hessian(0, 0) = two.hessian(1, 1) = 1e-112;
+  two.gradient << 1.0, 1e201;
+  Solver split(2, 0);
+  EXPECT_EQ(split.solve(two), Status::invalid_problem);
+  EXPECT_EQ(split.result().x[0], 0.0);
+  EXPECT_EQ(split.result().x[1], 0.0);
+}
+
+TEST(QpSolver, LowerSideAtPlusInfinityIsInfeasible) {
+  // GIVEN a side that no finite x meets: a lower bound or lower row side of +inf, an upper one of
+  // -inf (equal to the other side, so not caught as lower > upper)
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int where = 0; where < 4; ++where) {
+    Problem p = identity_qp(1, 1.0, 2.0);  // bounds: a zero row, so H = I splits in two
+    if (where >= 2) p.constraint_matrix << 1, 1;
+    if (where == 0) p.variable_lower[1] = p.variable_upper[1] = inf;
+    if (where == 1) p.variable_lower[0] = p.variable_upper[0] = -inf;
+    if (where == 2) p.constraint_lower[0] = p.constraint_upper[0] = inf;
+    if (where == 3) p.constraint_lower[0] = p.constraint_upper[0] = -inf;
+    // THEN primal_infeasible, split or whole
+    for (const bool decompose : {true, false}) {
+      Solver s(2, 1, Settings{.decompose = decompose});
+      EXPECT_EQ(s.solve(p), Status::primal_infeasible) << "where " << where << " decompose " << decompose;
+    }
+  }
+}
+
 TEST(QpSolver, IterationCapReportsLastIterateAndItsFeasibility) {
   // GIVEN a QP needing several iterations and a cap of 1
   test::Rng rng(11);

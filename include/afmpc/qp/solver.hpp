@@ -66,10 +66,12 @@ using ConstraintVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajo
 enum class Status : std::uint8_t {
   optimal,                ///< KKT point found
   iteration_limit,        ///< cap reached; Result::x is the last iterate, see primal_feasible
-  primal_infeasible,      ///< no x satisfies the constraints
+  primal_infeasible,      ///< no x satisfies the constraints (also a lower side +inf, an upper -inf)
   not_positive_definite,  ///< H is not (numerically) positive definite
-  /// sizes inconsistent or above the solver's capacity, a NaN bound, or a NaN or infinite entry
-  /// in f, A or (when it is factorised) the lower triangle of H
+  /// sizes inconsistent or above the solver's capacity, a NaN bound, a NaN or infinite entry
+  /// in f, A or (when it is factorised) the lower triangle of H, or finite data whose iterate
+  /// overflows (e.g. the unconstrained minimiser -H^-1 f the dual method starts from; x is then 0,
+  /// never `optimal` with an infinite x)
   invalid_problem,
 };
 
@@ -225,7 +227,8 @@ class Solver {
   void assemble_factors(int n) noexcept;
   template <int N, int M>
   void clear_result(int n_rt, int m_rt) noexcept;
-  void end_solve(Status status, int n, int m) noexcept;
+  // Records the status and the warm-start memory; an overflowed iterate becomes invalid_problem.
+  Status end_solve(Status status, int n, int m) noexcept;
   [[nodiscard]] int iteration_cap(int n, int m) const noexcept;
 
   int max_n_;
