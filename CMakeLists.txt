@@ -36,7 +36,7 @@ if(AFMPC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library: one target, one folder per module of DESIGN.md.
+# The library: one target, one folder per module of docs/architecture.md.
 file(GLOB_RECURSE AFMPC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(afmpc ${AFMPC_SOURCES})
 add_library(afmpc::afmpc ALIAS afmpc)

@@ -4,7 +4,7 @@
 //    end of the sequence the controller is reset (outside the timed region), so each pass repeats
 //    exactly the decisions (warm starts, active sets) of the closed loop.
 //    MPC variants run at a fixed Np (afmpc/do-afmpc: adaptive rule with initial = min = max = Np,
-//    so the adaptive code path runs); "preset" entries use the SCENARIOS.md adaptive [Nc, 20].
+//    so the adaptive code path runs); "preset" entries use the docs/experiments.md adaptive [Nc, 20].
 //  - Split/<part>: the parts of a DO-AFMPC step at Np = 20, each on the same replayed sequence:
 //    membership + blend (FuzzyModel::blend), observer (estimate + record_applied_input),
 //    condensing (Condenser::condense) and the QP (qp::Solver::solve, warm-started as in step()).
@@ -44,7 +44,7 @@ using Kind = ControllerKind;
 
 const char* kind_name(Kind k) { return controller_kind_name(k); }
 
-/// np > 0: that horizon for ever; np = 0: the SCENARIOS.md preset horizon.
+/// np > 0: that horizon for ever; np = 0: the docs/experiments.md preset horizon.
 MpcConfig config_of(Kind kind, int np) {
   MpcConfig c = mpc_preset(kind);
   const bool adaptive = c.horizon.rule == HorizonRule::adaptive;

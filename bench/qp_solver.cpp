@@ -24,8 +24,7 @@ const std::vector<Problem>& instances(const std::string& name) {
   static std::vector<std::pair<std::string, std::vector<Problem>>> cache;
   for (const auto& [n, v] : cache)
     if (n == name) return v;
-  cache.emplace_back(
-      name, afmpc::io::read_qp_file(std::filesystem::path(AFMPC_SHARED_DIR) / "qp-instances" / name));
+  cache.emplace_back(name, afmpc::io::read_qp_file(std::filesystem::path(AFMPC_QP_DATA_DIR) / name));
   return cache.back().second;
 }
 

@@ -1,4 +1,4 @@
-# E1 - effect of the prediction horizon (paper 5.1; SCENARIOS.md "E1").
+# E1 - effect of the prediction horizon (paper 5.1; docs/experiments.md "E1").
 name: E1-horizon
 description: Step to 0.5 rad on every axis at t = 0; fuzzy MPC with fixed Np in {6, 10, 20} and the adaptive horizon.
 sample_time_s: 0.2
@@ -15,7 +15,7 @@ controllers:
   # Variants (not tuned; they show what the paper's literal choices do, docs/paper-notes.md):
   - {type: afmpc, label: afmpc-literal-horizon, mpc: {horizon: {rule: adaptive_unbounded}}}
   - {type: fuzzy-mpc, label: fuzzy-mpc-Np10-euler, mpc: {horizon: {initial: 10}, fuzzy: {discretisation: euler}}}
-# Shared settings of SCENARIOS.md "Controllers (shared settings)".
+# Shared settings of docs/experiments.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6
 mpc:

@@ -1,4 +1,4 @@
-# E4 - robustness to model uncertainty, corner case (paper 5.4; SCENARIOS.md "E4").
+# E4 - robustness to model uncertainty, corner case (paper 5.4; docs/experiments.md "E4").
 name: E4-uncertainty
 description: E2 references with the plant inertia off by 10 % (Jxx x1.1, Jyy x0.9, Jzz x1.1); controllers keep the nominal values.
 sample_time_s: 0.2
@@ -14,7 +14,7 @@ reference:
   theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)
   psi:   {sine: {amplitude: 0.3, frequency_hz: 0.05}}                             # 0.3 sin(0.1 pi t)
 controllers: [pid, mpc, afmpc, do-afmpc]
-# Shared settings of SCENARIOS.md "Controllers (shared settings)".
+# Shared settings of docs/experiments.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6
 mpc:

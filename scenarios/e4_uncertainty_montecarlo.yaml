@@ -1,4 +1,4 @@
-# E4 - robustness to model uncertainty, Monte Carlo (paper 5.4; SCENARIOS.md "E4").
+# E4 - robustness to model uncertainty, Monte Carlo (paper 5.4; docs/experiments.md "E4").
 # Each of Jxx, Jyy, Jzz of the plant drawn uniformly in [0.9, 1.1] x nominal, independently,
 # 200 draws, fixed seed; every controller keeps the nominal values and sees the same draws.
 # Run with `afmpc montecarlo scenarios/e4_uncertainty_montecarlo.yaml` (docs/scaling.md). The name's id
@@ -18,7 +18,7 @@ monte_carlo:
   draws: 200
   inertia_scale: {min: 0.9, max: 1.1}
 controllers: [pid, mpc, afmpc, do-afmpc]
-# Shared settings of SCENARIOS.md "Controllers (shared settings)" (as in e2_tracking.yaml).
+# Shared settings of docs/experiments.md "Controllers (shared settings)" (as in e2_tracking.yaml).
 pid:
   closed_loop_pole: 0.6
 mpc:

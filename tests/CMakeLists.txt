@@ -18,7 +18,7 @@ foreach(dir ${AFMPC_TEST_DIRS})
       target_link_libraries(afmpc_test_${module} PRIVATE afmpc_test_support GTest::gtest_main
                             yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
       target_compile_definitions(afmpc_test_${module} PRIVATE
-        AFMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFMPC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+        AFMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         AFMPC_CLI_PATH="$<$<TARGET_EXISTS:afmpc_cli>:$<TARGET_FILE:afmpc_cli>>")
       if(rapidcheck_FOUND)
         target_link_libraries(afmpc_test_${module} PRIVATE rapidcheck)

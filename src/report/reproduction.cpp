@@ -217,12 +217,14 @@ std::string reproduction_report(const std::vector<ExperimentResult>& experiments
                                 const ReportFigures& figures) {
   std::string out = "# Reproduction of DO-AFMPC (paper §5)\n\n";
   out += fmt::format(
-      "Produced by `afmpc reproduce` (afmpc {}, commit {}). Experiments as defined in SCENARIOS.md, not "
+      "Produced by `afmpc reproduce` (afmpc {}, commit {}). Experiments as defined in docs/experiments.md, "
+      "not "
       "tuned; "
       "ratio = ours / paper. Each experiment's folder holds its resolved scenario (`scenario.resolved.yaml`, "
       "every "
       "setting spelled out), one CSV per run, and the plots.\n\n"
-      "Defaults (SCENARIOS.md): local models discretised by exact zero-order hold, adaptive horizon kept in "
+      "Defaults (docs/experiments.md): local models discretised by exact zero-order hold, adaptive horizon "
+      "kept in "
       "[Nc, 20], observer in increment form with Lambda = 0.5 I and the paper's add-after compensation. Rows "
       "labelled pid, mpc, afmpc, do-afmpc (and fuzzy-mpc-NpX in E1) are the paper's comparators; every other "
       "row "

@@ -16,7 +16,7 @@
 namespace afmpc {
 namespace {
 
-constexpr double kTs = 0.2;  // SCENARIOS.md sampling time [s]
+constexpr double kTs = 0.2;  // docs/experiments.md sampling time [s]
 
 /// Uniform in [lo, hi] from the raw 64-bit output (portable across standard libraries).
 double uniform(std::mt19937_64& g, double lo, double hi) {
@@ -24,7 +24,7 @@ double uniform(std::mt19937_64& g, double lo, double hi) {
   return lo + (hi - lo) * unit;
 }
 
-/// The nonlinear plant over one sample: classic RK4 at 1 ms with u held (SCENARIOS.md).
+/// The nonlinear plant over one sample: classic RK4 at 1 ms with u held (docs/experiments.md).
 State integrate_plant(const QuadrotorParams& params, State x, const Input& u, double ts) {
   const int steps = static_cast<int>(std::lround(ts / 1e-3));
   const double h = ts / steps;

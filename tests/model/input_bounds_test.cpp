@@ -7,7 +7,7 @@ namespace {
 
 TEST(InputBounds, PaperTableGivesTheBoundsOfScenarios) {
   const InputBounds bounds = input_bounds(QuadrotorParams::paper());
-  // SCENARIOS.md: k_T l (w_max^2 - w_min^2) = 0.83689 N m; 2 k_D (w_max^2 - w_min^2) = 0.131277 N m.
+  // docs/experiments.md: k_T l (w_max^2 - w_min^2) = 0.83689 N m; 2 k_D (w_max^2 - w_min^2) = 0.131277 N m.
   EXPECT_NEAR(bounds.upper(0), 0.83689, 5e-6);
   EXPECT_NEAR(bounds.upper(1), 0.83689, 5e-6);
   EXPECT_NEAR(bounds.upper(2), 0.131277, 5e-7);

@@ -88,7 +88,7 @@ TEST(QuadrotorParams, OmegaMaxMustExceedOmegaMin) {
 }
 
 TEST(QuadrotorParams, InertiasOutsideTheRigidBodyTriangleAreAccepted) {
-  // SCENARIOS.md's E4 corner (Jxx x1.1, Jyy x0.9, Jzz x1.1) has Jzz > Jxx + Jyy: no rigid body has
+  // docs/experiments.md's E4 corner (Jxx x1.1, Jyy x0.9, Jzz x1.1) has Jzz > Jxx + Jyy: no rigid body has
   // these inertias, yet the experiment is defined with them and the equations are well posed, so
   // validation must not reject it (docs/paper-notes.md, "E4 corner").
   QuadrotorParams p;

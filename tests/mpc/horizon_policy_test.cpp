@@ -27,7 +27,7 @@ std::string field_of(const HorizonConfig& c) {
 }
 
 TEST(HorizonPolicy, FirstLargeErrorOfARunShortensTheInitialHorizonByAlpha) {
-  // SCENARIOS.md: starting at Np = 10 with a large error, the first QP uses Np = 9.
+  // docs/experiments.md: starting at Np = 10 with a large error, the first QP uses Np = 9.
   const auto policy = make_horizon_policy(HorizonConfig{});
   EXPECT_EQ(policy->current(), 10);
   EXPECT_EQ(policy->update(0.5), 9);

@@ -30,7 +30,7 @@ constexpr Preset kPresets[] = {Preset::mpc, Preset::fuzzy_mpc, Preset::afmpc, Pr
 
 const char* preset_name(Preset p) { return controller_kind_name(p); }
 
-/// SCENARIOS.md "Controllers": the preset of each MPC kind on the shared settings.
+/// docs/experiments.md "Controllers": the preset of each MPC kind on the shared settings.
 MpcConfig preset(Preset p, Compensation compensation = Compensation::paper) {
   MpcConfig c = mpc_preset(p);
   if (c.observer) c.observer->compensation = compensation;

@@ -38,7 +38,7 @@ double spectral_radius(const StateMatrix& m) {
 /// GIVEN no constraints, zero reference, R = 0 and u_prev = 0 THEN the QP minimiser's first move is K x.
 TEST(UnconstrainedFeedback, ReproducesTheUnconstrainedQpFirstMoveForRandomStates) {
   const QuadrotorParams params;
-  const MpcConfig config;  // SCENARIOS.md weights, Nc = 3
+  const MpcConfig config;  // docs/experiments.md weights, Nc = 3
   const FuzzyModel fuzzy(params, kTs, config.fuzzy);
   const FuzzyModel hover = FuzzyModel::hover(params, kTs, config.fuzzy.discretisation);
   const std::vector<Output> zero_reference(1, Output::Zero());

@@ -103,7 +103,7 @@ Deviation fuzzy_deviation(Discretisation method) {
   FuzzyModelConfig fc;
   fc.discretisation = method;
   const FuzzyModel fuzzy(QuadrotorParams::paper(), kTs, fc);
-  const Input lambda = Input::Constant(0.5);  // SCENARIOS.md
+  const Input lambda = Input::Constant(0.5);  // docs/experiments.md
   const DiscreteAffineModel hover = FuzzyModel::hover(QuadrotorParams::paper(), kTs, method).local_model(0);
   const Eigen::Matrix<double, 3, 6> feedback = axis_feedback(hover, 0.6);
   Deviation out;

@@ -247,7 +247,7 @@ TEST(PidController, BigYawStepSaturatesButTheIntegratorStaysBoundedAndTheLoopSet
 }
 
 TEST(PidController, SimultaneousHalfRadianStepsOfExperimentOneSettle) {
-  // SCENARIOS.md E1: step to [0.5, 0.5, 0.5] rad, 12 s (the yaw channel saturates at first).
+  // docs/experiments.md E1: step to [0.5, 0.5, 0.5] rad, 12 s (the yaw channel saturates at first).
   const WindupRun with = big_step_run(true, Output::Constant(0.5));
   for (int axis = 0; axis < 3; ++axis) {
     EXPECT_TRUE(settling_time(with.trajectory, SettlingOptions{axis, 0.05}).settled) << "axis " << axis;

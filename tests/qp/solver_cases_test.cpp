@@ -420,8 +420,8 @@ TEST(QpSolver, SolveAllocatesNothing) {
 
 std::vector<std::filesystem::path> instance_files() {
   std::vector<std::filesystem::path> files;
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::filesystem::path(AFMPC_SHARED_DIR) / "qp-instances")) {
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(AFMPC_SOURCE_DIR) / "tests" /
+                                                           "data" / "qp")) {
     if (e.path().extension() == ".qps") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());

@@ -33,7 +33,7 @@ TEST(Reproduction, RunsEveryExperimentScenarioWithAllItsControllers) {
     if (e.monte_carlo) continue;
     EXPECT_EQ(e.runs.size(), e.scenario.controllers.size()) << e.id;
     for (const io::RunRecord& r : e.runs) {
-      // N + 1 samples, t_N = duration (SCENARIOS.md).
+      // N + 1 samples, t_N = duration (docs/experiments.md).
       EXPECT_EQ(r.trajectory.size(), static_cast<std::size_t>(std::lround(e.scenario.duration_s / 0.2)) + 1);
       EXPECT_TRUE(r.metrics.rmse.allFinite()) << e.id << " " << r.spec->label;
     }

@@ -1,4 +1,4 @@
-# E2 - tracking under ideal conditions (paper 5.2; SCENARIOS.md "E2").
+# E2 - tracking under ideal conditions (paper 5.2; docs/experiments.md "E2").
 name: E2-tracking
 description: Sinusoidal attitude references from rest, nominal plant, no disturbance.
 sample_time_s: 0.2
@@ -18,7 +18,7 @@ controllers:
   - {type: fuzzy-mpc, label: fuzzy-mpc-Np10, mpc: {horizon: {initial: 10}}}
   - {type: afmpc, label: afmpc-euler, mpc: {fuzzy: {discretisation: euler}}}
   - {type: afmpc, label: afmpc-literal-horizon, mpc: {horizon: {rule: adaptive_unbounded}}}
-# Shared settings of SCENARIOS.md "Controllers (shared settings)".
+# Shared settings of docs/experiments.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6
 mpc:

@@ -1,4 +1,4 @@
-# E3 - rejection of external disturbances (paper 5.3; SCENARIOS.md "E3").
+# E3 - rejection of external disturbances (paper 5.3; docs/experiments.md "E3").
 name: E3-disturbance
 description: Hover (r = 0) under a 0.1 N m, 0.0318 Hz sinusoidal torque on every axis.
 sample_time_s: 0.2
@@ -21,7 +21,7 @@ controllers:
   - {type: do-afmpc, label: do-afmpc-lambda0.2, mpc: {observer: {lambda: 0.2}}}
   - {type: do-afmpc, label: do-afmpc-lambda0.8, mpc: {observer: {lambda: 0.8}}}
   - {type: do-afmpc, label: do-afmpc-literal-observer, mpc: {observer: {form: literal}}}
-# Shared settings of SCENARIOS.md "Controllers (shared settings)".
+# Shared settings of docs/experiments.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6
 mpc:

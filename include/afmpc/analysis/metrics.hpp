@@ -1,5 +1,5 @@
 #pragma once
-/// Metrics of one closed-loop run (SCENARIOS.md "Common to all experiments", paper §5).
+/// Metrics of one closed-loop run (docs/experiments.md "Common to all experiments", paper §5).
 ///
 /// All metrics use the samples k = 0 .. N inclusive of a Trajectory unless stated otherwise.
 /// Every function throws ParameterError("trajectory.samples", "non-empty", ...) on an empty
@@ -18,8 +18,8 @@ Output rmse(const Trajectory& trajectory);
 
 /// Which channel and which band define "settled".
 struct SettlingOptions {
-  int channel = 0;              ///< output channel: 0 phi, 1 theta, 2 psi (SCENARIOS.md: roll)
-  double tolerance_rad = 0.05;  ///< band |r - y| <= tolerance (SCENARIOS.md: 0.05 rad); >= 0
+  int channel = 0;              ///< output channel: 0 phi, 1 theta, 2 psi (docs/experiments.md: roll)
+  double tolerance_rad = 0.05;  ///< band |r - y| <= tolerance (docs/experiments.md: 0.05 rad); >= 0
   void validate() const;        ///< throws ParameterError("channel" | "tolerance_rad", ...)
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The interface every attitude controller implements (DESIGN.md "Interfaces").
+/// The interface every attitude controller implements (docs/architecture.md "Interfaces").
 #include <string_view>
 
 #include "afmpc/control/command.hpp"

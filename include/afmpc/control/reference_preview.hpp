@@ -8,7 +8,7 @@
 namespace afmpc {
 
 /// r(t_k + j ts) for j = 0 .. size()-1: element 0 is the reference at the current sample t_k,
-/// element j the reference j samples ahead (SCENARIOS.md "Timing and conventions").
+/// element j the reference j samples ahead (docs/experiments.md "Timing and conventions").
 /// A non-owning view: the caller keeps the samples alive during step().
 class ReferencePreview {
  public:

@@ -1,5 +1,5 @@
 #pragma once
-/// Settings of the T-S fuzzy model (paper §3, SCENARIOS.md "AFMPC").
+/// Settings of the T-S fuzzy model (paper §3, docs/experiments.md "AFMPC").
 #include <vector>
 
 namespace afmpc {

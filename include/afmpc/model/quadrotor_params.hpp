@@ -24,7 +24,7 @@ struct QuadrotorParams {
   /// every value finite; mass, arm length, k_T, k_D, inertias and g > 0; 0 < omega_min < omega_max;
   /// every value <= 1e6 in SI units (beyond it the torque bounds and PID gains overflow).
   /// The rigid-body triangle inequality of the inertias is deliberately not required: the E4
-  /// corner of SCENARIOS.md violates it (docs/paper-notes.md).
+  /// corner of docs/experiments.md violates it (docs/paper-notes.md).
   void validate() const;
 };
 

@@ -10,9 +10,9 @@ enum class HorizonRule {
 
 struct HorizonConfig {
   HorizonRule rule = HorizonRule::adaptive;
-  int initial = 10;             ///< Np at start (SCENARIOS.md: 10)
-  int minimum = 3;              ///< Np_min (SCENARIOS.md: Nc)
-  int maximum = 20;             ///< Np_max (SCENARIOS.md: 20)
+  int initial = 10;             ///< Np at start (docs/experiments.md: 10)
+  int minimum = 3;              ///< Np_min (docs/experiments.md: Nc)
+  int maximum = 20;             ///< Np_max (docs/experiments.md: 20)
   double threshold_rad = 0.01;  ///< e(k) threshold (paper §3.2: 0.01)
   int alpha = 1;                ///< step of the rule (paper: 1)
   int allocation_cap = 200;     ///< adaptive_unbounded only: the largest Np storage is sized for

@@ -8,7 +8,7 @@
 namespace afmpc {
 
 /// Chooses the prediction horizon Np of each step from the tracking error
-/// e(k) = ||y_k - r(t_k)||_2 [rad] (paper §3.2). Timing (SCENARIOS.md): update() is called first
+/// e(k) = ||y_k - r(t_k)||_2 [rad] (paper §3.2). Timing (docs/experiments.md): update() is called first
 /// in step k and the Np it returns is the one the QP of step k uses.
 class HorizonPolicy {
  public:

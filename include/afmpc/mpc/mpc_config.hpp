@@ -1,5 +1,5 @@
 #pragma once
-/// Settings shared by the MPC family (SCENARIOS.md "Controllers (shared settings)").
+/// Settings shared by the MPC family (docs/experiments.md "Controllers (shared settings)").
 #include <optional>
 
 #include "afmpc/fuzzy/fuzzy_config.hpp"

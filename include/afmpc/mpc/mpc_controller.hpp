@@ -1,5 +1,5 @@
 #pragma once
-/// The MPC family of paper §3 as one controller composed of small parts (DESIGN.md):
+/// The MPC family of paper §3 as one controller composed of small parts (docs/architecture.md):
 /// model source (hover or T-S fuzzy) + horizon policy + condenser + QP solver + optional observer.
 #include <memory>
 #include <optional>
@@ -24,7 +24,7 @@ class QpSink {
 };
 
 /// MPC = hover model + fixed Np; fuzzy MPC = T-S model + fixed Np; AFMPC = T-S + adaptive Np;
-/// DO-AFMPC = AFMPC + disturbance observer (paper §2, §3; SCENARIOS.md "Timing and conventions").
+/// DO-AFMPC = AFMPC + disturbance observer (paper §2, §3; docs/experiments.md "Timing and conventions").
 ///
 /// step(x_k, r) does, in order:
 ///  1. e(k) = ||y_k - r(t_k)||; Np <- policy(e(k)) (the updated Np is used by this step's QP);

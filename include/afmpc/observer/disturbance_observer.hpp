@@ -16,7 +16,7 @@ using ObserverGain = Eigen::Matrix<double, kInputDim, kStateDim>;  ///< K, 3 x 6
 bool observer_gain(const Input& lambda, const InputMatrix& g, ObserverGain& k) noexcept;
 
 /// Estimates the lumped matched disturbance d of x_{k+1} = A x_k + B u_k + R + G d_k, G = B,
-/// with the blended model (A_k, B_k, R_k) of each step (paper §2; SCENARIOS.md conventions):
+/// with the blended model (A_k, B_k, R_k) of each step (paper §2; docs/experiments.md conventions):
 ///  - estimate(x_k, model_k) is called before the QP of step k and returns d̂_k [N m];
 ///  - record_applied_input(u_k) is called after it with the saturated command actually applied.
 /// The first estimate() after construction or reset() initialises z_0 = K_0 x_0, so d̂_0 = 0.

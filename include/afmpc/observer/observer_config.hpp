@@ -4,7 +4,8 @@
 
 namespace afmpc {
 
-/// How the estimate d̂ is used by the MPC (DESIGN.md, SCENARIOS.md "Timing and conventions").
+/// How the estimate d̂ is used by the MPC (docs/architecture.md, docs/experiments.md "Timing and
+/// conventions").
 enum class Compensation {
   paper,       ///< u = u_c + K_d d̂, then saturated; QP limits and rate limit on u_c
   integrated,  ///< d̂ enters the prediction; QP limits on the total command
@@ -22,7 +23,7 @@ enum class ObserverForm {
 };
 
 struct ObserverConfig {
-  Input lambda = Input::Constant(0.5);  ///< Lambda = diag(lambda), |lambda_i| < 1 (SCENARIOS.md 0.5)
+  Input lambda = Input::Constant(0.5);  ///< Lambda = diag(lambda), |lambda_i| < 1 (docs/experiments.md 0.5)
   Compensation compensation = Compensation::paper;
   ObserverForm form = ObserverForm::increment;
   /// Throws ParameterError: "lambda[i]" unless finite with |lambda_i| < 1; unknown enumerators.

@@ -1,5 +1,5 @@
 #pragma once
-/// The PID baseline of paper §5 with gains designed by pole placement (SCENARIOS.md
+/// The PID baseline of paper §5 with gains designed by pole placement (docs/experiments.md
 /// "Controllers"; derivation in docs/pid-design.md).
 #include <array>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-/// Monte Carlo campaigns of a scenario (SCENARIOS.md E4): every selected controller on every draw,
+/// Monte Carlo campaigns of a scenario (docs/experiments.md E4): every selected controller on every draw,
 /// in parallel, sharded for clusters, merged back, summarised.
 ///
 /// Results are stored by draw index, so they do not depend on the number of threads or on the

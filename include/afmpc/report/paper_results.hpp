@@ -1,5 +1,5 @@
 #pragma once
-/// The figures the paper reports (DO-AFMPC.md §5), for the report's side-by-side tables.
+/// The figures the paper reports (§5), for the report's side-by-side tables.
 #include <array>
 #include <optional>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-/// The closed-loop runner: a controller sampled every ts against the RK4 plant (SCENARIOS.md).
+/// The closed-loop runner: a controller sampled every ts against the RK4 plant (docs/experiments.md).
 #include "afmpc/control/controller.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
@@ -29,7 +29,7 @@ struct ClosedLoopSetup {
   [[nodiscard]] long sample_count() const;
 };
 
-/// Runs `controller` in closed loop with the plant of `setup` (SCENARIOS.md "Timing and
+/// Runs `controller` in closed loop with the plant of `setup` (docs/experiments.md "Timing and
 /// conventions"):
 ///   controller.reset();
 ///   for k = 0 .. N:  t_k = k ts;  preview_j = r(t_k + j ts), j = 0 .. max(1, preview_length())-1;

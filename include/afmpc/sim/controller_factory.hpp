@@ -1,5 +1,5 @@
 #pragma once
-/// Builds the plant set-up and the controllers of a scenario (DESIGN.md: the factory sits in
+/// Builds the plant set-up and the controllers of a scenario (docs/architecture.md: the factory sits in
 /// sim, above mpc and pid, so no controller knows the others).
 #include <memory>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Monte Carlo draws of a scenario (SCENARIOS.md E4; STYLE.md habit 8): what may vary, and the
+/// Monte Carlo draws of a scenario (docs/experiments.md E4): what may vary, and the
 /// project's own seeded generator that draws it.
 ///
 /// Randomness. Draw i of a campaign with base seed S uses its own generator

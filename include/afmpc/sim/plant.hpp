@@ -1,6 +1,6 @@
 #pragma once
 /// The simulated quadrotor: the nonlinear attitude model of paper §1 integrated with classic RK4
-/// under a zero-order hold of the command (SCENARIOS.md "Common to all experiments").
+/// under a zero-order hold of the command (docs/experiments.md "Common to all experiments").
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
@@ -10,7 +10,7 @@ namespace afmpc {
 
 /// Settings of the plant integrator.
 struct PlantConfig {
-  double integration_step_s = 1e-3;  ///< fixed RK4 step h [s] (SCENARIOS.md: 1 ms); > 0, finite
+  double integration_step_s = 1e-3;  ///< fixed RK4 step h [s] (docs/experiments.md: 1 ms); > 0, finite
   void validate() const;             ///< throws ParameterError("integration_step_s", ...)
 };
 

@@ -21,7 +21,7 @@ enum class ControllerKind { pid, mpc, fuzzy_mpc, afmpc, do_afmpc };
 /// "pid", "mpc", "fuzzy-mpc", "afmpc", "do-afmpc".
 const char* controller_kind_name(ControllerKind kind);
 
-/// The MPC configuration a kind stands for (SCENARIOS.md "Controllers"), on default shared settings:
+/// The MPC configuration a kind stands for (docs/experiments.md "Controllers"), on default shared settings:
 /// mpc = hover model + fixed Np; fuzzy-mpc = T-S + fixed; afmpc = T-S + adaptive; do-afmpc = afmpc +
 /// observer. For pid it is the afmpc preset (unused).
 MpcConfig mpc_preset(ControllerKind kind);

@@ -1,5 +1,5 @@
 #pragma once
-/// The record of one closed-loop run: one row per sample k = 0 .. N (SCENARIOS.md "Timing").
+/// The record of one closed-loop run: one row per sample k = 0 .. N (docs/experiments.md "Timing").
 #include <cstddef>
 #include <string>
 #include <vector>
