@@ -1,15 +1,29 @@
 #!/usr/bin/env bash
 # Installs the Debian bookworm packages afmpc needs, only those that are missing.
+# Usage: scripts/install-deps.sh [main|test]
+#   main  what building the CLI and running `afmpc reproduce` needs: build tools, the libraries
+#         the library and CLI link, gnuplot for the plots (scripts/reproduce.sh);
+#   test  main plus what the test suite needs: GoogleTest, Google Benchmark, rapidcheck, clang
+#         with its sanitizer runtime, clang-format and clang-tidy (scripts/test.sh). Default.
 # Idempotent; prints nothing when everything is already installed.
 set -euo pipefail
 
-packages=(
+profile=${1:-test}
+main_packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev libsdpa-dev
-  libmumps-seq-dev liblapack-dev libblas-dev
-  gnuplot-nox clang-14 libclang-rt-14-dev clang-format clang-tidy
+  libsdpa-dev libmumps-seq-dev liblapack-dev libblas-dev
+  gnuplot-nox
 )
+test_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  clang-14 libclang-rt-14-dev clang-format clang-tidy
+)
+case "$profile" in
+  main) packages=("${main_packages[@]}") ;;
+  test) packages=("${main_packages[@]}" "${test_packages[@]}") ;;
+  *) echo "install-deps: unknown profile '$profile' (expected main or test)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

@@ -4,7 +4,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-"$root/results"}
-"$root/scripts/install-deps.sh"
+"$root/scripts/install-deps.sh" main
 cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DAFMPC_BUILD_TESTS=OFF -DAFMPC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build/release" --target afmpc_cli

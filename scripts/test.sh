@@ -4,7 +4,10 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/test"
-"$root/scripts/install-deps.sh"
+"$root/scripts/install-deps.sh" test
+
+# No tracked file may refer outside the repository (users get the repository alone).
+"$root/scripts/check-standalone.sh"
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFMPC_WERROR=ON \
   -DCMAKE_INSTALL_PREFIX="$build/install" >/dev/null

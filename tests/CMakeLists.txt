@@ -32,3 +32,10 @@ endforeach()
 if(TARGET afmpc_test_cli AND TARGET afmpc_cli)
   add_dependencies(afmpc_test_cli afmpc_cli)
 endif()
+
+# The repository stands alone: scripts/check-standalone.sh on throwaway trees, and on this one.
+add_test(NAME scripts.check_standalone_cases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_standalone_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/check-standalone.sh)
+add_test(NAME scripts.repository_stands_alone COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-standalone.sh)
+set_tests_properties(scripts.check_standalone_cases scripts.repository_stands_alone PROPERTIES LABELS scripts)
