@@ -4,170 +4,233 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <stdexcept>
 
-#include "afmpc/io/run_output.hpp"
+#include "afmpc/report/plot_style.hpp"
 
 namespace afmpc {
 namespace {
 
-// Columns of the run CSV (io::trajectory_csv_header), 1-based for gnuplot.
-constexpr int kTime = 1;
-constexpr int kAngle[3] = {2, 4, 6};
-constexpr int kReference[3] = {8, 9, 10};
-constexpr int kApplied[3] = {14, 15, 16};
-constexpr int kDisturbance[3] = {17, 18, 19};
-constexpr int kHorizon = 20;
-constexpr int kDisturbanceEstimate[3] = {25, 26, 27};
+constexpr const char* kChannels[3] = {"roll", "pitch", "yaw"};
+constexpr const char* kSymbols[3] = {"φ", "θ", "ψ"};
+constexpr const char* kAngleColumns[3] = {"phi", "theta", "psi"};
+// Unicode subscripts: some SVG renderers drop the space after an enhanced-text subscript.
+constexpr const char* kSubscripts[3] = {"₁", "₂", "₃"};
+constexpr int kAngleState[3] = {0, 2, 4};  // phi, theta, psi in the state (phi, p, theta, q, psi, r)
 
-const char* const kAngleNames[3] = {"roll {/Symbol f}", "pitch {/Symbol q}", "yaw {/Symbol y}"};
-const char* const kTorqueNames[3] = {"u_1 (roll)", "u_2 (pitch)", "u_3 (yaw)"};
+/// One element of a plot command: a CSV's columns, or a function when `file` is empty.
+struct Curve {
+  std::string file;
+  std::string columns;  // "1:2" or "1:($8-$2)"; the expression itself for a function
+  std::string with;
+  std::string spec;
+  std::string title;  // empty: notitle
+};
 
-std::string preamble(const std::string& svg, int panels, const std::string& title) {
-  return fmt::format(
-      "set terminal svg size 900,{} dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
-      "set output '{}'\nset datafile separator ','\nset key outside right top box\nset grid\n"
-      "set lmargin at screen 0.09\nset rmargin at screen 0.72\n"
-      "set multiplot layout {},1 title '{}'\n",
-      260 * panels + 40, svg, panels, title);
+std::string plot_command(const std::vector<Curve>& curves) {
+  std::string s = "plot ";
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const Curve& c = curves[i];
+    if (i > 0) s += ", \\\n     ";
+    s += c.file.empty() ? c.columns : fmt::format("{} every ::1 using {}", gnuplot_quoted(c.file), c.columns);
+    s += fmt::format(" with {} {} {}", c.with, c.spec,
+                     c.title.empty() ? "notitle" : "title " + gnuplot_quoted(c.title));
+  }
+  return s + "\n";
 }
 
-bool has_observer(const io::RunRecord& run) { return run.spec->kind == ControllerKind::do_afmpc; }
+/// What every figure of one set of runs shares.
+struct FigureSet {
+  std::string title;
+  std::string folder;
+  const std::vector<io::RunRecord>& runs;
+  std::vector<CurveStyle> styles;
+  InputBounds bounds;
+
+  [[nodiscard]] std::string path(const std::string& name) const {
+    return folder.empty() ? name : folder + "/" + name;
+  }
+  [[nodiscard]] std::string csv(std::size_t run) const { return path(runs[run].spec->label + ".csv"); }
+  [[nodiscard]] FigureLayout layout(int panels, std::size_t suffix = 0) const {
+    std::size_t longest = 9;  // "reference"
+    for (const io::RunRecord& r : runs) longest = std::max(longest, r.spec->label.size() + suffix);
+    return {panels, longest};
+  }
+  [[nodiscard]] std::string column(const std::string& name) const {
+    return std::to_string(trajectory_column(name));
+  }
+};
+
+PlotScript attitude(const FigureSet& f) {
+  const std::string svg = f.path("attitude.svg");
+  const FigureLayout layout = f.layout(3);
+  std::string s = layout.preamble(svg, f.title + ": attitude and reference");
+  for (int c = 0; c < 3; ++c) {
+    Extent extent;
+    for (const io::RunRecord& r : f.runs) {
+      for (const TrajectorySample& k : r.trajectory.samples) {
+        extent.add(k.x(kAngleState[c]));
+        extent.add(k.reference(c));
+      }
+    }
+    s += layout.panel(c, kChannels[c], fmt::format("{} [rad]", kSymbols[c]), c == 0);
+    s += extent.y_range(kAngleFloorRad);
+    const std::string t = f.column("t_s");
+    std::vector<Curve> curves = {{f.csv(0), t + ":" + f.column(std::string("r_") + kAngleColumns[c]), "lines",
+                                  reference_spec(), "reference"}};
+    for (std::size_t i = 0; i < f.runs.size(); ++i) {
+      curves.push_back({f.csv(i), t + ":" + f.column(kAngleColumns[c]), "lines", f.styles[i].spec(),
+                        f.runs[i].spec->label});
+    }
+    s += plot_command(curves);
+  }
+  return {{svg, f.title + ": attitude against the reference (wide grey), per channel [rad]."},
+          s + "unset multiplot\n"};
+}
+
+PlotScript tracking_error(const FigureSet& f) {
+  const std::string svg = f.path("error.svg");
+  const FigureLayout layout = f.layout(3);
+  std::string s = layout.preamble(svg, f.title + ": tracking error (reference − output)");
+  for (int c = 0; c < 3; ++c) {
+    Extent extent;
+    for (const io::RunRecord& r : f.runs) {
+      for (const TrajectorySample& k : r.trajectory.samples) extent.add(k.reference(c) - k.x(kAngleState[c]));
+    }
+    s += layout.panel(c, kChannels[c], fmt::format("{0}_{{ref}}−{0} [rad]", kSymbols[c]), c == 0);
+    s += extent.y_range(kAngleFloorRad);
+    const std::string columns =
+        fmt::format("{}:(${}-${})", f.column("t_s"), f.column(std::string("r_") + kAngleColumns[c]),
+                    f.column(kAngleColumns[c]));
+    std::vector<Curve> curves;
+    for (std::size_t i = 0; i < f.runs.size(); ++i)
+      curves.push_back({f.csv(i), columns, "lines", f.styles[i].spec(), f.runs[i].spec->label});
+    s += plot_command(curves);
+  }
+  return {{svg, f.title + ": tracking error, reference minus output, per channel [rad]."},
+          s + "unset multiplot\n"};
+}
+
+PlotScript torques(const FigureSet& f) {
+  const std::string svg = f.path("torques.svg");
+  const FigureLayout layout = f.layout(3);
+  std::string s = layout.preamble(svg, f.title + ": applied torque");
+  for (int c = 0; c < 3; ++c) {
+    const double b = f.bounds.upper(c);
+    // Zoom on the torques when they stay far inside the bounds; the bound is then in the title.
+    double peak = 0.0;
+    for (const io::RunRecord& r : f.runs) {
+      for (const TrajectorySample& k : r.trajectory.samples) {
+        if (std::isfinite(k.applied(c))) peak = std::max(peak, std::abs(k.applied(c)));
+      }
+    }
+    const bool zoom = peak < 0.3 * b;
+    const double range = zoom ? std::max(1.2 * peak, kTorqueFloorOfBound * b) : 1.15 * b;
+    const std::string title =
+        zoom ? fmt::format("{} (bound ±{:.3g} N m, beyond this scale)", kChannels[c], b) : kChannels[c];
+    s += layout.panel(c, title, fmt::format("u{} [N m]", kSubscripts[c]), c == 0);
+    s += fmt::format("set yrange [{:.6g}:{:.6g}]\n", -range, range);
+    std::vector<Curve> curves;
+    if (zoom) {
+      curves.push_back({"", "0", "lines", "lc rgb '#888888' dt 1 lw 1", ""});
+    } else {
+      curves.push_back({"", fmt::format("{}", b), "lines", "lc rgb '#E31A1C' dt (4,4) lw 1.5", "bound"});
+      curves.push_back({"", fmt::format("{}", -b), "lines", "lc rgb '#E31A1C' dt (4,4) lw 1.5", ""});
+    }
+    const std::string columns = f.column("t_s") + ":" + f.column(fmt::format("u{}", c + 1));
+    for (std::size_t i = 0; i < f.runs.size(); ++i)
+      curves.push_back({f.csv(i), columns, "steps", f.styles[i].spec(), f.runs[i].spec->label});
+    s += plot_command(curves);
+  }
+  return {{svg, f.title + ": applied (saturated, held) torques [N m]; the input bounds are drawn, or given "
+                          "in the panel title where the torques stay far inside them."},
+          s + "unset multiplot\n"};
+}
 
 bool has_adaptive_horizon(const io::RunRecord& run) {
   return run.spec->kind != ControllerKind::pid && run.spec->mpc.horizon.rule != HorizonRule::fixed;
 }
 
+bool has_disturbance_estimate(const io::RunRecord& run) {
+  return std::any_of(run.trajectory.samples.begin(), run.trajectory.samples.end(),
+                     [](const TrajectorySample& k) { return k.diagnostics.disturbance_estimate_valid; });
+}
+
+PlotScript horizon(const FigureSet& f, const std::vector<std::size_t>& adaptive) {
+  const std::string svg = f.path("horizon.svg");
+  FigureLayout layout = f.layout(1);
+  std::string s = layout.preamble(svg, f.title + ": prediction horizon");
+  s += layout.panel(0, "", "Nₚ [samples]", true) + "set yrange [0:*]\n";
+  std::vector<Curve> curves;
+  for (const std::size_t i : adaptive) {
+    curves.push_back({f.csv(i), f.column("t_s") + ":" + f.column("Np"), "steps", f.styles[i].spec(),
+                      f.runs[i].spec->label});
+  }
+  s += plot_command(curves);
+  return {{svg, f.title + ": prediction horizon Nₚ(t) of the adaptive controllers."},
+          s + "unset multiplot\n"};
+}
+
+PlotScript disturbance(const FigureSet& f, const std::vector<std::size_t>& observed) {
+  const std::string svg = f.path("disturbance.svg");
+  const FigureLayout layout = f.layout(3, std::string(" estimate").size());
+  std::string s = layout.preamble(svg, f.title + ": disturbance estimate");
+  for (int c = 0; c < 3; ++c) {
+    Extent extent;
+    for (const std::size_t i : observed) {
+      for (const TrajectorySample& k : f.runs[i].trajectory.samples) {
+        extent.add(k.disturbance(c));
+        if (k.diagnostics.disturbance_estimate_valid) extent.add(k.diagnostics.disturbance_estimate(c));
+      }
+    }
+    s += layout.panel(c, kChannels[c], fmt::format("d{} [N m]", kSubscripts[c]), c == 0);
+    s += extent.y_range(kDisturbanceFloorOfBound * f.bounds.upper(c));
+    const std::string t = f.column("t_s");
+    std::vector<Curve> curves = {{f.csv(observed.front()), t + ":" + f.column(fmt::format("d{}", c + 1)),
+                                  "lines", reference_spec(), "true d"}};
+    for (const std::size_t i : observed) {
+      curves.push_back({f.csv(i), t + ":" + f.column(fmt::format("d_hat{}", c + 1)), "lines",
+                        f.styles[i].spec(), f.runs[i].spec->label + " estimate"});
+    }
+    s += plot_command(curves);
+  }
+  return {{svg, f.title + ": the observer's estimate d̂ against the true disturbance torque (wide grey) "
+                          "[N m]."},
+          s + "unset multiplot\n"};
+}
+
 }  // namespace
 
-std::vector<PlotScript> experiment_plot_scripts(const ExperimentResult& e, const std::string& dir,
-                                                const InputBounds& bounds) {
-  std::vector<PlotScript> scripts;
-  const std::string prefix = dir + "/";
-  const std::string id = e.id;
+int trajectory_column(const std::string& name) {
+  const std::string header = io::trajectory_csv_header(0);
+  int column = 1;
+  std::size_t start = 0;
+  while (start <= header.size()) {
+    const std::size_t end = std::min(header.find(',', start), header.size());
+    if (header.compare(start, end - start, name) == 0) return column;
+    start = end + 1;
+    ++column;
+  }
+  throw std::logic_error("trajectory_column: '" + name + "' is not a column of the run CSV");
+}
 
-  // Attitude vs reference.
-  {
-    const std::string svg = prefix + "attitude.svg";
-    std::string s = preamble(svg, 3, id + ": attitude and reference");
-    for (int c = 0; c < 3; ++c) {
-      s += fmt::format("set ylabel '{} [rad]'\nset xlabel 'time [s]'\nplot ", kAngleNames[c]);
-      s += fmt::format(
-          "'{}{}.csv' every ::1 using {}:{} with lines dt 2 lw 2 lc rgb 'black' title 'reference'", prefix,
-          e.runs.front().spec->label, kTime, kReference[c]);
-      for (const io::RunRecord& r : e.runs) {
-        s += fmt::format(", '{}{}.csv' every ::1 using {}:{} with lines lw 1.5 title '{}'", prefix,
-                         r.spec->label, kTime, kAngle[c], r.spec->label);
-      }
-      s += c == 0 ? "\nunset key\n" : "\n";  // one legend, on the first panel
-    }
-    s += "unset multiplot\n";
-    scripts.push_back(
-        {{svg, id + ": attitude (solid) against the reference (dashed), per channel [rad]."}, s});
+std::vector<PlotScript> trajectory_plot_scripts(const std::string& title,
+                                                const std::vector<io::RunRecord>& runs,
+                                                const std::string& folder, const InputBounds& bounds) {
+  if (runs.empty()) return {};
+  std::vector<std::string> labels;
+  for (const io::RunRecord& r : runs) labels.push_back(r.spec->label);
+  const FigureSet f{title, folder, runs, controller_styles(labels), bounds};
+  std::vector<PlotScript> scripts = {attitude(f), tracking_error(f), torques(f)};
+  std::vector<std::size_t> adaptive;
+  std::vector<std::size_t> observed;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (has_adaptive_horizon(runs[i])) adaptive.push_back(i);
+    if (has_disturbance_estimate(runs[i])) observed.push_back(i);
   }
-  // Applied torques with their bounds.
-  {
-    const std::string svg = prefix + "torques.svg";
-    std::string s = preamble(svg, 3, id + ": applied torque");
-    for (int c = 0; c < 3; ++c) {
-      const double b = bounds.upper(c);
-      // Zoom on the torques when they stay far inside the bounds; the bounds are then in the label.
-      double peak = 0.0;
-      for (const io::RunRecord& r : e.runs) {
-        for (const TrajectorySample& k : r.trajectory.samples) peak = std::max(peak, std::abs(k.applied(c)));
-      }
-      const bool zoom = peak < 0.3 * b;
-      const double range = zoom ? std::max(1.2 * peak, 1e-3 * b) : 1.15 * b;
-      s += fmt::format("set ylabel '{} [N m]{}'\nset xlabel 'time [s]'\nset yrange [{}:{}]\nplot ",
-                       kTorqueNames[c], zoom ? fmt::format(" (bounds ±{:.3g})", b) : "", -range, range);
-      s += zoom
-               ? fmt::format("0 with lines lc rgb 'gray' notitle")
-               : fmt::format(
-                     "{} with lines dt 3 lc rgb 'red' title 'bound', {} with lines dt 3 lc rgb 'red' notitle",
-                     b, -b);
-      for (const io::RunRecord& r : e.runs) {
-        s += fmt::format(", '{}{}.csv' every ::1 using {}:{} with steps lw 1.2 title '{}'", prefix,
-                         r.spec->label, kTime, kApplied[c], r.spec->label);
-      }
-      s += c == 0 ? "\nunset key\n" : "\n";
-    }
-    s += "unset multiplot\n";
-    scripts.push_back(
-        {{svg, id + ": applied (saturated, held) torques [N m]; the input bounds are drawn, or given in "
-                    "the axis label where the torques stay far inside them."},
-         s});
-  }
-  // Np(t) of the adaptive controllers.
-  std::vector<const io::RunRecord*> adaptive;
-  for (const io::RunRecord& r : e.runs) {
-    if (has_adaptive_horizon(r)) adaptive.push_back(&r);
-  }
-  if (!adaptive.empty()) {
-    const std::string svg = prefix + "horizon.svg";
-    std::string s = preamble(svg, 1, id + ": prediction horizon");
-    s += "set ylabel 'N_p [samples]'\nset xlabel 'time [s]'\nset yrange [0:*]\nplot ";
-    for (std::size_t i = 0; i < adaptive.size(); ++i) {
-      s += fmt::format("{}'{}{}.csv' every ::1 using {}:{} with steps lw 1.5 title '{}'", i == 0 ? "" : ", ",
-                       prefix, adaptive[i]->spec->label, kTime, kHorizon, adaptive[i]->spec->label);
-    }
-    s += "\nunset multiplot\n";
-    scripts.push_back({{svg, id + ": prediction horizon N_p(t) of the adaptive controllers."}, s});
-  }
-  // d̂ against the true disturbance.
-  std::vector<const io::RunRecord*> observed;
-  for (const io::RunRecord& r : e.runs) {
-    if (has_observer(r)) observed.push_back(&r);
-  }
-  if (!observed.empty()) {
-    const std::string svg = prefix + "disturbance.svg";
-    std::string s = preamble(svg, 3, id + ": disturbance estimate");
-    for (int c = 0; c < 3; ++c) {
-      s += fmt::format("set ylabel 'd_{} [N m]'\nset xlabel 'time [s]'\nplot ", c + 1);
-      s += fmt::format("'{}{}.csv' every ::1 using {}:{} with lines dt 2 lw 2 lc rgb 'black' title 'true d'",
-                       prefix, observed.front()->spec->label, kTime, kDisturbance[c]);
-      for (const io::RunRecord* r : observed) {
-        s += fmt::format(", '{}{}.csv' every ::1 using {}:{} with lines lw 1.5 title '{} estimate'", prefix,
-                         r->spec->label, kTime, kDisturbanceEstimate[c], r->spec->label);
-      }
-      s += c == 0 ? "\nunset key\n" : "\n";
-    }
-    s += "unset multiplot\n";
-    scripts.push_back(
-        {{svg, id + ": the observer's estimate d̂ against the true disturbance torque [N m]."}, s});
-  }
+  if (!adaptive.empty()) scripts.push_back(horizon(f, adaptive));
+  if (!observed.empty()) scripts.push_back(disturbance(f, observed));
   return scripts;
-}
-
-std::string rmse_distribution_script(const std::string& data_csv, const std::string& svg,
-                                     const std::vector<std::string>& controllers) {
-  std::string s = preamble(svg, 3, "E4 Monte Carlo: distribution of the RMSE over the draws");
-  s += "set style data boxplot\nset style boxplot nooutliers\nset xtics (";
-  for (std::size_t i = 0; i < controllers.size(); ++i) {
-    s += fmt::format("{}'{}' {}", i == 0 ? "" : ", ", controllers[i], i + 1);
-  }
-  s += ")\nunset key\n";
-  const char* const channels[3] = {"{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
-  for (int c = 0; c < 3; ++c) {
-    s += fmt::format("set ylabel '{} RMSE [rad]'\nplot ", channels[c]);
-    for (std::size_t i = 0; i < controllers.size(); ++i) {
-      s += fmt::format("{}'{}' every ::1 using ({}):(strcol(1) eq '{}' ? ${} : NaN) lw 1.5",
-                       i == 0 ? "" : ", ", data_csv, i + 1, controllers[i], c + 2);
-    }
-    s += "\n";
-  }
-  s += "unset multiplot\n";
-  return s;
-}
-
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
-std::string run_gnuplot(const std::filesystem::path& dir, const std::filesystem::path& script_path,
-                        const std::string& script) {
-  io::write_file_atomically(script_path, script);
-  const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2>&1", dir.string(),
-                                          std::filesystem::absolute(script_path).string());
-  const int status = std::system((command + " >/dev/null").c_str());
-  return status == 0 ? "" : fmt::format("gnuplot exited with status {} on {}", status, script_path.string());
 }
 
 }  // namespace afmpc

@@ -8,6 +8,7 @@
 
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/report/paper_results.hpp"
+#include "afmpc/report/plot_distribution.hpp"
 #include "afmpc/report/plots.hpp"
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
@@ -165,15 +166,6 @@ std::string monte_carlo_section(const ExperimentResult& e) {
   return out + "\n";
 }
 
-/// Per-draw RMSE rows "controller,phi,theta,psi" for the distribution plot.
-std::string rmse_samples_csv(const MonteCarloSummary& mc) {
-  std::string out = "controller,phi,theta,psi\n";
-  for (const ControllerMonteCarlo& c : mc.controllers) {
-    for (const Output& r : c.per_draw_rmse) out += fmt::format("{},{},{},{}\n", c.label, r(0), r(1), r(2));
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options) {
@@ -272,7 +264,6 @@ void write_reproduction(const ReproductionOptions& options,
     if (e.monte_carlo) {
       io::write_file_atomically(dir / "montecarlo.json", summary_json(*e.monte_carlo));
       io::write_file_atomically(dir / "draws.csv", draws_csv(*e.monte_carlo));
-      io::write_file_atomically(dir / "rmse_samples.csv", rmse_samples_csv(*e.monte_carlo));
       summary["experiments"][e.id] = nlohmann::json::parse(summary_json(*e.monte_carlo));
     } else {
       summary["experiments"][e.id] = nlohmann::json::parse(io::scenario_metrics_json(e.scenario, e.runs));
@@ -286,27 +277,12 @@ void write_reproduction(const ReproductionOptions& options,
         "gnuplot was not found on this machine, so no plots were drawn; the tables above are complete.";
   } else {
     for (const ExperimentResult& e : experiments) {
-      std::vector<PlotScript> scripts;
-      if (e.monte_carlo) {
-        std::vector<std::string> labels;
-        for (const ControllerMonteCarlo& c : e.monte_carlo->controllers) labels.push_back(c.label);
-        const std::string svg = e.id + "/rmse_distribution.svg";
-        scripts.push_back(
-            {{svg, e.id + ": distribution of each RMSE over the Monte Carlo draws (box: quartiles) [rad]."},
-             rmse_distribution_script(e.id + "/rmse_samples.csv", svg, labels)});
-      } else {
-        scripts = experiment_plot_scripts(e, e.id, input_bounds(e.scenario.nominal));
-      }
-      for (const PlotScript& p : scripts) {
-        const std::filesystem::path script =
-            options.out_dir / (p.plot.svg.substr(0, p.plot.svg.size() - 4) + ".gp");
-        const std::string error = run_gnuplot(options.out_dir, script, p.script);
-        if (error.empty()) {
-          figures.by_experiment[e.id].push_back({p.plot.svg, p.plot.caption});
-        } else {
-          figures.note += "- " + error + "\n";
-        }
-      }
+      const std::vector<PlotScript> scripts =
+          e.monte_carlo ? std::vector<PlotScript>{rmse_distribution_plot(*e.monte_carlo, e.id, e.id)}
+                        : trajectory_plot_scripts(e.id, e.runs, e.id, input_bounds(e.scenario.nominal));
+      const DrawnPlots drawn = draw_plots(options.out_dir, scripts);
+      for (const PlotFile& p : drawn.drawn) figures.by_experiment[e.id].push_back({p.svg, p.caption});
+      for (const std::string& error : drawn.errors) figures.note += "- " + error + "\n";
     }
   }
   io::write_file_atomically(options.out_dir / "report.md", reproduction_report(experiments, figures));

@@ -1,42 +1,31 @@
 #pragma once
-/// SVG plots of an experiment's runs, drawn by gnuplot from the run CSVs (paper §5 figures).
-#include <filesystem>
+/// SVG figures of a scenario's runs, drawn by gnuplot from the run CSVs (paper §5 figures), for
+/// any scenario and any set of controllers. The look is in plot_style.hpp.
 #include <string>
 #include <vector>
 
+#include "afmpc/io/run_output.hpp"
 #include "afmpc/model/input_bounds.hpp"
-#include "afmpc/report/reproduction.hpp"
+#include "afmpc/report/plot_output.hpp"
 
 namespace afmpc {
 
-/// One plot the report shows: the SVG file (relative to the output folder) and its caption.
-struct PlotFile {
-  std::string svg;
-  std::string caption;
-};
+/// The gnuplot scripts of the runs of one scenario whose CSVs are `<folder>/<label>.csv`
+/// (`folder` relative to where gnuplot runs; "" for that folder itself), each figure titled
+/// "<title>: ...", one panel per channel:
+///  attitude.svg      attitude against the reference;
+///  error.svg         tracking error, reference minus output;
+///  torques.svg       applied torques with their bounds (`bounds`);
+///  horizon.svg       Np(t) of the controllers with an adaptive horizon (when there are any);
+///  disturbance.svg   d̂ against the true disturbance, for the runs whose controller reports an
+///                    estimate (when there are any).
+/// Each controller keeps its style (controller_styles) in every figure.
+std::vector<PlotScript> trajectory_plot_scripts(const std::string& title,
+                                                const std::vector<io::RunRecord>& runs,
+                                                const std::string& folder, const InputBounds& bounds);
 
-/// The gnuplot scripts of one experiment whose run CSVs are `<dir>/<label>.csv`:
-///  attitude vs reference per channel, applied torques with their bounds, Np(t) of the
-///  controllers with a horizon, and d̂ vs the true disturbance for the controllers with an
-///  observer. Each entry pairs a plot with the script that draws it.
-struct PlotScript {
-  PlotFile plot;
-  std::string script;
-};
-std::vector<PlotScript> experiment_plot_scripts(const ExperimentResult& experiment, const std::string& dir,
-                                                const InputBounds& bounds);
-
-/// The gnuplot script of histograms of per-draw RMSE samples (one panel per channel), for E4's
-/// Monte Carlo: `data` is a CSV file with a header `controller,phi,theta,psi`.
-std::string rmse_distribution_script(const std::string& data_csv, const std::string& svg,
-                                     const std::vector<std::string>& controllers);
-
-/// Whether `gnuplot` can be run here.
-bool gnuplot_available();
-
-/// Runs gnuplot on `script` (written to `script_path`) in folder `dir`. Returns "" on success,
-/// else the reason (gnuplot's exit status).
-std::string run_gnuplot(const std::filesystem::path& dir, const std::filesystem::path& script_path,
-                        const std::string& script);
+/// The 1-based column of `name` in io::trajectory_csv_header, as gnuplot counts. Throws
+/// std::logic_error for a name that is not a column.
+int trajectory_column(const std::string& name);
 
 }  // namespace afmpc
