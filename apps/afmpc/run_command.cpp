@@ -11,9 +11,11 @@
 #include "afmpc/io/run_output.hpp"
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
+#include "afmpc/report/plots.hpp"
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
 #include "exit_codes.hpp"
+#include "plot_option.hpp"
 
 namespace afmpc::cli {
 namespace {
@@ -24,6 +26,7 @@ struct RunOptions {
   std::string out;
   std::vector<std::string> sets;
   std::string dump_qp;
+  bool plot = true;
 };
 
 /// Appends every QP of a run to a qpset file; an I/O failure is kept and reported after the run
@@ -106,6 +109,8 @@ int run(const RunOptions& options) {
   io::write_file_atomically(out / "scenario.resolved.yaml", "# afmpc " + std::string(kVersion) +
                                                                 ": resolved from " + options.scenario + "\n" +
                                                                 io::scenario_to_yaml(scenario));
+  if (options.plot)
+    draw_figures(out, trajectory_plot_scripts(scenario.name, runs, "", input_bounds(scenario.nominal)));
   print_summary(scenario, runs);
   std::cout << "results in " << out.string() << "\n";
   return kOk;
@@ -128,6 +133,7 @@ void add_run_command(CLI::App& app) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_plot_option(*cmd, options->plot);
   cmd->callback([options]() { throw CLI::RuntimeError(run(*options)); });
 }
 
