@@ -15,7 +15,9 @@
 #include "afmpc/io/run_output.hpp"
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/report/monte_carlo_run.hpp"
+#include "afmpc/report/plot_distribution.hpp"
 #include "exit_codes.hpp"
+#include "plot_option.hpp"
 
 namespace afmpc::cli {
 namespace {
@@ -29,11 +31,13 @@ struct MonteCarloCliOptions {
   std::vector<std::string> controllers;
   std::string out;
   std::vector<std::string> sets;
+  bool plot = true;
 };
 
 struct MergeCliOptions {
   std::vector<std::string> partials;
   std::string out;
+  bool plot = true;
 };
 
 /// "I/K" -> (I, K); ConfigError otherwise.
@@ -81,10 +85,11 @@ void print_summary(const MonteCarloSummary& s) {
   }
 }
 
-void write_summary(const std::filesystem::path& out, const MonteCarloSummary& summary) {
+void write_summary(const std::filesystem::path& out, const MonteCarloSummary& summary, bool plot) {
   std::filesystem::create_directories(out);
   io::write_file_atomically(out / "montecarlo.json", summary_json(summary));
   io::write_file_atomically(out / "draws.csv", draws_csv(summary));
+  if (plot) draw_figures(out, {rmse_distribution_plot(summary, summary.scenario_name, "")});
   print_summary(summary);
   std::cout << "results in " << out.string() << "\n";
 }
@@ -116,7 +121,7 @@ int run_montecarlo(const MonteCarloCliOptions& o) {
                              partial.shard_count, partial.results.size(), partial.draws, file.string());
     return kOk;
   }
-  write_summary(out, summarise(partial));
+  write_summary(out, summarise(partial), o.plot);
   return kOk;
 }
 
@@ -132,7 +137,7 @@ int run_merge(const MergeCliOptions& o) {
   const MonteCarloSummary summary = summarise(merge_partials(partials));
   write_summary(o.out.empty() ? std::filesystem::path("results") / (summary.scenario_name + "-montecarlo")
                               : std::filesystem::path(o.out),
-                summary);
+                summary, o.plot);
   return kOk;
 }
 
@@ -154,6 +159,7 @@ void add_montecarlo_commands(CLI::App& app) {
   cmd->add_option("--out", mc->out, "Output folder (default: results/<scenario name>-montecarlo)");
   cmd->add_option("--set", mc->sets,
                   "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
+  add_plot_option(*cmd, mc->plot);
   cmd->callback([mc]() { throw CLI::RuntimeError(run_montecarlo(*mc)); });
 
   auto merge = std::make_shared<MergeCliOptions>();
@@ -161,6 +167,7 @@ void add_montecarlo_commands(CLI::App& app) {
       app.add_subcommand("merge", "Combine the partial-I-of-K.json files of every shard into one summary");
   m->add_option("partials", merge->partials, "The partial result files of shards 0 .. K-1")->required();
   m->add_option("--out", merge->out, "Output folder (default: results/<scenario name>-montecarlo)");
+  add_plot_option(*m, merge->plot);
   m->callback([merge]() { throw CLI::RuntimeError(run_merge(*merge)); });
 }
 

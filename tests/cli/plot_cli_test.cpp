@@ -1,4 +1,4 @@
-// `afmpc run` draws its figures into the output folder
+// `afmpc run` and `afmpc montecarlo` / `merge` draw their figures into the output folder
 // (issue 13): on by default when gnuplot is installed, never with --no-plot, and without
 // gnuplot one line on stderr and the run carries on.
 #include <gtest/gtest.h>
@@ -65,6 +65,9 @@ class PlotCli : public ::testing::Test {
 
 const std::string kRun = "run " + (kScenarios / "e2_tracking.yaml").string() +
                          " --set duration_s=2 --controller pid --controller do-afmpc";
+const std::string kMonteCarlo = "montecarlo " + (kScenarios / "e4_uncertainty_montecarlo.yaml").string() +
+                                " --set duration_s=2 --draws 2";
+
 TEST_F(PlotCli, RunDrawsEveryFigureByDefaultAndNoneWithNoPlot) {
   ASSERT_EQ(run(kRun + " --no-plot --out quiet"), 0) << err_;
   EXPECT_EQ(err_, "");
@@ -90,6 +93,28 @@ TEST_F(PlotCli, WithoutGnuplotSaysSoOnceAndCarriesOn) {
   EXPECT_EQ(err_, kNoGnuplot);
   EXPECT_TRUE(files(dir_ / "run", ".svg").empty());
   EXPECT_TRUE(fs::exists(dir_ / "run" / "metrics.json"));
+  ASSERT_EQ(run(kMonteCarlo + " --out mc", "PATH=/nonexistent"), 0) << err_;
+  EXPECT_EQ(err_, kNoGnuplot);
+  EXPECT_TRUE(fs::exists(dir_ / "mc" / "montecarlo.json"));
+  EXPECT_TRUE(files(dir_ / "mc", ".svg").empty());
+}
+
+TEST_F(PlotCli, MonteCarloAndMergeDrawTheRmseDistribution) {
+  ASSERT_EQ(run(kMonteCarlo + " --no-plot --out quiet"), 0) << err_;
+  EXPECT_TRUE(files(dir_ / "quiet", ".svg").empty());
+  if (!gnuplot_installed()) GTEST_SKIP() << "gnuplot is not installed: no figure can be drawn here";
+  ASSERT_EQ(run(kMonteCarlo + " --out mc"), 0) << err_;
+  EXPECT_EQ(err_, "");
+  EXPECT_EQ(files(dir_ / "mc", ".svg"), std::set<std::string>{"rmse_distribution.svg"});
+  EXPECT_NE(read_text(dir_ / "mc" / "rmse_distribution.svg").find("</svg>"), std::string::npos);
+  // Shards draw nothing; their merge draws the figure of the whole campaign.
+  ASSERT_EQ(run(kMonteCarlo + " --shard 0/2 --out shards"), 0) << err_;
+  ASSERT_EQ(run(kMonteCarlo + " --shard 1/2 --out shards"), 0) << err_;
+  EXPECT_TRUE(files(dir_ / "shards", ".svg").empty());
+  ASSERT_EQ(run("merge shards/partial-0-of-2.json shards/partial-1-of-2.json --out merged"), 0) << err_;
+  EXPECT_EQ(read_text(dir_ / "merged" / "rmse_distribution.gp"),
+            read_text(dir_ / "mc" / "rmse_distribution.gp"));
+  EXPECT_EQ(files(dir_ / "merged", ".svg"), std::set<std::string>{"rmse_distribution.svg"});
 }
 
 }  // namespace
