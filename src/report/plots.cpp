@@ -127,7 +127,8 @@ PlotScript torques(const FigureSet& f) {
     const bool zoom = peak < 0.3 * b;
     const double range = zoom ? std::max(1.2 * peak, kTorqueFloorOfBound * b) : 1.15 * b;
     const std::string title =
-        zoom ? fmt::format("{} (bound ±{:.3g} N m, beyond this scale)", kChannels[c], b) : kChannels[c];
+        fmt::format("{} ({} ±{:.3g} N m{})", kChannels[c], zoom ? "bound" : "red: bound", b,
+                    zoom ? ", beyond this scale" : "");
     s += layout.panel(c, title, fmt::format("u{} [N m]", kSubscripts[c]), c == 0);
     s += fmt::format("set yrange [{:.6g}:{:.6g}]\n", -range, range);
     std::vector<Curve> curves;
@@ -158,9 +159,15 @@ bool has_disturbance_estimate(const io::RunRecord& run) {
 
 PlotScript horizon(const FigureSet& f, const std::vector<std::size_t>& adaptive) {
   const std::string svg = f.path("horizon.svg");
-  FigureLayout layout = f.layout(1);
+  const FigureLayout layout = f.layout(1);
+  int longest = 1;
+  for (const std::size_t i : adaptive) {
+    for (const TrajectorySample& k : f.runs[i].trajectory.samples)
+      longest = std::max(longest, k.diagnostics.horizon);
+  }
   std::string s = layout.preamble(svg, f.title + ": prediction horizon");
-  s += layout.panel(0, "", "Nₚ [samples]", true) + "set yrange [0:*]\n";
+  // Headroom above the longest horizon: a curve at the maximum stays off the border.
+  s += layout.panel(0, "", "Nₚ [samples]", true) + fmt::format("set yrange [0:{}]\n", longest + 2);
   std::vector<Curve> curves;
   for (const std::size_t i : adaptive) {
     curves.push_back({f.csv(i), f.column("t_s") + ":" + f.column("Np"), "steps", f.styles[i].spec(),
