@@ -1,7 +1,9 @@
 #include "afmpc/sim/signal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace afmpc {
 
@@ -13,6 +15,41 @@ double SignalTerm::evaluate(double t) const {
       return t >= time_s ? value : before;
     case Kind::sine:
       return amplitude * std::sin(2.0 * std::numbers::pi * frequency_hz * t + phase_rad) + offset;
+  }
+  return 0.0;
+}
+
+namespace {
+
+/// The largest and smallest sin(x) over x0 <= x <= x1.
+std::pair<double, double> sine_extremes(double x0, double x1) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  const auto reaches = [&](double peak) {  // some peak + 2 pi k lies in [x0, x1]
+    const double k = std::ceil((x0 - peak) / kTwoPi);
+    return peak + kTwoPi * k <= x1;
+  };
+  if (!(x1 - x0 < kTwoPi)) return {1.0, -1.0};
+  const double high = reaches(std::numbers::pi / 2.0) ? 1.0 : std::max(std::sin(x0), std::sin(x1));
+  const double low = reaches(-std::numbers::pi / 2.0) ? -1.0 : std::min(std::sin(x0), std::sin(x1));
+  return {high, low};
+}
+
+}  // namespace
+
+double SignalTerm::largest_magnitude(double t0, double t1) const {
+  switch (kind) {
+    case Kind::constant:
+      return std::abs(value);
+    case Kind::step: {
+      const double after = time_s <= t1 ? std::abs(value) : 0.0;
+      const double earlier = time_s > t0 ? std::abs(before) : 0.0;
+      return std::max(after, earlier);
+    }
+    case Kind::sine: {
+      const double w = 2.0 * std::numbers::pi * frequency_hz;
+      const auto [high, low] = sine_extremes(w * t0 + phase_rad, w * t1 + phase_rad);
+      return std::max(std::abs(amplitude * high + offset), std::abs(amplitude * low + offset));
+    }
   }
   return 0.0;
 }
@@ -46,6 +83,12 @@ SignalTerm SignalTerm::sine_term(double amplitude, double frequency_hz, double p
 double ScalarSignal::evaluate(double t) const {
   double sum = 0.0;
   for (const SignalTerm& term : terms) sum += term.evaluate(t);
+  return sum;
+}
+
+double ScalarSignal::magnitude_bound(double t0, double t1) const {
+  double sum = 0.0;
+  for (const SignalTerm& term : terms) sum += term.largest_magnitude(t0, t1);
   return sum;
 }
 

@@ -20,6 +20,9 @@ struct SignalTerm {
   double offset = 0.0;        ///< sine
 
   [[nodiscard]] double evaluate(double t) const;
+  /// The largest |s(t)| over t0 <= t <= t1 (exact: a step counts `before` only when it switches
+  /// after t0 and `value` only when it switches by t1; a sine's extremes inside the interval).
+  [[nodiscard]] double largest_magnitude(double t0, double t1) const;
 
   /// s = value.
   static SignalTerm constant_term(double value);
@@ -34,6 +37,9 @@ struct SignalTerm {
 struct ScalarSignal {
   std::vector<SignalTerm> terms;
   [[nodiscard]] double evaluate(double t) const;
+  /// A bound of |s(t)| over t0 <= t <= t1: the sum of its terms' largest magnitudes (exact for one
+  /// term; for several, what they reach if their extremes coincide).
+  [[nodiscard]] double magnitude_bound(double t0, double t1) const;
 };
 
 /// Three channels: (phi, theta, psi) for references [rad], (u1, u2, u3) for torques [N m].
