@@ -465,7 +465,12 @@ void validate_with_locations(const ParsedScenario& parsed, const Field& root) {
   try {
     parsed.scenario.validate();
   } catch (const ParameterError& e) {
-    const std::vector<std::string> parts = split_key(e.field());
+    std::vector<std::string> parts = split_key(e.field());
+    // reference.theta... of a signal written as `all:` is at reference.all.
+    if (parts.size() >= 2 && (parts[0] == "reference" || parts[0] == "disturbance") &&
+        root.child(parts[0]).child("all").defined()) {
+      parts[1] = "all";
+    }
     // controllers[i].{pid,mpc}.rest: look the rest up in that controller's layered settings.
     if (parts.size() >= 3 && parts[0] == "controllers" && parts[1].front() == '[') {
       const std::size_t index = std::stoul(parts[1].substr(1, parts[1].size() - 2));

@@ -1,26 +1,39 @@
 #include "afmpc/sim/monte_carlo.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
 #include "afmpc/model/parameter_error.hpp"
+#include "afmpc/sim/ranges.hpp"
 #include "afmpc/sim/scenario.hpp"
 
 namespace afmpc {
 namespace {
 
-void validate_range(const std::string& name, const UniformRange& r, bool positive) {
+/// min and max finite, min <= max, and both within [lo, hi] (`allowed` says it in words; a
+/// scale factor that is not > 0 says that).
+void validate_range(const std::string& name, const UniformRange& r, double lo, double hi,
+                    const std::string& allowed) {
   if (!std::isfinite(r.min)) throw ParameterError(name + ".min", "finite", "got " + format_number(r.min));
   if (!std::isfinite(r.max)) throw ParameterError(name + ".max", "finite", "got " + format_number(r.max));
-  if (positive && r.min <= 0.0) {
+  if (lo > 0.0 && r.min <= 0.0) {
     throw ParameterError(name + ".min", "> 0 (a scale factor)", "got " + format_number(r.min));
   }
+  if (!(r.min >= lo && r.min <= hi))
+    throw ParameterError(name + ".min", allowed, "got " + format_number(r.min));
   if (r.max < r.min) {
     throw ParameterError(name + ".max", ">= min (" + format_number(r.min) + ")",
                          "got " + format_number(r.max));
   }
+  if (!(r.max <= hi)) throw ParameterError(name + ".max", allowed, "got " + format_number(r.max));
 }
+
+// A plant scale beyond [1/100, 100] is another vehicle, not an uncertainty of this one.
+constexpr double kSmallestScale = 0.01;
+constexpr double kLargestScale = 100.0;
+const char* const kScaleAllowed = "in [0.01, 100] (a scale factor; beyond it is another vehicle)";
 
 double in_range(double u, double min, double max) { return min + u * (max - min); }
 
@@ -35,31 +48,27 @@ void MonteCarloConfig::validate() const {
   if (draws < 0 || draws > kMaxDraws) {
     throw ParameterError("draws", "1 .. 10000000", "got " + std::to_string(draws));
   }
-  if (inertia_scale) validate_range("inertia_scale", *inertia_scale, true);
-  if (mass_scale) validate_range("mass_scale", *mass_scale, true);
-  if (disturbance_amplitude_scale)
-    validate_range("disturbance_amplitude_scale", *disturbance_amplitude_scale, true);
-  if (disturbance_phase_rad) validate_range("disturbance_phase_rad", *disturbance_phase_rad, false);
+  if (inertia_scale)
+    validate_range("inertia_scale", *inertia_scale, kSmallestScale, kLargestScale, kScaleAllowed);
+  if (mass_scale) validate_range("mass_scale", *mass_scale, kSmallestScale, kLargestScale, kScaleAllowed);
+  if (disturbance_amplitude_scale) {
+    validate_range("disturbance_amplitude_scale", *disturbance_amplitude_scale,
+                   std::numeric_limits<double>::min(), kLargestScale, "in (0, 100] (a scale factor)");
+  }
+  if (disturbance_phase_rad) {
+    validate_range("disturbance_phase_rad", *disturbance_phase_rad, -ranges::kPhaseLimit, ranges::kPhaseLimit,
+                   "in [-2 pi, 2 pi] rad (a phase is defined modulo 2 pi)");
+  }
   if (initial_state) {
+    ranges::check_state("initial_state.min", initial_state->min);
+    ranges::check_state("initial_state.max", initial_state->max);
     for (int i = 0; i < kStateDim; ++i) {
-      const std::string entry = "entry " + std::to_string(i);
       const double lo = initial_state->min(i);
       const double hi = initial_state->max(i);
-      if (!std::isfinite(lo))
-        throw ParameterError("initial_state.min", "finite numbers", entry + " is " + format_number(lo));
-      if (!std::isfinite(hi))
-        throw ParameterError("initial_state.max", "finite numbers", entry + " is " + format_number(hi));
       if (hi < lo) {
-        throw ParameterError("initial_state.max", ">= min in every entry",
-                             entry + " is " + format_number(hi) + " < " + format_number(lo));
-      }
-    }
-    const int th = state_index::kTheta;
-    for (const auto& [name, value] : {std::pair{"initial_state.min", initial_state->min(th)},
-                                      std::pair{"initial_state.max", initial_state->max(th)}}) {
-      if (std::abs(value) >= 1.5) {
-        throw ParameterError(name, "|theta| < 1.5 rad (the Euler-angle model is singular at pi/2)",
-                             "theta is " + format_number(value));
+        throw ParameterError(
+            "initial_state.max", ">= min in every entry",
+            "entry " + std::to_string(i) + " is " + format_number(hi) + " < " + format_number(lo));
       }
     }
   }

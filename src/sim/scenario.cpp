@@ -4,6 +4,9 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
+
+#include "afmpc/sim/ranges.hpp"
 
 namespace afmpc {
 namespace {
@@ -14,24 +17,100 @@ void require_positive(const char* field, double value) {
   }
 }
 
+/// value = n step for an integer n >= 1 (relative slack 1e-9, as integer_multiple of the plant).
 bool is_multiple(double value, double step) {
   const double ratio = value / step;
-  return std::abs(ratio - std::round(ratio)) <= 1e-9 * std::max(1.0, ratio);
+  const double n = std::round(ratio);
+  return n >= 1.0 && std::abs(ratio - n) <= 1e-9 * std::max(1.0, ratio);
 }
 
-void validate_signal(const VectorSignal& signal, const std::string& name,
-                     const char* const channel_names[3]) {
+void validate_timing(const Scenario& s) {
+  require_positive("sample_time_s", s.sample_time_s);
+  require_positive("duration_s", s.duration_s);
+  require_positive("integration_step_s", s.integration_step_s);
+  if (s.sample_time_s < ranges::kMinSampleTime || s.sample_time_s > ranges::kMaxSampleTime) {
+    throw ParameterError("sample_time_s", "in [1e-4, 1] s (10 kHz to 1 Hz: an attitude loop's sample time)",
+                         "got " + format_number(s.sample_time_s));
+  }
+  // Below 1 us the plant integration of even a short run takes hours (1e-300 never finishes).
+  if (s.integration_step_s < ranges::kMinIntegrationStep) {
+    throw ParameterError("integration_step_s", ">= 1e-6 s", "got " + format_number(s.integration_step_s));
+  }
+  if (s.integration_step_s > s.sample_time_s || !is_multiple(s.sample_time_s, s.integration_step_s)) {
+    throw ParameterError("integration_step_s",
+                         "<= sample_time_s (" + format_number(s.sample_time_s) + ") and dividing it exactly",
+                         "got " + format_number(s.integration_step_s));
+  }
+  if (!is_multiple(s.duration_s, s.sample_time_s)) {
+    throw ParameterError("duration_s", "a multiple of sample_time_s (" + format_number(s.sample_time_s) + ")",
+                         "got " + format_number(s.duration_s));
+  }
+  if (s.duration_s / s.sample_time_s > ranges::kMaxSamples) {
+    throw ParameterError("duration_s", "<= 1e7 samples",
+                         "got " + format_number(s.duration_s / s.sample_time_s) + " samples");
+  }
+}
+
+/// Every term's numbers; reference channels within their attitude limits over every time a
+/// controller sees them (the run and the longest preview beyond its end); torques <= 1e6 N m.
+void validate_signals(const Scenario& s) {
+  static const char* const angle_names[3] = {"phi", "theta", "psi"};
+  static const char* const torque_names[3] = {"u1", "u2", "u3"};
+  int longest_preview = 1;
+  for (const ControllerSpec& c : s.controllers) {
+    if (c.kind != ControllerKind::pid) longest_preview = std::max(longest_preview, c.mpc.horizon.capacity());
+  }
+  const double seen_until = s.duration_s + longest_preview * s.sample_time_s;
   for (int c = 0; c < 3; ++c) {
-    const auto& terms = signal.channels[c].terms;
-    for (std::size_t i = 0; i < terms.size(); ++i) {
-      const SignalTerm& t = terms[i];
-      const std::string field = name + "." + channel_names[c] + "[" + std::to_string(i) + "]";
-      for (double v : {t.value, t.before, t.time_s, t.amplitude, t.frequency_hz, t.phase_rad, t.offset}) {
-        if (!std::isfinite(v)) throw ParameterError(field, "finite numbers", "got " + format_number(v));
-      }
-      if (t.kind == SignalTerm::Kind::sine && t.frequency_hz < 0.0) {
-        throw ParameterError(field + ".sine.frequency_hz", ">= 0", "got " + format_number(t.frequency_hz));
-      }
+    const std::string field = std::string("reference.") + angle_names[c];
+    ranges::check_terms(field, s.reference.channels[c], 0.5 / s.sample_time_s);
+    ranges::check_reference(field, c, s.reference.channels[c], 0.0, seen_until);
+  }
+  for (int c = 0; c < 3; ++c) {
+    const std::string field = std::string("disturbance.") + torque_names[c];
+    ranges::check_terms(field, s.disturbance.channels[c], 0.5 / s.integration_step_s);
+    const double bound = s.disturbance.channels[c].magnitude_bound(0.0, s.duration_s);
+    if (!(bound <= ranges::kTorqueLimit)) {
+      throw ParameterError(field, "|d(t)| <= 1e6 N m, like every SI value of the model",
+                           "can reach " + format_number(bound));
+    }
+  }
+}
+
+/// A Monte Carlo draw scales the plant and the disturbance: the scales' ends must keep both valid.
+void check_scaled_plant(const Scenario& s, const std::string& range_name, const UniformRange& r,
+                        bool inertia) {
+  for (const auto& [end, scale] : {std::pair{".min", r.min}, std::pair{".max", r.max}}) {
+    QuadrotorParams p = s.plant;
+    if (inertia) {
+      p.inertia_xx *= scale;
+      p.inertia_yy *= scale;
+      p.inertia_zz *= scale;
+    } else {
+      p.mass_kg *= scale;
+    }
+    try {
+      p.validate();
+    } catch (const ParameterError& e) {
+      throw ParameterError("monte_carlo." + range_name + end,
+                           e.allowed() + " for every drawn plant." + e.field(),
+                           e.detail() + " for plant." + e.field() + " x " + format_number(scale));
+    }
+  }
+}
+
+void validate_monte_carlo_effects(const Scenario& s) {
+  const MonteCarloConfig& mc = s.monte_carlo;
+  if (mc.inertia_scale) check_scaled_plant(s, "inertia_scale", *mc.inertia_scale, true);
+  if (mc.mass_scale) check_scaled_plant(s, "mass_scale", *mc.mass_scale, false);
+  if (!mc.disturbance_amplitude_scale) return;
+  const double scale = mc.disturbance_amplitude_scale->max;
+  for (const ScalarSignal& channel : s.disturbance.channels) {
+    const double bound = channel.magnitude_bound(0.0, s.duration_s) * scale;
+    if (!(bound <= ranges::kTorqueLimit)) {
+      throw ParameterError(
+          "monte_carlo.disturbance_amplitude_scale.max", "|d(t)| <= 1e6 N m for every drawn disturbance",
+          "the disturbance x " + format_number(scale) + " can reach " + format_number(bound));
     }
   }
 }
@@ -64,26 +143,7 @@ MpcConfig mpc_preset(ControllerKind kind) {
 }
 
 void Scenario::validate() const {
-  require_positive("sample_time_s", sample_time_s);
-  require_positive("duration_s", duration_s);
-  require_positive("integration_step_s", integration_step_s);
-  // Below 1 us the plant integration of even a short run takes hours (1e-300 never finishes).
-  if (integration_step_s < 1e-6) {
-    throw ParameterError("integration_step_s", ">= 1e-6 s", "got " + format_number(integration_step_s));
-  }
-  if (integration_step_s > sample_time_s || !is_multiple(sample_time_s, integration_step_s)) {
-    throw ParameterError("integration_step_s",
-                         "<= sample_time_s (" + format_number(sample_time_s) + ") and dividing it exactly",
-                         "got " + format_number(integration_step_s));
-  }
-  if (!is_multiple(duration_s, sample_time_s)) {
-    throw ParameterError("duration_s", "a multiple of sample_time_s (" + format_number(sample_time_s) + ")",
-                         "got " + format_number(duration_s));
-  }
-  if (duration_s / sample_time_s > 1e7) {
-    throw ParameterError("duration_s", "<= 1e7 samples",
-                         "got " + format_number(duration_s / sample_time_s) + " samples");
-  }
+  validate_timing(*this);
   try {
     nominal.validate();
   } catch (const ParameterError& e) {
@@ -94,25 +154,12 @@ void Scenario::validate() const {
   } catch (const ParameterError& e) {
     throw e.nested_in("plant");
   }
-  for (int i = 0; i < kStateDim; ++i) {
-    if (!std::isfinite(initial_state(i))) {
-      throw ParameterError("initial_state", "finite numbers",
-                           "entry " + std::to_string(i) + " is " + format_number(initial_state(i)));
-    }
-  }
-  if (std::abs(initial_state(state_index::kTheta)) >= 1.5) {
-    throw ParameterError("initial_state", "|theta| < 1.5 rad (the Euler-angle model is singular at pi/2)",
-                         "theta is " + format_number(initial_state(state_index::kTheta)));
-  }
+  ranges::check_state("initial_state", initial_state);
   try {
     monte_carlo.validate();
   } catch (const ParameterError& e) {
     throw e.nested_in("monte_carlo");
   }
-  static const char* const angle_names[3] = {"phi", "theta", "psi"};
-  static const char* const torque_names[3] = {"u1", "u2", "u3"};
-  validate_signal(reference, "reference", angle_names);
-  validate_signal(disturbance, "disturbance", torque_names);
   if (controllers.empty())
     throw ParameterError("controllers", "at least one controller", "the list is empty");
   std::set<std::string> labels;
@@ -133,6 +180,8 @@ void Scenario::validate() const {
       throw e.nested_in(prefix + (c.kind == ControllerKind::pid ? ".pid" : ".mpc"));
     }
   }
+  validate_signals(*this);
+  validate_monte_carlo_effects(*this);
 }
 
 std::vector<const ControllerSpec*> Scenario::select_controllers(

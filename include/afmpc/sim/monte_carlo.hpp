@@ -40,11 +40,11 @@ struct StateRange {
 struct MonteCarloConfig {
   static constexpr long kMaxDraws = 10'000'000;
   long draws = 0;  ///< number of draws, 1 .. 1e7; 0 = not given in the file (the CLI must give --draws)
-  /// Plant inertia: Jxx, Jyy, Jzz each multiplied by its own draw in [min, max] (> 0). The
+  /// Plant inertia: Jxx, Jyy, Jzz each multiplied by its own draw in [min, max] (in [0.01, 100]). The
   /// controllers keep the nominal values.
   std::optional<UniformRange> inertia_scale;
-  std::optional<UniformRange> mass_scale;  ///< plant mass multiplied by a draw in [min, max] (> 0)
-  /// The whole disturbance signal multiplied by a draw in [min, max] (> 0): every constant's
+  std::optional<UniformRange> mass_scale;  ///< plant mass multiplied by a draw in [min, max] (in [0.01, 100])
+  /// The whole disturbance signal multiplied by a draw in [min, max] (in (0, 100]): every constant's
   /// value, step's value and before, sine's amplitude and offset.
   std::optional<UniformRange> disturbance_amplitude_scale;
   std::optional<UniformRange> disturbance_phase_rad;  ///< added to every sine term's phase [rad]
@@ -53,7 +53,8 @@ struct MonteCarloConfig {
   /// True when nothing is set (no draw count, no range): the scenario has no Monte Carlo block.
   [[nodiscard]] bool empty() const;
   /// Throws ParameterError with the field relative to the block: "draws", "inertia_scale.min",
-  /// "initial_state.max" (finite, min <= max, scales > 0, |theta| < 1.5 rad for the state).
+  /// "initial_state.max" (finite, min <= max, plant scales in [0.01, 100], the disturbance scale in
+  /// (0, 100], phases in [-2 pi, 2 pi], the state within ranges::check_state).
   void validate() const;
 };
 

@@ -50,7 +50,10 @@ struct Scenario {
   std::vector<ControllerSpec> controllers;
   MonteCarloConfig monte_carlo;  ///< what a `afmpc montecarlo` campaign varies (empty: nothing set)
 
-  /// Throws ParameterError with the dotted field path (e.g. "controllers[2].mpc.horizon.minimum").
+  /// Throws ParameterError with the dotted field path (e.g. "controllers[2].mpc.horizon.minimum")
+  /// for any value outside its range (docs/scenario-format.md; the scenario's own ranges are in
+  /// sim/ranges.hpp), including a reference that can leave the attitude limits and Monte Carlo
+  /// scales that would draw an invalid plant. Building the controllers is check_buildable().
   void validate() const;
   /// The controller with this label, or nullptr.
   [[nodiscard]] const ControllerSpec* find_controller(const std::string& label) const;
