@@ -35,6 +35,11 @@ void FuzzyModelConfig::validate() const {
   if (!std::isfinite(sigma_rad) || sigma_rad <= 0.0) {
     throw ParameterError("sigma_rad", "> 0 and finite", "got " + format_number(sigma_rad));
   }
+  // Below 1 mrad the blend is a hard switch and 1/(2 sigma^2) overflows for tiny widths (NaN
+  // memberships); above 10 rad every membership over |angle| < pi/2 is within 5 % of the others.
+  if (sigma_rad < 1e-3 || sigma_rad > 10.0) {
+    throw ParameterError("sigma_rad", "in [0.001, 10] rad", "got " + format_number(sigma_rad));
+  }
   if (discretisation != Discretisation::zoh && discretisation != Discretisation::euler) {
     throw ParameterError("discretisation", "zoh or euler", "got an unknown enumerator");
   }

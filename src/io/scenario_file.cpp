@@ -190,7 +190,7 @@ void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
              : rule == "adaptive" ? HorizonRule::adaptive
                                   : HorizonRule::adaptive_unbounded;
   }
-  constexpr int kLargest = 100000;
+  constexpr int kLargest = 10000;  // HorizonConfig's largest Np (storage is O(Np))
   f.read_int("initial", h.initial, 1, kLargest);
   f.read_int("minimum", h.minimum, 1, kLargest);
   f.read_int("maximum", h.maximum, 1, kLargest);
@@ -220,7 +220,7 @@ void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_l
   if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
   if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
   if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
-  f.read_int("control_horizon", m.control_horizon, 1, 1000);
+  f.read_int("control_horizon", m.control_horizon, 1, kMaxControlHorizon);
   f.read_number("rate_limit_fraction", m.rate_limit_fraction);
   f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
   f.read_number("fault_hold_s", m.fault_hold_s);

@@ -10,6 +10,10 @@ namespace {
 // No parameter of a vehicle this model describes comes near 1e6 in SI units; beyond it the
 // derived quantities (k_T l omega^2 torque bounds, PID gains ~ J/ts^3) overflow to Inf.
 constexpr double kLargestParameter = 1e6;
+// The smallest coefficient of a real vehicle is a micro quadrotor's k_D (about 7e-10 N m s^2 for a
+// 27 g one, J about 1.4e-5 kg m^2); 1e-12 stays well below it, and values near 1e-300 make the
+// 1/J of the designs overflow (a singular steady-state gain).
+constexpr double kSmallestParameter = 1e-12;
 
 void require_positive(const char* field, double value) {
   if (!std::isfinite(value) || value <= 0.0) {
@@ -17,6 +21,8 @@ void require_positive(const char* field, double value) {
   }
   if (value > kLargestParameter)
     throw ParameterError(field, "<= 1e6 [SI units]", "got " + format_number(value));
+  if (value < kSmallestParameter)
+    throw ParameterError(field, ">= 1e-12 [SI units]", "got " + format_number(value));
 }
 
 }  // namespace

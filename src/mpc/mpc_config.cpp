@@ -8,6 +8,32 @@
 #include "afmpc/mpc/condenser.hpp"
 
 namespace afmpc {
+namespace {
+
+// Only the ratios of the weights matter (scaling all of them scales the cost). With every
+// weight in [1e-6, 1e6] they stay within 1e12, where the design (the unconstrained feedback and
+// the steady-state gain K_d of paper §2) is solvable in double precision; it fails from about
+// 1e15 (output weight 1e-6 against input weight 1e9).
+constexpr double kSmallestWeight = 1e-6;
+constexpr double kLargestWeight = 1e6;
+
+/// output_weight: in [1e-6, 1e6] (a channel without weight is not controlled and has no steady
+/// state); input and move weights: 0 (off) or in [1e-6, 1e6].
+void validate_weights(const char* field, const Eigen::Vector3d& w, bool zero_allowed) {
+  for (int i = 0; i < 3; ++i) {
+    const double v = w(i);
+    if (zero_allowed && v == 0.0) continue;
+    if (!(v >= kSmallestWeight && v <= kLargestWeight)) {
+      throw ParameterError(std::string(field) + "[" + std::to_string(i) + "]",
+                           zero_allowed ? "0 or in [1e-6, 1e6] (weight ratios beyond 1e12 defeat the design)"
+                                        : "in [1e-6, 1e6] (weight ratios beyond 1e12 defeat the design)",
+                           "got " + format_number(v));
+    }
+  }
+}
+
+}  // namespace
+
 void MpcConfig::validate() const {
   try {
     fuzzy.validate();
@@ -19,6 +45,12 @@ void MpcConfig::validate() const {
   } catch (const ParameterError& e) {
     throw e.nested_in("horizon");
   }
+  // The threshold compares the norm of the attitude error: with references within |phi|, |psi|
+  // <= pi and |theta| < 1.5 it stays below 10 rad, so a larger threshold would never be crossed.
+  if (horizon.threshold_rad > 10.0) {
+    throw ParameterError("horizon.threshold_rad", "in (0, 10] rad (above, no attitude error crosses it)",
+                         "got " + format_number(horizon.threshold_rad));
+  }
   if (observer) {
     try {
       observer->validate();
@@ -26,6 +58,9 @@ void MpcConfig::validate() const {
       throw e.nested_in("observer");
     }
   }
+  validate_weights("output_weight", output_weight, false);
+  validate_weights("input_weight", input_weight, true);
+  validate_weights("move_weight", move_weight, true);
   // Weights and Nc, with the condenser's rules (field names are the same as here).
   CondenserConfig condenser = CondenserConfig::from(*this);
   try {

@@ -125,7 +125,7 @@ const std::vector<BadInput>& table() {
       {"Np initial outside [min, max]", kMpcHead + "mpc: {horizon: {initial: 30}}\n",
        "bad.yaml:4:26: mpc.horizon.initial: got 30 (allowed: within [3, 20]) (controller 'do-afmpc')"},
       {"Nc = 0", kMpcHead + "mpc: {control_horizon: 0}\n",
-       "bad.yaml:4:24: mpc.control_horizon: out of range: got 0 (allowed: 1 .. 1000)"},
+       "bad.yaml:4:24: mpc.control_horizon: out of range: got 0 (allowed: 1 .. 16)"},
       {"sigma = 0", kMpcHead + "mpc: {fuzzy: {sigma_rad: 0}}\n",
        "bad.yaml:4:26: mpc.fuzzy.sigma_rad: got 0 (allowed: > 0 and finite) (controller 'do-afmpc')"},
       {"sigma < 0", kMpcHead + "mpc: {fuzzy: {sigma_rad: -0.1}}\n",

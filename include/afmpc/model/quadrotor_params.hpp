@@ -22,7 +22,8 @@ struct QuadrotorParams {
 
   /// Throws ParameterError naming the field and its allowed range when a value is invalid:
   /// every value finite; mass, arm length, k_T, k_D, inertias and g > 0; 0 < omega_min < omega_max;
-  /// every value <= 1e6 in SI units (beyond it the torque bounds and PID gains overflow).
+  /// every value in [1e-12, 1e6] in SI units (beyond 1e6 the torque bounds and PID gains
+  /// overflow; below 1e-12 is smaller than any vehicle's coefficient and defeats the designs).
   /// The rigid-body triangle inequality of the inertias is deliberately not required: the E4
   /// corner of docs/experiments.md violates it (docs/paper-notes.md).
   void validate() const;
