@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "afmpc/sim/controller_factory.hpp"
 #include "yaml_field.hpp"
 
 namespace afmpc::io {
@@ -464,6 +465,7 @@ ParsedScenario parse_root(const Field& root) {
 void validate_with_locations(const ParsedScenario& parsed, const Field& root) {
   try {
     parsed.scenario.validate();
+    check_buildable(parsed.scenario);  // a design that fails numerically fails here, at its key
   } catch (const ParameterError& e) {
     std::vector<std::string> parts = split_key(e.field());
     // reference.theta... of a signal written as `all:` is at reference.all.
@@ -476,6 +478,8 @@ void validate_with_locations(const ParsedScenario& parsed, const Field& root) {
       const std::size_t index = std::stoul(parts[1].substr(1, parts[1].size() - 2));
       const std::string suffix = " (controller '" + parsed.scenario.controllers[index].label + "')";
       if (parts[2] == "label") raise_at(root, parts, 0, e, "");
+      // Settings all defaults (no pid/mpc block anywhere): at the entry, as a default value.
+      if (!parsed.controller_fields[index].defined()) raise_at(root, parts, 0, e, suffix);
       raise_at(parsed.controller_fields[index], parts, 3, e, suffix);
     }
     // plant.* falls back to nominal.* when the plant block does not set the value.

@@ -13,7 +13,16 @@ namespace afmpc {
 ClosedLoopSetup closed_loop_setup(const Scenario& scenario);
 
 /// The controller of `spec`, designed on the scenario's nominal parameters and ts.
-/// Throws ParameterError for settings the controller rejects.
+/// Throws ParameterError for settings the controller rejects (its struct's field names), and
+/// ParameterError("mpc" or "pid", <what the design depends on>, "the controller design failed: ...")
+/// when the design fails numerically on settings each within range: a singular matrix, a failed
+/// factorisation, a non-finite gain, model or bound.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Scenario& scenario);
+
+/// Builds the closed-loop set-up, the plant and every controller of a validated scenario once, as
+/// a run would (nothing is simulated), so that whatever fails to build fails at load. Throws
+/// ParameterError with the scenario's key path: "controllers[i].mpc" (or ".pid") for a failed
+/// design, "plant.<field>" for the plant.
+void check_buildable(const Scenario& scenario);
 
 }  // namespace afmpc
