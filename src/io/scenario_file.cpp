@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "afmpc/sim/controller_factory.hpp"
 #include "yaml_field.hpp"
 
 namespace afmpc::io {
@@ -190,7 +191,7 @@ void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
              : rule == "adaptive" ? HorizonRule::adaptive
                                   : HorizonRule::adaptive_unbounded;
   }
-  constexpr int kLargest = 100000;
+  constexpr int kLargest = 10000;  // HorizonConfig's largest Np (storage is O(Np))
   f.read_int("initial", h.initial, 1, kLargest);
   f.read_int("minimum", h.minimum, 1, kLargest);
   f.read_int("maximum", h.maximum, 1, kLargest);
@@ -220,7 +221,7 @@ void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_l
   if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
   if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
   if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
-  f.read_int("control_horizon", m.control_horizon, 1, 1000);
+  f.read_int("control_horizon", m.control_horizon, 1, kMaxControlHorizon);
   f.read_number("rate_limit_fraction", m.rate_limit_fraction);
   f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
   f.read_number("fault_hold_s", m.fault_hold_s);
@@ -464,13 +465,21 @@ ParsedScenario parse_root(const Field& root) {
 void validate_with_locations(const ParsedScenario& parsed, const Field& root) {
   try {
     parsed.scenario.validate();
+    check_buildable(parsed.scenario);  // a design that fails numerically fails here, at its key
   } catch (const ParameterError& e) {
-    const std::vector<std::string> parts = split_key(e.field());
+    std::vector<std::string> parts = split_key(e.field());
+    // reference.theta... of a signal written as `all:` is at reference.all.
+    if (parts.size() >= 2 && (parts[0] == "reference" || parts[0] == "disturbance") &&
+        root.child(parts[0]).child("all").defined()) {
+      parts[1] = "all";
+    }
     // controllers[i].{pid,mpc}.rest: look the rest up in that controller's layered settings.
     if (parts.size() >= 3 && parts[0] == "controllers" && parts[1].front() == '[') {
       const std::size_t index = std::stoul(parts[1].substr(1, parts[1].size() - 2));
       const std::string suffix = " (controller '" + parsed.scenario.controllers[index].label + "')";
       if (parts[2] == "label") raise_at(root, parts, 0, e, "");
+      // Settings all defaults (no pid/mpc block anywhere): at the entry, as a default value.
+      if (!parsed.controller_fields[index].defined()) raise_at(root, parts, 0, e, suffix);
       raise_at(parsed.controller_fields[index], parts, 3, e, suffix);
     }
     // plant.* falls back to nominal.* when the plant block does not set the value.
