@@ -5,6 +5,9 @@ sample_time_s: 0.2
 duration_s: 12
 integration_step_s: 0.001
 initial_state: [0, 0, 0, 0, 0, 0]
+# The paper's E1 measures roll settling into a 0.05 rad band. No transient is cut from the RMSE:
+# the step response is what E1 is about.
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 0}
 reference:
   all: {step: {time_s: 0, value: 0.5}}
 controllers:

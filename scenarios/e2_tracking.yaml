@@ -5,6 +5,12 @@ sample_time_s: 0.2
 duration_s: 40
 integration_step_s: 0.001
 initial_state: [0, 0, 0, 0, 0, 0]
+# RMSE also from t = 2 s: theta's reference starts at 0.3 rad with the vehicle at rest, and that jump
+# dominates theta's whole-run RMSE (E2 do-afmpc: 0.0246 whole run, 0.0066 from 2 s). Every comparator's
+# start-up error has decayed by 2 s (the MPCs' within 0.4 s, PID's within 3 s): moving the cut to 4 s
+# or 10 s changes no comparator's RMSE by more than 5 %. The paper's figures are whole-run, and so is
+# the report's comparison with them.
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 2}
 reference:
   phi:   {sine: {amplitude: 0.3, frequency_hz: 0.1}}                              # 0.3 sin(0.2 pi t)
   theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)

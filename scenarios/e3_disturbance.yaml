@@ -5,6 +5,9 @@ sample_time_s: 0.2
 duration_s: 60
 integration_step_s: 0.001
 initial_state: [0, 0, 0, 0, 0, 0]
+# No start-up transient to cut: hover from rest and d(0) = 0 (the RMSE from 2 s is within 2 % of the
+# whole-run RMSE for every comparator), so the after-transient RMSE is the whole-run one.
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 0}
 reference:
   phi: 0
   theta: 0

@@ -10,6 +10,9 @@ duration_s: 40
 integration_step_s: 0.001
 seed: 20240504
 initial_state: [0, 0, 0, 0, 0, 0]
+# As in e4_uncertainty.yaml (for `afmpc run` of this file; the Monte Carlo tables give whole-run RMSE,
+# the paper's definition).
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 2}
 reference:
   phi:   {sine: {amplitude: 0.3, frequency_hz: 0.1}}                              # 0.3 sin(0.2 pi t)
   theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)

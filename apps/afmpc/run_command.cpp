@@ -49,17 +49,39 @@ class QpFileSink final : public QpSink {
   std::string error_;
 };
 
+/// Columns a UTF-8 string takes on a terminal (one per code point; the labels hold no wide characters).
+std::size_t display_width(const std::string& text) {
+  std::size_t n = 0;
+  for (const char c : text) n += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U ? 1 : 0;
+  return n;
+}
+
+/// One screen per run: whole-run RMSE (the paper's), the RMSE after the scenario's transient when it
+/// sets one, the settling time labelled with its channels and band, saturation and step time.
 void print_summary(const Scenario& scenario, const std::vector<io::RunRecord>& runs) {
+  const MetricsConfig& mc = scenario.metrics;
+  const bool tail = mc.transient_s > 0.0;
+  const std::string settle_header = "settle " + mc.settling.describe() + " [s]";
+  const std::size_t settle_width = display_width(settle_header);
   std::cout << fmt::format("{} ({} s, ts = {} s)\n", scenario.name, scenario.duration_s,
                            scenario.sample_time_s);
-  std::cout << fmt::format("{:<22} {:>10} {:>10} {:>10} {:>11} {:>8} {:>11}\n", "controller", "RMSE phi",
-                           "RMSE theta", "RMSE psi", "settle [s]", "sat [%]", "step [us]");
+  std::string groups = fmt::format("{:<22} {:>32}", "", "RMSE, whole run [rad]");
+  if (tail) groups += fmt::format(" {:>32}", fmt::format("RMSE, t >= {} s [rad]", mc.transient_s));
+  std::cout << groups << "\n";
+  std::string header = fmt::format("{:<22} {:>10} {:>10} {:>10}", "controller", "phi", "theta", "psi");
+  if (tail) header += fmt::format(" {:>10} {:>10} {:>10}", "phi", "theta", "psi");
+  std::cout << header
+            << fmt::format(" {:>{}} {:>8} {:>11}\n", settle_header, settle_width, "sat [%]", "step [us]");
   for (const io::RunRecord& run : runs) {
     const RunMetrics& m = run.metrics;
     const std::string settle = m.settling.settled ? fmt::format("{:.1f}", m.settling.time_s) : "never";
-    std::cout << fmt::format("{:<22} {:>10.4f} {:>10.4f} {:>10.4f} {:>11} {:>8.1f} {:>11.1f}\n",
-                             run.spec->label, m.rmse(0), m.rmse(1), m.rmse(2), settle,
-                             100.0 * m.saturation.any, m.step_time.median_s * 1e6);
+    std::string row =
+        fmt::format("{:<22} {:>10.4f} {:>10.4f} {:>10.4f}", run.spec->label, m.rmse(0), m.rmse(1), m.rmse(2));
+    const Output& t = m.rmse_after_transient;
+    if (tail) row += fmt::format(" {:>10.4f} {:>10.4f} {:>10.4f}", t(0), t(1), t(2));
+    std::cout << row
+              << fmt::format(" {:>{}} {:>8.1f} {:>11.1f}\n", settle, settle_width, 100.0 * m.saturation.any,
+                             m.step_time.median_s * 1e6);
   }
 }
 

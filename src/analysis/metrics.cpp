@@ -19,32 +19,52 @@ void require_samples(const Trajectory& trajectory) {
 
 Output tracking_error(const TrajectorySample& s) { return s.reference - output_of(s.x); }
 
+/// sqrt of the mean squared error over samples first .. N, summed in sample order (so the whole
+/// run, first = 0, gives the same bits whichever entry point computed it).
+Output rmse_from(const Trajectory& trajectory, std::size_t first) {
+  Output sum = Output::Zero();
+  for (std::size_t k = first; k < trajectory.size(); ++k) sum += tracking_error(trajectory[k]).cwiseAbs2();
+  return (sum / static_cast<double>(trajectory.size() - first)).cwiseSqrt();
+}
+
 }  // namespace
 
 Output rmse(const Trajectory& trajectory) {
   require_samples(trajectory);
-  Output sum = Output::Zero();
-  for (const TrajectorySample& s : trajectory.samples) sum += tracking_error(s).cwiseAbs2();
-  return (sum / static_cast<double>(trajectory.size())).cwiseSqrt();
+  return rmse_from(trajectory, 0);
 }
 
-void SettlingOptions::validate() const {
-  if (channel < 0 || channel >= kOutputDim) {
-    throw ParameterError("channel", "0, 1 or 2 (phi, theta, psi)", "got " + std::to_string(channel));
+Output rmse_after(const Trajectory& trajectory, double from_s) {
+  require_samples(trajectory);
+  if (!std::isfinite(from_s) || from_s < 0.0)
+    throw ParameterError("transient_s", ">= 0 and finite", "got " + format_number(from_s));
+  // Sample times are k ts in floating point: accept a sample a hair before from_s.
+  const double slack = 1e-9 * std::max(trajectory.sample_time_s, 1e-300);
+  std::size_t first = 0;
+  while (first < trajectory.size() && trajectory[first].t_s < from_s - slack) ++first;
+  if (first == trajectory.size()) {
+    throw ParameterError("transient_s",
+                         "<= the run's last sample time " + format_number(trajectory.samples.back().t_s),
+                         "got " + format_number(from_s));
   }
-  if (!std::isfinite(tolerance_rad) || tolerance_rad < 0.0) {
-    throw ParameterError("tolerance_rad", ">= 0 and finite", "got " + format_number(tolerance_rad));
-  }
+  return rmse_from(trajectory, first);
 }
 
 SettlingTime settling_time(const Trajectory& trajectory, const SettlingOptions& options) {
   require_samples(trajectory);
   options.validate();
-  // Walk back from the end while the samples are inside the band.
+  // Walk back from the end while every selected channel is inside the band.
+  const auto inside = [&](const TrajectorySample& s) {
+    const Output e = tracking_error(s);
+    for (int c = 0; c < kOutputDim; ++c) {
+      if (options.channels[static_cast<std::size_t>(c)] && !(std::abs(e(c)) <= options.band_rad))
+        return false;
+    }
+    return true;
+  };
   std::size_t first_inside = trajectory.size();
   for (std::size_t k = trajectory.size(); k-- > 0;) {
-    const double e = tracking_error(trajectory[k])(options.channel);
-    if (!(std::abs(e) <= options.tolerance_rad)) break;
+    if (!inside(trajectory[k])) break;
     first_inside = k;
   }
   SettlingTime result;
@@ -110,10 +130,13 @@ TimingStats step_time_stats(const Trajectory& trajectory) {
 }
 
 RunMetrics compute_metrics(const Trajectory& trajectory, const InputBounds& bounds,
-                           const SettlingOptions& settling) {
+                           const MetricsConfig& config) {
+  config.validate();
   RunMetrics m;
+  m.config = config;
   m.rmse = rmse(trajectory);
-  m.settling = settling_time(trajectory, settling);
+  m.rmse_after_transient = rmse_after(trajectory, config.transient_s);
+  m.settling = settling_time(trajectory, config.settling);
   m.control_effort = control_effort(trajectory);
   m.saturation = saturation_fraction(trajectory, bounds);
   m.step_time = step_time_stats(trajectory);

@@ -99,8 +99,18 @@ nlohmann::json run_json(const RunRecord& run) {
   j["label"] = run.spec->label;
   j["type"] = controller_kind_name(run.spec->kind);
   j["rmse_rad"] = {{"phi", m.rmse(0)}, {"theta", m.rmse(1)}, {"psi", m.rmse(2)}};
+  // What the after-transient RMSE and the settling time measure, beside them.
+  j["transient_s"] = m.config.transient_s;
+  const Output& tail = m.rmse_after_transient;
+  j["rmse_after_transient_rad"] = {{"phi", tail(0)}, {"theta", tail(1)}, {"psi", tail(2)}};
   j["settling_time_s"] = m.settling.settled ? nlohmann::json(m.settling.time_s) : nlohmann::json(nullptr);
   j["settled"] = m.settling.settled;
+  nlohmann::json channels = nlohmann::json::array();
+  for (std::size_t c = 0; c < m.config.settling.channels.size(); ++c) {
+    if (m.config.settling.channels[c]) channels.push_back(kOutputChannelNames[c]);
+  }
+  j["settling_channels"] = channels;
+  j["settling_band_rad"] = m.config.settling.band_rad;
   j["control_effort_N2m2s"] = m.control_effort;
   j["saturation_fraction"] = {{"u1", m.saturation.per_channel(0)},
                               {"u2", m.saturation.per_channel(1)},

@@ -147,6 +147,48 @@ void read_monte_carlo(const Field& f, MonteCarloConfig& mc) {
   }
 }
 
+// ---- metrics block -------------------------------------------------------------------------
+
+/// `metrics: {settling: {channels: [phi, theta], band_rad: 0.05}, transient_s: 2}`; every key is
+/// optional (defaults: phi, 0.05 rad, 0 s). `channels` is one name or a list of distinct names;
+/// 0 <= transient_s < duration_s (checked once duration_s is itself valid).
+void read_metrics(const Field& f, double duration_s, MetricsConfig& m) {
+  if (!f.defined()) return;
+  f.expect_map({"settling", "transient_s"});
+  if (const Field st = f.child("settling"); st.defined()) {
+    st.expect_map({"channels", "band_rad"});
+    if (const Field c = st.child("channels"); c.defined()) {
+      std::array<bool, kOutputDim> selected{false, false, false};
+      const auto select = [&](const Field& e) {
+        const std::string name = e.as_choice({"phi", "theta", "psi"});
+        const std::size_t i = name == "phi" ? 0 : name == "theta" ? 1 : 2;
+        if (selected[i]) e.fail("'" + name + "' is listed twice");
+        selected[i] = true;
+      };
+      if (c.is_sequence()) {
+        if (c.sequence_size() == 0) c.fail("expected at least one of phi, theta, psi, got an empty list");
+        for (std::size_t i = 0; i < c.sequence_size(); ++i) select(c.element(i));
+      } else {
+        select(c);
+      }
+      m.settling.channels = selected;
+    }
+    if (const Field b = st.child("band_rad"); b.defined()) {
+      m.settling.band_rad = b.as_number();
+      if (m.settling.band_rad < 0.0)
+        b.fail("out of range: got " + format_number(m.settling.band_rad) + " (allowed: >= 0)");
+    }
+  }
+  if (const Field t = f.child("transient_s"); t.defined()) {
+    m.transient_s = t.as_number();
+    const bool duration_valid = std::isfinite(duration_s) && duration_s > 0.0;
+    if (m.transient_s < 0.0 || (duration_valid && m.transient_s >= duration_s)) {
+      t.fail("out of range: got " + format_number(m.transient_s) +
+             " (allowed: 0 <= transient_s < duration_s = " + format_number(duration_s) + ")");
+    }
+  }
+}
+
 // ---- controllers --------------------------------------------------------------------------
 
 void read_pid(const Field& f, PidConfig& pid) {
@@ -413,7 +455,7 @@ ParsedScenario parse_root(const Field& root) {
   Scenario& s = parsed.scenario;
   root.expect_map({"name", "description", "sample_time_s", "duration_s", "integration_step_s", "seed",
                    "nominal", "plant", "initial_state", "reference", "disturbance", "controllers", "pid",
-                   "mpc", "monte_carlo"});
+                   "mpc", "monte_carlo", "metrics"});
   const Field name = root.child("name");
   if (!name.defined()) name.fail("missing required key");
   s.name = name.as_string();
@@ -439,6 +481,7 @@ ParsedScenario parse_root(const Field& root) {
   s.reference = read_vector_signal(root.child("reference"), angle_channels);
   s.disturbance = read_vector_signal(root.child("disturbance"), torque_channels);
   read_monte_carlo(root.child("monte_carlo"), s.monte_carlo);
+  read_metrics(root.child("metrics"), s.duration_s, s.metrics);
 
   const Field shared_pid = root.child("pid");
   const Field shared_mpc = root.child("mpc");
@@ -686,6 +729,20 @@ void emit_monte_carlo(YAML::Emitter& out, const MonteCarloConfig& mc) {
   out << YAML::EndMap;
 }
 
+void emit_metrics(YAML::Emitter& out, const MetricsConfig& m) {
+  out << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "settling" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "channels" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (std::size_t c = 0; c < m.settling.channels.size(); ++c) {
+    if (m.settling.channels[c]) out << kOutputChannelNames[c];
+  }
+  out << YAML::EndSeq << YAML::Key << "band_rad";
+  emit_number(out, m.settling.band_rad);
+  out << YAML::EndMap << YAML::Key << "transient_s";
+  emit_number(out, m.transient_s);
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string scenario_to_yaml(const Scenario& s) {
@@ -710,6 +767,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   emit_vector_signal(out, "reference", s.reference, angle_channels);
   emit_vector_signal(out, "disturbance", s.disturbance, torque_channels);
   emit_monte_carlo(out, s.monte_carlo);
+  emit_metrics(out, s.metrics);
   out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
   for (const ControllerSpec& c : s.controllers) {
     out << YAML::BeginMap;

@@ -19,7 +19,7 @@ std::vector<io::RunRecord> run_scenario(const Scenario& scenario, const std::vec
     run.spec = spec;
     run.trajectory = run_closed_loop(setup, *controller);
     run.trajectory.controller_name = spec->label;
-    run.metrics = compute_metrics(run.trajectory, bounds);
+    run.metrics = compute_metrics(run.trajectory, bounds, scenario.metrics);
     runs.push_back(std::move(run));
   }
   return runs;

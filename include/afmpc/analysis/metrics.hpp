@@ -6,6 +6,7 @@
 /// trajectory.
 #include <cstddef>
 
+#include "afmpc/analysis/metrics_config.hpp"
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/sim/trajectory.hpp"
@@ -13,18 +14,17 @@
 namespace afmpc {
 
 /// RMSE_i = sqrt( 1/(N+1) sum_{k=0..N} (r_i(t_k) - y_i(t_k))^2 ) per output channel
-/// (phi, theta, psi) [rad].
+/// (phi, theta, psi) [rad]: the paper's definition, over the whole run.
 Output rmse(const Trajectory& trajectory);
 
-/// Which channel and which band define "settled".
-struct SettlingOptions {
-  int channel = 0;              ///< output channel: 0 phi, 1 theta, 2 psi (docs/experiments.md: roll)
-  double tolerance_rad = 0.05;  ///< band |r - y| <= tolerance (docs/experiments.md: 0.05 rad); >= 0
-  void validate() const;        ///< throws ParameterError("channel" | "tolerance_rad", ...)
-};
+/// The RMSE after a start-up transient: RMSE_i = sqrt( 1/(N+1-k0) sum_{k=k0..N} e_i(t_k)^2 ) with
+/// k0 the first sample at t_k >= from_s (to 1e-9 ts, so from_s = 2 s includes t = 10 x 0.2 s).
+/// rmse_after(t, 0) == rmse(t) bit for bit. Throws ParameterError("transient_s", ...) when
+/// from_s is negative, not finite, or later than t_N (no sample left).
+Output rmse_after(const Trajectory& trajectory, double from_s);
 
 /// Settling time at sample resolution: t_k of the first sample k such that
-/// |r_c(t_j) - y_c(t_j)| <= tolerance for every j = k .. N.
+/// |r_c(t_j) - y_c(t_j)| <= band for every selected channel c and every j = k .. N.
 struct SettlingTime {
   bool settled = false;  ///< false: the last sample is outside the band (never settles)
   double time_s = 0.0;   ///< t_k [s]; 0 when always within; NaN when !settled
@@ -57,15 +57,17 @@ struct TimingStats {
 };
 TimingStats step_time_stats(const Trajectory& trajectory);
 
-/// All of the above for one run.
+/// All of the above for one run, and the settings they were measured with.
 struct RunMetrics {
-  Output rmse = Output::Zero();
+  MetricsConfig config;                          ///< what settling and the after-transient RMSE measure
+  Output rmse = Output::Zero();                  ///< whole run (the paper's RMSE)
+  Output rmse_after_transient = Output::Zero();  ///< t_k >= config.transient_s (= rmse when 0)
   SettlingTime settling;
   double control_effort = 0.0;
   SaturationFraction saturation;
   TimingStats step_time;
 };
 RunMetrics compute_metrics(const Trajectory& trajectory, const InputBounds& bounds,
-                           const SettlingOptions& settling = {});
+                           const MetricsConfig& config = {});
 
 }  // namespace afmpc

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "afmpc/analysis/metrics_config.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
@@ -49,6 +50,7 @@ struct Scenario {
   VectorSignal disturbance;  ///< (u1, u2, u3) torques [N m], added after saturation
   std::vector<ControllerSpec> controllers;
   MonteCarloConfig monte_carlo;  ///< what a `afmpc montecarlo` campaign varies (empty: nothing set)
+  MetricsConfig metrics;         ///< what settling and the after-transient RMSE measure
 
   /// Throws ParameterError with the dotted field path (e.g. "controllers[2].mpc.horizon.minimum").
   void validate() const;
