@@ -90,6 +90,10 @@ nlohmann::json certificate_json(const StabilityCertificate& c) {
   nlohmann::json j;
   j["controller"] = c.label;
   j["certified"] = c.certified();
+  j["headline"] = certificate_headline(c);
+  j["ultimate_bound"] = c.ultimate_bound();
+  j["vacuous"] = c.vacuous();
+  j["vacuous_threshold"] = kVacuousBound;
   j["fuzzy"] = c.fuzzy;
   j["observer"] = c.has_observer;
   j["true_plant_checked"] = c.has_true_plant;
@@ -112,17 +116,15 @@ nlohmann::json certificate_json(const StabilityCertificate& c) {
 }
 
 void print_certificate(const StabilityCertificate& c) {
-  std::cout << fmt::format(
-      "{}: {}\n", c.label,
-      c.certified() ? "CERTIFIED (every claim below holds)" : "NOT CERTIFIED (see the claims marked 'no')");
+  std::cout << fmt::format("{}: {}\n", c.label, certificate_headline(c));
   std::cout << fmt::format("  model {}, {} vertex loops per plant (Np {}..{}), Q = {} I",
                            c.fuzzy ? "T-S" : "hover", c.nominal.vertices.size(), c.horizons.front(),
                            c.horizons.back(), c.q_weight);
   if (c.has_observer)
     std::cout << fmt::format(
-        ", observer rho = max|lambda| = {:.4g} (paper's |1 - alpha C B| read as "
-        "||I - K_obs B||: {:.4g}), d_rate = {:.4g} N m/sample\n",
-        c.observer_rho, c.observer_rho_paper, c.disturbance_rate);
+        ", observer rho = max|lambda| = {} (paper's |1 - alpha C B| read as "
+        "||I - K_obs B||: {}), d_rate = {:.4g} N m/sample\n",
+        format_near_one(c.observer_rho), format_near_one(c.observer_rho_paper), c.disturbance_rate);
   else
     std::cout << fmt::format(", no observer: ||d|| <= {:.4g} N m\n", c.disturbance_bound);
   for (const Claim& claim : c.claims)
@@ -171,6 +173,7 @@ int certify_scenario(const CertifyOptions& options) {
   out["scenario_file"] = options.scenario;
   out["certificates"] = nlohmann::json::array();
   bool all = true;
+  std::vector<std::string> vacuous;
   for (const ControllerSpec* spec : specs) {
     const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
                                      spec->mpc};
@@ -179,14 +182,26 @@ int certify_scenario(const CertifyOptions& options) {
     std::cout << "\n";
     out["certificates"].push_back(certificate_json(c));
     all = all && c.certified();
+    if (c.vacuous()) vacuous.push_back(spec->label);
   }
   out["certified"] = all;
+  out["vacuous"] = !vacuous.empty();
   if (!options.json.empty()) {
     io::write_file_atomically(options.json, out.dump(2) + "\n");
     std::cout << "JSON written to " << options.json << "\n";
   }
-  std::cout << (all ? "result: certified\n" : "result: NOT certified\n");
-  return all ? kOk : kNotCertified;
+  if (!all) {
+    std::cout << "result: NOT certified\n";
+    return kNotCertified;
+  }
+  if (!vacuous.empty()) {
+    std::string labels;
+    for (const std::string& l : vacuous) labels += (labels.empty() ? "" : ", ") + l;
+    std::cout << "result: certified, but the ultimate bound is VACUOUS (>= pi/2) for " << labels << "\n";
+    return kCertifiedVacuous;
+  }
+  std::cout << "result: certified\n";
+  return kOk;
 }
 
 }  // namespace

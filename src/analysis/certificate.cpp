@@ -177,11 +177,12 @@ void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool 
     }
   }
   const int n = static_cast<int>(loop.vertices.size());
-  c.claims.push_back({"every frozen closed loop A_i + B_i K is Schur stable" + on, stable == n,
-                      fmt::format("{}/{} vertices, max spectral radius {}", stable, n, fmt_g(worst_rho))});
+  c.claims.push_back(
+      {"every frozen closed loop A_i + B_i K is Schur stable" + on, stable == n,
+       fmt::format("{}/{} vertices, max spectral radius {}", stable, n, format_near_one(worst_rho))});
   if (observer)
     c.claims.push_back({"observer error contracts (rho < 1)" + on, loop.observer_contraction < 1.0,
-                        fmt::format("rho = {}", fmt_g(loop.observer_contraction))});
+                        fmt::format("rho = {}", format_near_one(loop.observer_contraction))});
   std::string bound_detail = fmt::format("{}/{} vertices", certified, n);
   if (certified > 0)
     bound_detail += observer ? fmt::format(", max gamma_min {}, ultimate bound ||x|| <= {} for d_rate = {}",
@@ -208,7 +209,7 @@ void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool 
         {"sampled blended MPC law K(mu) decreases the LMI's V (evidence, not proof)" + on, loop.blend.holds,
          fmt::format("{} samples, max eig(M'PM - P) {}, max rho {}, max ||K(mu) - sum mu_j K_j|| {}",
                      loop.blend.samples, fmt_g(loop.blend.max_decrease_eigenvalue),
-                     fmt_g(loop.blend.max_spectral_radius), fmt_g(loop.blend.max_gain_mismatch))});
+                     format_near_one(loop.blend.max_spectral_radius), fmt_g(loop.blend.max_gain_mismatch))});
 }
 
 }  // namespace
@@ -378,13 +379,11 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
     c.not_covered.emplace_back(
         "the literal observer form with a changing blended G: its error law has an extra "
         "(K_{k+1} - K_k) x term");
-  double range = 0.0, worst = 0.0;
+  double range = 0.0;
   for (int i = 0; i < model.rule_count(); ++i)
     range = std::max(
         {range, std::abs(model.operating_point(i).phi_rad), std::abs(model.operating_point(i).theta_rad)});
-  for (const LoopCertificate* loop : {&c.nominal, &c.true_plant})
-    for (const VertexCertificate& v : loop->vertices)
-      if (v.certified) worst = std::max(worst, v.ultimate_bound);
+  const double worst = c.ultimate_bound();
   if (worst > std::max(range, 0.5))
     c.not_covered.emplace_back(fmt::format(
         "the ultimate bound ||x|| <= {} exceeds the model's range ({} rad): the paper's bound proves "

@@ -59,6 +59,40 @@ TEST_F(CertifyCli, DivergingTruePlantExitsThree) {
   EXPECT_NE(r.output.find("NOT CERTIFIED"), std::string::npos) << r.output;
 }
 
+TEST_F(CertifyCli, AVacuousBoundIsFlaggedAndExitsFour) {
+  // E3's mpc has no observer and no integral action: stable, but its bound is 78 rad.
+  const std::filesystem::path json = std::filesystem::temp_directory_path() / "afmpc_certify_vacuous.json";
+  const Result r =
+      run_cli("certify " + scenario("e3_disturbance.yaml") + " --controller mpc --json " + json.string());
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("mpc: CERTIFIED: input-to-state stable, ultimate bound ||x|| <= 78.18 (rad, rad/s) "
+                          "for ||d|| <= 0.1732 N m (VACUOUS: larger than the attitude range pi/2 rad"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("result: certified, but the ultimate bound is VACUOUS (>= pi/2) for mpc"),
+            std::string::npos)
+      << r.output;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("certified").get<bool>());
+  EXPECT_TRUE(j.at("vacuous").get<bool>());
+  EXPECT_TRUE(j.at("certificates")[0].at("vacuous").get<bool>());
+  EXPECT_NEAR(j.at("certificates")[0].at("ultimate_bound").get<double>(), 78.18, 0.01);
+  std::filesystem::remove(json);
+}
+
+TEST_F(CertifyCli, ASpectralRadiusNearOnePrintsItsDigits) {
+  // A very heavy input weight slows the loop to rho = 0.99999634 (it printed as "1" with 4 digits).
+  const Result r = run_cli("certify " + scenario("e3_disturbance.yaml") +
+                           " --controller mpc --set mpc.input_weight=2.4e7");
+  EXPECT_NE(r.output.find("max spectral radius 0.99999634"), std::string::npos) << r.output;
+  const Result slow =
+      run_cli("certify " + scenario("e3_disturbance.yaml") + " --controller mpc --set mpc.input_weight=1e6");
+  EXPECT_EQ(slow.code, 4) << slow.output;
+  EXPECT_NE(slow.output.find("VACUOUS"), std::string::npos) << slow.output;
+  EXPECT_NE(slow.output.find("max spectral radius 0.9999122"), std::string::npos) << slow.output;
+}
+
 TEST_F(CertifyCli, BadInputExitsTwoWithAPlainMessage) {
   Result r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller pid");
   EXPECT_EQ(r.code, 2);

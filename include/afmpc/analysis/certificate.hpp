@@ -2,6 +2,7 @@
 /// The stability certificate of an MPC-family controller: paper §4's Lyapunov analysis evaluated
 /// on the real gains, plus common-Lyapunov LMIs for switching horizons and the T-S blend
 /// (docs/stability.md explains every quantity and what is not covered).
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -107,7 +108,27 @@ struct StabilityCertificate {
   std::vector<Claim> claims;
   std::vector<std::string> not_covered;
   [[nodiscard]] bool certified() const;  ///< every claim holds
+  /// The largest ultimate bound on lim sup ||x_k|| [rad, rad/s] over the certified vertices of every
+  /// loop checked: 0 without disturbance (asymptotic stability), > 0 input-to-state stability.
+  [[nodiscard]] double ultimate_bound() const;
+  /// certified() with ultimate_bound() >= kVacuousBound: stability holds, the bound says nothing.
+  [[nodiscard]] bool vacuous() const;
 };
+
+/// An ultimate bound b on ||x|| (x = [phi, p, theta, q, psi, r]) is vacuous when b >= pi/2: the
+/// ball ||x|| <= b then contains theta = ±pi/2, where the Euler-angle model (and so every model
+/// the certificate is about) is singular, so the bound excludes no attitude the model describes.
+inline constexpr double kVacuousBound = std::numbers::pi / 2.0;
+
+/// The headline of a certificate: "NOT CERTIFIED ...", or "CERTIFIED: " and what is certified —
+/// asymptotic stability (bound 0) or input-to-state stability with its ultimate bound, flagged
+/// "(VACUOUS: ...)" when vacuous().
+std::string certificate_headline(const StabilityCertificate& certificate);
+
+/// A value judged against 1 (a spectral radius, an observer contraction) for reports: 4
+/// significant digits, and more near 1, enough for 3 significant digits of |1 - v| (0.3252,
+/// 0.9405, 0.99999634); never "1" for a value that is not exactly 1.
+std::string format_near_one(double v);
 
 /// Paper §4 for one closed loop M = a + b k with the error entering through b (matched reading):
 /// rho(M), P of M'PM - P = -Q, eta = 2 / q, gamma_min, gamma and the ultimate bound on ||x||
