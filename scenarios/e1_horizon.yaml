@@ -1,5 +1,6 @@
 # E1 - effect of the prediction horizon (paper 5.1; docs/experiments.md "E1").
 name: E1-horizon
+paper_experiment: E1   # judged against the paper's E1 table and claims (docs/scenario-format.md)
 description: Step to 0.5 rad on every axis at t = 0; fuzzy MPC with fixed Np in {6, 10, 20} and the adaptive horizon.
 sample_time_s: 0.2
 duration_s: 12

@@ -1,5 +1,6 @@
 # E2 - tracking under ideal conditions (paper 5.2; docs/experiments.md "E2").
 name: E2-tracking
+paper_experiment: E2   # judged against the paper's E2 table and claims
 description: Sinusoidal attitude references from rest, nominal plant, no disturbance.
 sample_time_s: 0.2
 duration_s: 40

@@ -1,5 +1,6 @@
 # E3 - rejection of external disturbances (paper 5.3; docs/experiments.md "E3").
 name: E3-disturbance
+paper_experiment: E3   # judged against the paper's E3 table and claims
 description: Hover (r = 0) under a 0.1 N m, 0.0318 Hz sinusoidal torque on every axis.
 sample_time_s: 0.2
 duration_s: 60

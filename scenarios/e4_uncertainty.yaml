@@ -1,5 +1,6 @@
 # E4 - robustness to model uncertainty, corner case (paper 5.4; docs/experiments.md "E4").
 name: E4-uncertainty
+paper_experiment: E4   # judged against the paper's E4 table and claims
 description: E2 references with the plant inertia off by 10 % (Jxx x1.1, Jyy x0.9, Jzz x1.1); controllers keep the nominal values.
 sample_time_s: 0.2
 duration_s: 40

@@ -2,8 +2,9 @@
 # Each of Jxx, Jyy, Jzz of the plant drawn uniformly in [0.9, 1.1] x nominal, independently,
 # 200 draws, fixed seed; every controller keeps the nominal values and sees the same draws.
 # Run with `afmpc montecarlo scenarios/e4_uncertainty_montecarlo.yaml` (docs/scaling.md). The name's id
-# "E4MC" keeps `afmpc reproduce` (which loads every e*.yaml) from mixing it with the E4 corner.
+# "E4MC" keeps `afmpc reproduce` (which loads every *.yaml of the folder) from mixing it with the E4 corner.
 name: E4MC-uncertainty-montecarlo
+paper_experiment: E4   # judged against the paper's E4 table and claims
 description: E2 references; plant Jxx, Jyy, Jzz each uniform in [0.9, 1.1] x nominal (200 draws, fixed seed); controllers keep the nominal values.
 sample_time_s: 0.2
 duration_s: 40

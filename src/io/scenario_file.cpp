@@ -455,7 +455,7 @@ ParsedScenario parse_root(const Field& root) {
   Scenario& s = parsed.scenario;
   root.expect_map({"name", "description", "sample_time_s", "duration_s", "integration_step_s", "seed",
                    "nominal", "plant", "initial_state", "reference", "disturbance", "controllers", "pid",
-                   "mpc", "monte_carlo", "metrics"});
+                   "mpc", "monte_carlo", "metrics", "paper_experiment"});
   const Field name = root.child("name");
   if (!name.defined()) name.fail("missing required key");
   s.name = name.as_string();
@@ -482,6 +482,8 @@ ParsedScenario parse_root(const Field& root) {
   s.disturbance = read_vector_signal(root.child("disturbance"), torque_channels);
   read_monte_carlo(root.child("monte_carlo"), s.monte_carlo);
   read_metrics(root.child("metrics"), s.duration_s, s.metrics);
+  if (const Field c = root.child("paper_experiment"); c.defined())
+    s.paper_experiment = c.as_choice({"E1", "E2", "E3", "E4"});
 
   const Field shared_pid = root.child("pid");
   const Field shared_mpc = root.child("mpc");
@@ -750,6 +752,8 @@ std::string scenario_to_yaml(const Scenario& s) {
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
   out << YAML::Key << "description" << YAML::Value << YAML::DoubleQuoted << s.description;
+  if (!s.paper_experiment.empty())
+    out << YAML::Key << "paper_experiment" << YAML::Value << s.paper_experiment;
   out << YAML::Key << "sample_time_s";
   emit_number(out, s.sample_time_s);
   out << YAML::Key << "duration_s";

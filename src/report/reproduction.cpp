@@ -4,165 +4,86 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "afmpc/io/scenario_file.hpp"
-#include "afmpc/report/paper_results.hpp"
 #include "afmpc/report/plots.hpp"
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
+#include "report_parts.hpp"
 
 namespace afmpc {
 namespace {
 
-std::string experiment_id(const Scenario& s) { return s.name.substr(0, s.name.find('-')); }
-
-const io::RunRecord* find_run(const ExperimentResult& e, std::string_view label) {
-  for (const io::RunRecord& r : e.runs) {
-    if (r.spec->label == label) return &r;
-  }
-  return nullptr;
+/// The id of an experiment, its folder and heading: for one of the paper's experiments the scenario
+/// name up to its first '-' ("E1", "E4MC"); for any other scenario its file name without extension.
+std::string experiment_id(const Scenario& s, const std::filesystem::path& file) {
+  return s.paper_experiment.empty() ? file.stem().string() : s.name.substr(0, s.name.find('-'));
 }
 
-std::string rmse_table(const ExperimentResult& e) {
+/// Ids are folder names: a repeated one gets "-2", "-3", ... in file order.
+void make_ids_unique(std::vector<ExperimentResult>& experiments) {
+  std::set<std::string> seen;
+  for (ExperimentResult& e : experiments) {
+    std::string id = e.id;
+    for (int n = 2; seen.count(id) != 0; ++n) id = e.id + "-" + std::to_string(n);
+    e.id = id;
+    seen.insert(id);
+  }
+}
+
+bool is_paper(const ExperimentResult& e) { return !e.scenario.paper_experiment.empty(); }
+
+std::string report_intro(const std::vector<ExperimentResult>& experiments) {
+  const bool any_paper = std::any_of(experiments.begin(), experiments.end(), is_paper);
+  const bool all_paper = std::all_of(experiments.begin(), experiments.end(), is_paper);
+  const std::string produced =
+      fmt::format("Produced by `afmpc reproduce` (afmpc {}, commit {}).", kVersion, kGitCommit);
+  const std::string folders =
+      "Each scenario's folder holds its resolved scenario (`scenario.resolved.yaml`, every setting spelled "
+      "out), one CSV per run, and the plots.";
+  if (!any_paper) {
+    return "# Scenario report\n\n" + produced +
+           " None of these scenarios is one of the paper's experiments (a scenario file marks one with "
+           "`paper_experiment: E1` .. `E4`), so the report shows their own figures: no paper columns, no "
+           "claims. " +
+           folders + "\n\n";
+  }
   std::string out =
-      "| controller | phi RMSE (ours) | paper | ratio | theta RMSE (ours) | paper | ratio | psi RMSE (ours) "
-      "| paper | "
-      "ratio |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const io::RunRecord& run : e.runs) {
-    const auto paper = paper_rmse(e.id, run.spec->label);
-    out += "| " + run.spec->label;
-    for (int c = 0; c < 3; ++c) {
-      const double ours = run.metrics.rmse(c);
-      if (paper) {
-        out += fmt::format(" | {:.4f} | {:.4f} | {:.2f}", ours, paper->rmse[static_cast<std::size_t>(c)],
-                           ours / paper->rmse[static_cast<std::size_t>(c)]);
-      } else {
-        out += fmt::format(" | {:.4f} | – | –", ours);
-      }
-    }
-    out += " |\n";
+      "# Reproduction of DO-AFMPC (paper §5)\n\n" + produced +
+      " Experiments as defined in docs/experiments.md, not tuned; ratio = ours / paper. " + folders +
+      "\n\n"
+      "Defaults (docs/experiments.md): local models discretised by exact zero-order hold, adaptive "
+      "horizon kept in [Nc, 20], observer in increment form with Lambda = 0.5 I and the paper's "
+      "add-after compensation. Rows labelled pid, mpc, afmpc, do-afmpc (and fuzzy-mpc-NpX in E1) are "
+      "the paper's comparators; every other row is a variant that changes one of those choices (its "
+      "label says which) and decides no claim.";
+  if (!all_paper) {
+    out +=
+        " Sections marked *not one of the paper's experiments* are other scenarios of the folder: their own "
+        "figures only, no paper columns or claims.";
   }
-  return out;
+  return out + "\n\n";
 }
 
-std::string settling_table(const ExperimentResult& e) {
+/// The tables and claims of one of the paper's experiments.
+std::string paper_section(const ExperimentResult& e) {
+  using namespace report_detail;
+  if (e.monte_carlo) return monte_carlo_table(e) + "\n" + paper_claims(e) + "\n";
+  std::string out = e.scenario.paper_experiment == "E1" ? paper_settling_table(e) : paper_rmse_table(e);
+  if (const std::string tail = transient_rmse_table(e); !tail.empty()) out += "\n" + tail;
+  return out + fmt::format("\n{}\n### Step time\n\n{}\n", paper_claims(e), timing_table(e));
+}
+
+/// Any other scenario: its own figures, nothing of the paper.
+std::string neutral_section(const ExperimentResult& e) {
+  using namespace report_detail;
   std::string out =
-      "| controller | Np | roll settling time [s] (ours) | paper | ratio | phi RMSE "
-      "|\n|---|---|---|---|---|---|\n";
-  for (const io::RunRecord& run : e.runs) {
-    const bool fixed =
-        run.spec->kind != ControllerKind::pid && run.spec->mpc.horizon.rule == HorizonRule::fixed;
-    const int np = run.spec->mpc.horizon.initial;
-    std::string paper = "–", ratio = "–";
-    const SettlingTime& st = run.metrics.settling;
-    if (fixed) {
-      for (const PaperSettlingRow& row : kPaperE1) {
-        if (row.horizon == np) {
-          paper = fmt::format("≈ {:.1f}", row.settling_time_s);
-          if (st.settled) ratio = fmt::format("{:.2f}", st.time_s / row.settling_time_s);
-        }
-      }
-    }
-    out += fmt::format(
-        "| {} | {} | {} | {} | {} | {:.4f} |\n", run.spec->label, fixed ? std::to_string(np) : "adaptive",
-        st.settled ? fmt::format("{:.1f}", st.time_s) : "never", paper, ratio, run.metrics.rmse(0));
-  }
-  return out;
-}
-
-/// "DO-AFMPC has the lowest RMSE in every channel" and the paper's percentages, checked.
-std::string claims(const ExperimentResult& e) {
-  std::string out;
-  const io::RunRecord* best = find_run(e, "do-afmpc");
-  if (best != nullptr) {
-    bool lowest = true;  // against the paper's comparators only, not the variants
-    for (const char* label : {"pid", "mpc", "afmpc"}) {
-      const io::RunRecord* r = find_run(e, label);
-      for (int c = 0; r != nullptr && c < 3; ++c) {
-        if (r->metrics.rmse(c) < best->metrics.rmse(c)) lowest = false;
-      }
-    }
-    out += fmt::format("- \"DO-AFMPC has the lowest RMSE in every channel\": **{}**.\n",
-                       lowest ? "confirmed" : "not confirmed");
-  }
-  const io::RunRecord* af = find_run(e, "afmpc");
-  const io::RunRecord* mpc = find_run(e, "mpc");
-  if (e.id == "E3" && best && af && mpc) {
-    const double vs_af = 1.0 - best->metrics.rmse(0) / af->metrics.rmse(0);
-    const double vs_mpc = 1.0 - best->metrics.rmse(0) / mpc->metrics.rmse(0);
-    out += fmt::format(
-        "- \"roll RMSE 36 % below AFMPC\": ours {:.0f} % → **{}**; \"54 % below MPC\": ours {:.0f} % → "
-        "**{}** "
-        "(confirmed when ours is at least the paper's figure).\n",
-        100 * vs_af, vs_af >= 0.36 ? "confirmed" : "not confirmed", 100 * vs_mpc,
-        vs_mpc >= 0.54 ? "confirmed" : "not confirmed");
-  }
-  if (e.id == "E1") {
-    std::vector<std::pair<int, double>> fixed;
-    for (const io::RunRecord& r : e.runs) {
-      if (r.spec->kind != ControllerKind::pid && r.spec->mpc.horizon.rule == HorizonRule::fixed &&
-          r.metrics.settling.settled) {
-        fixed.emplace_back(r.spec->mpc.horizon.initial, r.metrics.settling.time_s);
-      }
-    }
-    std::sort(fixed.begin(), fixed.end());
-    bool falling = fixed.size() >= 2;
-    for (std::size_t i = 1; i < fixed.size(); ++i) falling = falling && fixed[i].second < fixed[i - 1].second;
-    out += fmt::format("- \"settling time falls as Np grows\": **{}**.\n",
-                       falling ? "confirmed" : "not confirmed");
-  }
-  return out;
-}
-
-std::string timing_table(const ExperimentResult& e) {
-  std::string out = "| controller | median step [us] | p99 [us] | max [us] |\n|---|---|---|---|\n";
-  for (const io::RunRecord& r : e.runs) {
-    const TimingStats& t = r.metrics.step_time;
-    out += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} |\n", r.spec->label, t.median_s * 1e6, t.p99_s * 1e6,
-                       t.max_s * 1e6);
-  }
-  return out;
-}
-
-/// E4's Monte Carlo: mean and 95th percentile of each RMSE, the paper's E4 figure beside the mean.
-std::string monte_carlo_section(const ExperimentResult& e) {
-  const MonteCarloSummary& mc = *e.monte_carlo;
-  std::string out = fmt::format(
-      "{} draws, seed {}; 95th percentile = nearest rank. The paper reports one figure per controller (its "
-      "E4 "
-      "table); ratio = our mean / paper.\n\n"
-      "| controller | phi mean | p95 | paper | ratio | theta mean | p95 | paper | ratio | psi mean | p95 | "
-      "paper | "
-      "ratio |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-      mc.draws, mc.seed);
-  for (const ControllerMonteCarlo& c : mc.controllers) {
-    const auto paper = paper_rmse("E4", c.label);
-    out += "| " + c.label;
-    for (std::size_t ch = 0; ch < 3; ++ch) {
-      const ChannelStats& s = c.rmse[ch];
-      out += paper ? fmt::format(" | {:.4f} | {:.4f} | {:.4f} | {:.2f}", s.mean, s.p95, paper->rmse[ch],
-                                 s.mean / paper->rmse[ch])
-                   : fmt::format(" | {:.4f} | {:.4f} | – | –", s.mean, s.p95);
-    }
-    out += " |\n";
-  }
-  const ControllerMonteCarlo* best = nullptr;
-  for (const ControllerMonteCarlo& c : mc.controllers) {
-    if (c.label == "do-afmpc") best = &c;
-  }
-  if (best != nullptr) {
-    bool lowest = true;
-    for (const ControllerMonteCarlo& c : mc.controllers) {
-      for (std::size_t ch = 0; ch < 3; ++ch) {
-        if (&c != best && c.rmse[ch].mean < best->rmse[ch].mean) lowest = false;
-      }
-    }
-    out += fmt::format(
-        "\n- \"DO-AFMPC maintains the lowest errors under model mismatch\" (mean over the draws): **{}**.\n",
-        lowest ? "confirmed" : "not confirmed");
-  }
-  return out + "\n";
+      "*Not one of the paper's experiments* (the scenario file has no `paper_experiment`): our "
+      "figures only.\n\n";
+  if (e.monte_carlo) return out + monte_carlo_table(e) + "\n";
+  return out + neutral_run_table(e) + fmt::format("\n### Step time\n\n{}\n", timing_table(e));
 }
 
 /// Per-draw RMSE rows "controller,phi,theta,psi" for the distribution plot.
@@ -180,9 +101,9 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(options.scenario_dir)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name.size() > 5 && name[0] == 'e' && entry.path().extension() == ".yaml") {
+    const auto ext = entry.path().extension();
+    if (entry.is_regular_file() && name[0] != '.' && (ext == ".yaml" || ext == ".yml"))
       files.push_back(entry.path());
-    }
   }
   std::sort(files.begin(), files.end());
   std::vector<ExperimentResult> experiments;
@@ -190,9 +111,10 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
     ExperimentResult e;
     e.file = file;
     e.scenario = io::load_scenario(file);
-    e.id = experiment_id(e.scenario);
+    e.id = experiment_id(e.scenario, file);
     experiments.push_back(std::move(e));
   }
+  make_ids_unique(experiments);
   for (ExperimentResult& e : experiments) {
     if (!e.scenario.monte_carlo.empty()) {
       MonteCarloOptions mc;
@@ -215,36 +137,19 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
 
 std::string reproduction_report(const std::vector<ExperimentResult>& experiments,
                                 const ReportFigures& figures) {
-  std::string out = "# Reproduction of DO-AFMPC (paper §5)\n\n";
-  out += fmt::format(
-      "Produced by `afmpc reproduce` (afmpc {}, commit {}). Experiments as defined in docs/experiments.md, "
-      "not "
-      "tuned; "
-      "ratio = ours / paper. Each experiment's folder holds its resolved scenario (`scenario.resolved.yaml`, "
-      "every "
-      "setting spelled out), one CSV per run, and the plots.\n\n"
-      "Defaults (docs/experiments.md): local models discretised by exact zero-order hold, adaptive horizon "
-      "kept in "
-      "[Nc, 20], observer in increment form with Lambda = 0.5 I and the paper's add-after compensation. Rows "
-      "labelled pid, mpc, afmpc, do-afmpc (and fuzzy-mpc-NpX in E1) are the paper's comparators; every other "
-      "row "
-      "is a variant that changes one of those choices (its label says which) and decides no claim.\n\n",
-      kVersion, kGitCommit);
+  std::string out = report_intro(experiments);
   for (const ExperimentResult& e : experiments) {
     const QuadrotorParams& n = e.scenario.nominal;
     const QuadrotorParams& p = e.scenario.plant;
+    out += fmt::format("## {} — {}\n\n", e.id, e.scenario.name);
+    if (!e.scenario.description.empty()) out += e.scenario.description + "\n\n";
     out += fmt::format(
-        "## {} — {}\n\n{}\n\nScenario file: `{}`, seed {}; ts = {} s, {} s; nominal J = ({}, {}, {}) kg m², "
-        "plant J = ({}, {}, {}) kg m².\n\n",
-        e.id, e.scenario.name, e.scenario.description, e.file.filename().string(), e.scenario.seed,
-        e.scenario.sample_time_s, e.scenario.duration_s, n.inertia_xx, n.inertia_yy, n.inertia_zz,
-        p.inertia_xx, p.inertia_yy, p.inertia_zz);
-    if (e.monte_carlo) {
-      out += monte_carlo_section(e);
-    } else {
-      out += e.id == "E1" ? settling_table(e) : rmse_table(e);
-      out += fmt::format("\n{}\n### Step time\n\n{}\n", claims(e), timing_table(e));
-    }
+        "Scenario file: `{}`, seed {}; ts = {} s, {} s; nominal J = ({}, {}, {}) kg m², plant J = ({}, {}, "
+        "{}) "
+        "kg m².\n\n",
+        e.file.filename().string(), e.scenario.seed, e.scenario.sample_time_s, e.scenario.duration_s,
+        n.inertia_xx, n.inertia_yy, n.inertia_zz, p.inertia_xx, p.inertia_yy, p.inertia_zz);
+    out += is_paper(e) ? paper_section(e) : neutral_section(e);
     if (const auto it = figures.by_experiment.find(e.id); it != figures.by_experiment.end()) {
       out += "### Figures\n\n";
       for (const ReportFigure& f : it->second)

@@ -1,4 +1,4 @@
-// The scenario file's `metrics:` block (docs/scenario-format.md
+// The scenario file's `metrics:` block and `paper_experiment` key (docs/scenario-format.md
 // "Metrics block"): defaults, values, located errors, --set, and the resolved-scenario round trip.
 #include <gtest/gtest.h>
 
@@ -26,6 +26,7 @@ TEST(MetricsBlock, DefaultsAreTheE1SettlingRollIn005RadAndNoTransient) {
   EXPECT_EQ(s.metrics.settling.channels, (std::array<bool, 3>{true, false, false}));
   EXPECT_EQ(s.metrics.settling.band_rad, 0.05);
   EXPECT_EQ(s.metrics.transient_s, 0.0);
+  EXPECT_TRUE(s.paper_experiment.empty());
 }
 
 TEST(MetricsBlock, ReadsChannelsBandAndTransient) {
@@ -64,6 +65,8 @@ TEST(MetricsBlock, BadValuesAreLocatedErrors) {
     const std::string error = error_of(prefix + c.yaml);
     EXPECT_NE(error.find(c.expected), std::string::npos) << c.yaml << " gave: " << error;
   }
+  EXPECT_NE(error_of(kMinimal + "paper_experiment: E5\n").find("allowed: E1, E2, E3, E4"), std::string::npos)
+      << error_of(kMinimal + "paper_experiment: E5\n");
   EXPECT_NE(error_of(kMinimal, {parse_override("metrics.transient_s=20")}).find("--set metrics.transient_s"),
             std::string::npos);
 }
@@ -78,11 +81,12 @@ TEST(MetricsBlock, TheResolvedScenarioSpellsItOutAndReadsBackEqual) {
     EXPECT_EQ(back.metrics.settling.channels, s.metrics.settling.channels) << file;
     EXPECT_EQ(back.metrics.settling.band_rad, s.metrics.settling.band_rad) << file;
     EXPECT_EQ(back.metrics.transient_s, s.metrics.transient_s) << file;
+    EXPECT_EQ(back.paper_experiment, s.paper_experiment) << file;
     EXPECT_EQ(scenario_to_yaml(back), yaml) << file;
   }
 }
 
-TEST(MetricsBlock, TheShippedScenariosSetTheirTransients) {
+TEST(MetricsBlock, TheShippedScenariosAreThePapersExperimentsWithTheirTransients) {
   const std::pair<const char*, const char*> experiments[] = {{"e1_horizon.yaml", "E1"},
                                                              {"e2_tracking.yaml", "E2"},
                                                              {"e3_disturbance.yaml", "E3"},
@@ -90,6 +94,7 @@ TEST(MetricsBlock, TheShippedScenariosSetTheirTransients) {
                                                              {"e4_uncertainty_montecarlo.yaml", "E4"}};
   for (const auto& [file, id] : experiments) {
     const Scenario s = load_scenario(kSource + file);
+    EXPECT_EQ(s.paper_experiment, id) << file;
     EXPECT_EQ(s.metrics.settling.describe(), "phi ±0.05 rad") << file;
     // E2 and E4 start with theta's reference at 0.3 rad from rest: the RMSE is also given from 2 s.
     const bool startup_jump = std::string(id) == "E2" || std::string(id) == "E4";

@@ -267,6 +267,7 @@ TEST(MonteCarloScenarioFile, E4MonteCarloFileMatchesScenariosMd) {
     b.controllers = {e2.controllers[i]};
     a.name = b.name = a.description = b.description = "";
     a.seed = b.seed;
+    a.paper_experiment = b.paper_experiment;  // E4 and E2 are different experiments of the paper
     a.monte_carlo = {};
     EXPECT_EQ(io::scenario_to_yaml(a), io::scenario_to_yaml(b)) << i;
   }

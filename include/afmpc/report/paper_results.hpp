@@ -33,7 +33,12 @@ struct PaperSettlingRow {
 };
 inline constexpr std::array<PaperSettlingRow, 3> kPaperE1 = {{{6, 5.0}, {10, 3.0}, {20, 2.0}}};
 
-/// The paper's RMSE row of `controller` in the table of experiment `experiment` ("E2".."E4").
+/// Paper §5.3 (E3): DO-AFMPC's roll RMSE is 36 % below AFMPC's and 54 % below MPC's.
+inline constexpr double kPaperE3RollBelowAfmpc = 0.36;
+inline constexpr double kPaperE3RollBelowMpc = 0.54;
+
+/// The paper's RMSE row of `controller` in the table of experiment `experiment` ("E2".."E4");
+/// nullopt for another experiment or a label that is not one of the paper's comparators.
 std::optional<PaperRmseRow> paper_rmse(std::string_view experiment, std::string_view controller);
 
 }  // namespace afmpc

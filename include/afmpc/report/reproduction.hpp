@@ -14,9 +14,13 @@
 
 namespace afmpc {
 
-/// One experiment: its scenario file, the scenario and every controller's run.
+/// One experiment: its scenario file, the scenario and every controller's run. It is one of the
+/// paper's experiments when the scenario names one (`paper_experiment: E1` .. `E4`); any other
+/// scenario gets a neutral section (its figures, no paper columns or claims).
 struct ExperimentResult {
-  std::string id;  ///< "E1" .. "E4": the scenario name up to its first '-'
+  /// The folder and heading: the scenario name up to its first '-' for a paper experiment ("E1",
+  /// "E4MC"), else the file name without extension; made unique with "-2", "-3", ...
+  std::string id;
   std::filesystem::path file;
   Scenario scenario;
   std::vector<io::RunRecord> runs;               ///< one run per controller (not for Monte Carlo)
@@ -24,12 +28,12 @@ struct ExperimentResult {
 };
 
 struct ReproductionOptions {
-  std::filesystem::path scenario_dir;              ///< holds e*.yaml, one file per experiment
+  std::filesystem::path scenario_dir;              ///< holds *.yaml (or *.yml), one file per experiment
   std::filesystem::path out_dir;                   ///< report.md, summary.json, <experiment>/<controller>.csv
   std::function<void(std::string_view)> progress;  ///< called before each run (may be empty)
 };
 
-/// Loads every `e*.yaml` of the scenario folder (sorted by name) and runs all its controllers;
+/// Loads every `*.yaml` / `*.yml` of the scenario folder (sorted by name) and runs all its controllers;
 /// a scenario with a `monte_carlo` block runs as a Monte Carlo campaign on every core instead.
 /// Throws io::ConfigError for a bad file, before any run starts.
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options);
@@ -47,9 +51,11 @@ struct ReportFigures {
   std::string note;
 };
 
-/// The report in Markdown: one table per paper table with the paper's figure, ours and the
-/// ratio ours/paper; the paper's claims checked against our numbers; solve times; settings;
-/// the figures.
+/// The report in Markdown. For the paper's experiments: one table per paper table with the
+/// paper's figure, ours and the ratio ours/paper, the RMSE after the start-up transient, the
+/// paper's claims checked against our numbers and a reading of the ratios generated from them.
+/// Titled "Reproduction of DO-AFMPC" when at least one experiment is the paper's, else "Scenario
+/// report". Every experiment: solve times, settings, the figures.
 std::string reproduction_report(const std::vector<ExperimentResult>& experiments,
                                 const ReportFigures& figures = {});
 

@@ -51,6 +51,9 @@ struct Scenario {
   std::vector<ControllerSpec> controllers;
   MonteCarloConfig monte_carlo;  ///< what a `afmpc montecarlo` campaign varies (empty: nothing set)
   MetricsConfig metrics;         ///< what settling and the after-transient RMSE measure
+  /// "E1" .. "E4" when the scenario is one of the paper's experiments (the report judges it against
+  /// that experiment's table and claims); empty for any other scenario (a neutral report).
+  std::string paper_experiment;
 
   /// Throws ParameterError with the dotted field path (e.g. "controllers[2].mpc.horizon.minimum").
   void validate() const;
