@@ -1,6 +1,6 @@
 #pragma once
 // Internal to report: the parts of report.md (`afmpc reproduce`). Tables show our figures (beside
-// the paper's for one of its experiments); claims exist only for the
+// the paper's for one of its experiments); claims and the reading of the ratios exist only for the
 // paper's experiments (a scenario with `paper_experiment`); any other scenario gets a neutral section.
 #include <string>
 #include <string_view>
@@ -36,5 +36,11 @@ std::string monte_carlo_table(const ExperimentResult& e);
 /// The paper's claims for its experiment `e.scenario.paper_experiment`, each "confirmed" or
 /// "not confirmed" from our numbers, as Markdown bullets ("" for a user scenario).
 std::string paper_claims(const ExperimentResult& e);
+
+// ---- reading the ratios (paper_interpretation.cpp) -------------------------------------------
+
+/// A few sentences per paper experiment on why our figures differ from the paper's and what
+/// decides them, generated from the numbers so they stay true ("" when no experiment is the paper's).
+std::string ratio_interpretation(const std::vector<ExperimentResult>& experiments);
 
 }  // namespace afmpc::report_detail

@@ -137,7 +137,7 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
 
 std::string reproduction_report(const std::vector<ExperimentResult>& experiments,
                                 const ReportFigures& figures) {
-  std::string out = report_intro(experiments);
+  std::string out = report_intro(experiments) + report_detail::ratio_interpretation(experiments);
   for (const ExperimentResult& e : experiments) {
     const QuadrotorParams& n = e.scenario.nominal;
     const QuadrotorParams& p = e.scenario.plant;

@@ -88,6 +88,9 @@ TEST(NeutralReport, AMixedFolderIsAReproductionWithTheUserScenarioMarkedNeutral)
   EXPECT_NE(user.find("*Not one of the paper's experiments*"), std::string::npos);
   for (const char* paper_only : {"| paper", "ratio", "confirmed"})
     EXPECT_EQ(user.find(paper_only), std::string::npos) << paper_only;
+  // The reading of the ratios covers the paper's experiment only.
+  EXPECT_NE(report.find("- **E3.**"), std::string::npos);
+  EXPECT_EQ(report.find("- **user.**"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "afmpc/report/paper_results.hpp"
 
@@ -59,6 +61,47 @@ TEST(Reproduction, ReportPutsThePapersFiguresBesideOursWithTheRatio) {
   EXPECT_NE(report.find("\"DO-AFMPC has the lowest RMSE in every channel\""), std::string::npos);
   EXPECT_NE(report.find("\"settling time falls as Np grows\""), std::string::npos);
   EXPECT_NE(report.find("\"roll RMSE 36 % below AFMPC\""), std::string::npos);
+}
+
+const io::RunRecord& run_of(const ExperimentResult& e, const std::string& label) {
+  for (const io::RunRecord& r : e.runs) {
+    if (r.spec->label == label) return r;
+  }
+  throw std::runtime_error("no run " + label);
+}
+
+TEST(Reproduction, TheReadingOfTheRatiosIsGeneratedFromTheNumbers) {
+  std::vector<ExperimentResult> experiments = all_experiments();
+  std::string report = reproduction_report(experiments);
+  ASSERT_NE(report.find("## Reading the ratios"), std::string::npos);
+  // E2: theta's start-up, with our own whole-run and after-transient figures.
+  const io::RunRecord& e2 = run_of(experiments[1], "do-afmpc");
+  char text[160];
+  std::snprintf(text, sizeof text, "(%.4f whole run, %.4f from 2 s)", e2.metrics.rmse(1),
+                e2.metrics.rmse_after_transient(1));
+  EXPECT_NE(report.find(text), std::string::npos) << text;
+  // E1: the settling range of the fixed horizons Np 6, 10, 20.
+  double lo = 1e9, hi = 0.0;
+  for (const char* label : {"fuzzy-mpc-Np6", "fuzzy-mpc-Np10", "fuzzy-mpc-Np20"}) {
+    lo = std::min(lo, run_of(experiments[0], label).metrics.settling.time_s);
+    hi = std::max(hi, run_of(experiments[0], label).metrics.settling.time_s);
+  }
+  std::snprintf(text, sizeof text, "settle in %.1f–%.1f s against the paper's 2–5 s", lo, hi);
+  EXPECT_NE(report.find(text), std::string::npos) << text;
+  // Change the numbers: the sentences and the claim follow them.
+  ExperimentResult& changed = experiments[1];
+  for (io::RunRecord& r : changed.runs) {
+    if (r.spec->label == "do-afmpc") r.metrics.rmse = Output::Constant(1e-4);
+  }
+  report = reproduction_report(experiments);
+  const std::string e2_reading =
+      report.substr(report.find("- **E2.**"), report.find("- **E3.**") - report.find("- **E2.**"));
+  EXPECT_NE(e2_reading.find("phi do-afmpc (0.0001), theta do-afmpc (0.0001), psi do-afmpc (0.0001)"),
+            std::string::npos)
+      << e2_reading;
+  const std::size_t e2_section = report.find("## E2 ");
+  EXPECT_NE(report.find("\"DO-AFMPC has the lowest RMSE in every channel\": **confirmed**", e2_section),
+            std::string::npos);
 }
 
 TEST(Reproduction, WritesReportSummaryCsvAndSaysWhetherPlotsWereDrawn) {
