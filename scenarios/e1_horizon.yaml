@@ -1,10 +1,14 @@
 # E1 - effect of the prediction horizon (paper 5.1; docs/experiments.md "E1").
 name: E1-horizon
+paper_experiment: E1   # judged against the paper's E1 table and claims (docs/scenario-format.md)
 description: Step to 0.5 rad on every axis at t = 0; fuzzy MPC with fixed Np in {6, 10, 20} and the adaptive horizon.
 sample_time_s: 0.2
 duration_s: 12
 integration_step_s: 0.001
 initial_state: [0, 0, 0, 0, 0, 0]
+# The paper's E1 measures roll settling into a 0.05 rad band. No transient is cut from the RMSE:
+# the step response is what E1 is about.
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 0}
 reference:
   all: {step: {time_s: 0, value: 0.5}}
 controllers:

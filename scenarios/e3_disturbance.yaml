@@ -1,10 +1,14 @@
 # E3 - rejection of external disturbances (paper 5.3; docs/experiments.md "E3").
 name: E3-disturbance
+paper_experiment: E3   # judged against the paper's E3 table and claims
 description: Hover (r = 0) under a 0.1 N m, 0.0318 Hz sinusoidal torque on every axis.
 sample_time_s: 0.2
 duration_s: 60
 integration_step_s: 0.001
 initial_state: [0, 0, 0, 0, 0, 0]
+# No start-up transient to cut: hover from rest and d(0) = 0 (the RMSE from 2 s is within 2 % of the
+# whole-run RMSE for every comparator), so the after-transient RMSE is the whole-run one.
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 0}
 reference:
   phi: 0
   theta: 0

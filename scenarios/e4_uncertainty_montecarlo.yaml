@@ -2,14 +2,18 @@
 # Each of Jxx, Jyy, Jzz of the plant drawn uniformly in [0.9, 1.1] x nominal, independently,
 # 200 draws, fixed seed; every controller keeps the nominal values and sees the same draws.
 # Run with `afmpc montecarlo scenarios/e4_uncertainty_montecarlo.yaml` (docs/scaling.md). The name's id
-# "E4MC" keeps `afmpc reproduce` (which loads every e*.yaml) from mixing it with the E4 corner.
+# "E4MC" keeps `afmpc reproduce` (which loads every *.yaml of the folder) from mixing it with the E4 corner.
 name: E4MC-uncertainty-montecarlo
+paper_experiment: E4   # judged against the paper's E4 table and claims
 description: E2 references; plant Jxx, Jyy, Jzz each uniform in [0.9, 1.1] x nominal (200 draws, fixed seed); controllers keep the nominal values.
 sample_time_s: 0.2
 duration_s: 40
 integration_step_s: 0.001
 seed: 20240504
 initial_state: [0, 0, 0, 0, 0, 0]
+# As in e4_uncertainty.yaml (for `afmpc run` of this file; the Monte Carlo tables give whole-run RMSE,
+# the paper's definition).
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 2}
 reference:
   phi:   {sine: {amplitude: 0.3, frequency_hz: 0.1}}                              # 0.3 sin(0.2 pi t)
   theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)

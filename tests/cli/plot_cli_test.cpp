@@ -63,10 +63,11 @@ class PlotCli : public ::testing::Test {
   std::string err_;
 };
 
-const std::string kRun = "run " + (kScenarios / "e2_tracking.yaml").string() +
-                         " --set duration_s=2 --controller pid --controller do-afmpc";
+const std::string kRun =
+    "run " + (kScenarios / "e2_tracking.yaml").string() +
+    " --set duration_s=2 --set metrics.transient_s=0 --controller pid --controller do-afmpc";
 const std::string kMonteCarlo = "montecarlo " + (kScenarios / "e4_uncertainty_montecarlo.yaml").string() +
-                                " --set duration_s=2 --draws 2";
+                                " --set duration_s=2 --set metrics.transient_s=0 --draws 2";
 
 TEST_F(PlotCli, RunDrawsEveryFigureByDefaultAndNoneWithNoPlot) {
   ASSERT_EQ(run(kRun + " --no-plot --out quiet"), 0) << err_;

@@ -16,7 +16,7 @@ const MonteCarloSummary& campaign() {
   static const MonteCarloSummary summary = [] {
     const Scenario s = io::load_scenario(
         std::filesystem::path(AFMPC_SOURCE_DIR) / "scenarios" / "e4_uncertainty_montecarlo.yaml",
-        {io::parse_override("duration_s=2")});
+        {io::parse_override("duration_s=2"), io::parse_override("metrics.transient_s=0")});
     MonteCarloOptions options;
     options.draws = 3;
     return run_monte_carlo(s, options);
