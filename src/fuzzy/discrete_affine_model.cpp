@@ -1,7 +1,6 @@
 #include "afmpc/fuzzy/discrete_affine_model.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -11,9 +10,7 @@ namespace afmpc {
 
 DiscreteAffineModel discretise(const AffineModel& continuous, double ts_s, Discretisation method) {
   if (!std::isfinite(ts_s) || ts_s <= 0.0) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", ts_s);
-    throw ParameterError("ts", "> 0 and finite [s]", std::string("got ") + buffer);
+    throw ParameterError("ts", "> 0 and finite [s]", "got " + format_number(ts_s));
   }
   DiscreteAffineModel out;
   if (method == Discretisation::euler) {

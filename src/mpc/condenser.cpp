@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "afmpc/model/parameter_error.hpp"
@@ -14,18 +13,12 @@ namespace {
 constexpr int kLargestPredictionHorizon = 10000;
 constexpr int kLargestControlHorizon = 50;
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 template <int N>
 void require_non_negative(const char* field, const Eigen::Matrix<double, N, 1>& v) {
   for (int i = 0; i < N; ++i) {
     if (!std::isfinite(v(i)) || v(i) < 0.0) {
       throw ParameterError(std::string(field) + "[" + std::to_string(i) + "]", ">= 0 and finite",
-                           "got " + number(v(i)));
+                           "got " + format_number(v(i)));
     }
   }
 }

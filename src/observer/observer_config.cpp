@@ -1,7 +1,6 @@
 #include "afmpc/observer/observer_config.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "afmpc/model/parameter_error.hpp"
@@ -11,10 +10,8 @@ namespace afmpc {
 void ObserverConfig::validate() const {
   for (int i = 0; i < kInputDim; ++i) {
     if (!std::isfinite(lambda(i)) || !(std::abs(lambda(i)) < 1.0)) {
-      char buffer[32];
-      std::snprintf(buffer, sizeof buffer, "%.17g", lambda(i));
       throw ParameterError("lambda[" + std::to_string(i) + "]", "finite, |lambda| < 1",
-                           std::string("got ") + buffer);
+                           "got " + format_number(lambda(i)));
     }
   }
   if (compensation != Compensation::paper && compensation != Compensation::integrated) {

@@ -86,8 +86,8 @@ TEST_F(Cli, BadInputExitsWithCodeTwoAndOneMessageAndWritesNothing) {
       {"run good.yaml --out out --set duration_s",
        "afmpc: --set duration_s: expected KEY=VALUE, e.g. --set mpc.horizon.initial=12\n"},
       {"run good.yaml --out out --set duration_s=0.3",
-       "afmpc: --set duration_s: duration_s: got 0.29999999999999999 (allowed: a multiple of sample_time_s "
-       "(0.20000000000000001))\n"},
+       "afmpc: --set duration_s: duration_s: got 0.3 (allowed: a multiple of sample_time_s "
+       "(0.2))\n"},
       {"run good.yaml --out out --set nominal.inertia_xx=1e308",
        "afmpc: --set nominal.inertia_xx: nominal.inertia_xx: got 1e+308 (allowed: <= 1e6 [SI units])\n"},
       {"run good.yaml --out out --dump-qp out.qp",

@@ -110,7 +110,7 @@ const std::vector<BadInput>& table() {
       {"zero sample time", kHead + "sample_time_s: 0\n",
        "bad.yaml:4:16: sample_time_s: got 0 (allowed: > 0 and finite)"},
       {"negative sample time", kHead + "sample_time_s: -0.2\n",
-       "bad.yaml:4:16: sample_time_s: got -0.20000000000000001 (allowed: > 0 and finite)"},
+       "bad.yaml:4:16: sample_time_s: got -0.2 (allowed: > 0 and finite)"},
       {"zero mass", kHead + "nominal: {mass_kg: 0}\n",
        "bad.yaml:4:20: nominal.mass_kg: got 0 (allowed: > 0 and finite)"},
       {"negative inertia", kHead + "plant: {inertia_yy: -1}\n",
@@ -129,7 +129,7 @@ const std::vector<BadInput>& table() {
       {"sigma = 0", kMpcHead + "mpc: {fuzzy: {sigma_rad: 0}}\n",
        "bad.yaml:4:26: mpc.fuzzy.sigma_rad: got 0 (allowed: > 0 and finite) (controller 'do-afmpc')"},
       {"sigma < 0", kMpcHead + "mpc: {fuzzy: {sigma_rad: -0.1}}\n",
-       "bad.yaml:4:26: mpc.fuzzy.sigma_rad: got -0.10000000000000001 (allowed: > 0 and finite) (controller "
+       "bad.yaml:4:26: mpc.fuzzy.sigma_rad: got -0.1 (allowed: > 0 and finite) (controller "
        "'do-afmpc')"},
       {"lambda = 1", kMpcHead + "mpc: {observer: {lambda: 1}}\n",
        "bad.yaml:4:26: mpc.observer.lambda: got 1 (allowed: finite, |lambda| < 1) (controller 'do-afmpc')"},
@@ -141,7 +141,7 @@ const std::vector<BadInput>& table() {
       {"pid pole 1", kHead + "pid: {closed_loop_pole: 1}\n",
        "bad.yaml:4:25: pid.closed_loop_pole: got 1 (allowed: [0, 1)) (controller 'pid')"},
       {"theta at the singularity", kHead + "initial_state: [0, 0, 1.6, 0, 0, 0]\n",
-       "bad.yaml:4:16: initial_state: theta is 1.6000000000000001 (allowed: |theta| < 1.5 rad (the "
+       "bad.yaml:4:16: initial_state: theta is 1.6 (allowed: |theta| < 1.5 rad (the "
        "Euler-angle "
        "model is singular at pi/2))"},
       {"fuzzy points not increasing", kMpcHead + "mpc: {fuzzy: {phi_points_rad: [0, 0]}}\n",
@@ -152,20 +152,20 @@ const std::vector<BadInput>& table() {
       {"duplicate labels", "name: t\nduration_s: 1\ncontrollers: [pid, pid]\n",
        "bad.yaml:3:20: controllers[1].label: 'pid' appears twice (allowed: unique labels) [default value]"},
       {"integration step > ts", kHead + "integration_step_s: 0.5\n",
-       "bad.yaml:4:21: integration_step_s: got 0.5 (allowed: <= sample_time_s (0.20000000000000001) and "
+       "bad.yaml:4:21: integration_step_s: got 0.5 (allowed: <= sample_time_s (0.2) and "
        "dividing it exactly)"},
       {"duration not a multiple of ts", "name: t\nduration_s: 1.1\ncontrollers: [pid]\n",
-       "bad.yaml:2:13: duration_s: got 1.1000000000000001 (allowed: a multiple of sample_time_s "
-       "(0.20000000000000001))"},
+       "bad.yaml:2:13: duration_s: got 1.1 (allowed: a multiple of sample_time_s "
+       "(0.2))"},
       {"mpc settings on a pid", "name: t\nduration_s: 1\ncontrollers: [{type: pid, mpc: {}}]\n",
        "bad.yaml:3:32: controllers[0].mpc: mpc settings do not apply to a pid controller"},
       // ---- absurdly large values
       {"duration 1e300", "name: t\nduration_s: 1e300\ncontrollers: [pid]\n",
-       "bad.yaml:2:13: duration_s: got 5.0000000000000003e+300 samples (allowed: <= 1e7 samples)"},
+       "bad.yaml:2:13: duration_s: got 5e+300 samples (allowed: <= 1e7 samples)"},
       {"inertia 1e308", kHead + "nominal: {inertia_xx: 1e308}\n",
        "bad.yaml:4:23: nominal.inertia_xx: got 1e+308 (allowed: <= 1e6 [SI units])"},
       {"omega_max 1e200", kHead + "nominal: {omega_max: 1e200}\n",
-       "bad.yaml:4:22: nominal.omega_max: got 9.9999999999999997e+199 (allowed: <= 1e6 [SI units])"},
+       "bad.yaml:4:22: nominal.omega_max: got 1e+200 (allowed: <= 1e6 [SI units])"},
       {"integration step 1e-300", kHead + "integration_step_s: 1e-300\n",
        "bad.yaml:4:21: integration_step_s: got 1e-300 (allowed: >= 1e-6 s)"},
       // ---- --set overrides

@@ -123,12 +123,12 @@ TEST(ScenarioFile, WrongTypesAndMissingKeys) {
 
 TEST(ScenarioFile, ValidationErrorsPointAtTheKeyInTheFile) {
   EXPECT_EQ(error_of(kMinimal + "nominal:\n  inertia_xx: -0.029\n"),
-            "test.yaml:5:15: nominal.inertia_xx: got -0.029000000000000001 (allowed: > 0 and finite)");
+            "test.yaml:5:15: nominal.inertia_xx: got -0.029 (allowed: > 0 and finite)");
   EXPECT_EQ(
       error_of(kMinimal + "plant:\n  omega_min: 1200\n"),
       "test.yaml:5:3: plant.omega_max: got 1100 (allowed: > omega_min (1200) and finite) [default value]");
   EXPECT_EQ(error_of(kMinimal + "sample_time_s: 0.3\n"),
-            "test.yaml:2:13: duration_s: got 1 (allowed: a multiple of sample_time_s (0.29999999999999999))");
+            "test.yaml:2:13: duration_s: got 1 (allowed: a multiple of sample_time_s (0.3))");
 }
 
 TEST(ScenarioFile, FileProblemsAreNamed) {

@@ -88,7 +88,7 @@ const std::vector<Row>& signal_rows() {
       {"negative step time", kPid + "disturbance: {u3: {step: {time_s: -1, value: 0.5}}}\n",
        "r.yaml:4:35: disturbance.u3.step.time_s: got -1 (allowed: >= 0 s (a run starts at t = 0))"},
       {"disturbance beyond 1e6 N m", kPid + "disturbance: {u1: [1e6, 1e6]}\n",
-       "r.yaml:4:19: disturbance.u1: can reach 2000000 (allowed: |d(t)| <= 1e6 N m, like every SI value of "
+       "r.yaml:4:19: disturbance.u1: can reach 2e+06 (allowed: |d(t)| <= 1e6 N m, like every SI value of "
        "the "
        "model)"},
   };
@@ -105,7 +105,7 @@ const std::vector<Row>& controller_rows() {
        "r.yaml:4:21: mpc.input_weight: got 4.76837158203125e-07 (allowed: 0 or in [1e-6, 1e6] (weight ratios "
        "beyond 1e12 defeat the design)) (controller 'do-afmpc')"},
       {"move weight above 1e6", kMpc + "mpc: {move_weight: 2e6}\n",
-       "r.yaml:4:20: mpc.move_weight: got 2000000 (allowed: 0 or in [1e-6, 1e6] (weight ratios beyond 1e12 "
+       "r.yaml:4:20: mpc.move_weight: got 2e+06 (allowed: 0 or in [1e-6, 1e6] (weight ratios beyond 1e12 "
        "defeat the design)) (controller 'do-afmpc')"},
       {"Nc 17", kMpc + "mpc: {control_horizon: 17}\n",
        "r.yaml:4:24: mpc.control_horizon: out of range: got 17 (allowed: 1 .. 16)"},

@@ -214,8 +214,8 @@ TEST(ClosedLoop, ValidationNamesTheOffendingField) {
     FAIL() << "no throw";
   } catch (const ParameterError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "duration_s: got 1.1000000000000001 (allowed: an integer multiple of "
-              "sample_time_s (0.20000000000000001))");
+              "duration_s: got 1.1 (allowed: an integer multiple of "
+              "sample_time_s (0.2))");
   }
   EXPECT_EQ(controller.resets, 0) << "nothing runs on a bad setup";
 }

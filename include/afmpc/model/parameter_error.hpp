@@ -1,17 +1,11 @@
 #pragma once
 /// The error thrown when a configuration value is outside its allowed range.
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
-namespace afmpc {
+#include "afmpc/model/format_number.hpp"  // format_number, for the "got ..." of every message
 
-/// A double as the shortest round-trip text ("%.17g"), for error messages.
-inline std::string format_number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
+namespace afmpc {
 
 /// Thrown at construction/validation time for a bad configuration value.
 /// `field()` is the dotted name of the offending field (e.g. "inertia_xx") relative to the
