@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "afmpc/sim/controller_factory.hpp"
+#include "scenario_override.hpp"
 #include "yaml_field.hpp"
 
 namespace afmpc::io {
@@ -18,6 +19,7 @@ namespace {
 
 using detail::Field;
 using detail::Source;
+using detail::split_key;
 
 // ---- small typed readers -------------------------------------------------------------------
 
@@ -333,86 +335,6 @@ ControllerSpec read_controller(const Field& entry, const Field& shared_pid, cons
   return spec;
 }
 
-// ---- overrides -----------------------------------------------------------------------------
-
-/// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
-std::vector<std::string> split_key(const std::string& key) {
-  std::vector<std::string> parts;
-  std::string current;
-  for (std::size_t i = 0; i < key.size(); ++i) {
-    const char c = key[i];
-    if (c == '.') {
-      if (!current.empty()) parts.push_back(current);
-      current.clear();
-    } else if (c == '[') {
-      if (!current.empty()) parts.push_back(current);
-      current = "[";
-    } else if (c == ']') {
-      parts.push_back(current + "]");
-      current.clear();
-    } else {
-      current += c;
-    }
-  }
-  if (!current.empty()) parts.push_back(current);
-  return parts;
-}
-
-void apply_override(const YAML::Node& root, const Override& o) {
-  const std::vector<std::string> parts = split_key(o.key);
-  if (parts.empty()) throw ConfigError("--set " + o.key + ": empty key");
-  YAML::Node value;
-  try {
-    value = YAML::Load(o.value);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("--set " + o.key + ": the value is not valid YAML: " + e.msg);
-  }
-  if (!value.IsDefined() || value.IsNull()) throw ConfigError("--set " + o.key + ": empty value");
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node current = chain.back();
-    const std::string& part = parts[i];
-    if (part.front() == '[') {
-      const std::size_t index = std::stoul(part.substr(1, part.size() - 2));
-      if (!current.IsSequence() || index >= current.size()) {
-        throw ConfigError("--set " + o.key + ": no element " + part + " in the file");
-      }
-      chain.push_back(current[index]);
-    } else {
-      if (!current.IsMap() && !current.IsNull() && current.IsDefined()) {
-        throw ConfigError("--set " + o.key + ": '" + part + "' is not inside a map");
-      }
-      YAML::Node next = current[part];
-      if (!next.IsDefined() || next.IsNull()) current[part] = YAML::Node(YAML::NodeType::Map);
-      chain.push_back(current[part]);
-    }
-  }
-  const std::string& last = parts.back();
-  if (last.front() == '[') {
-    const std::size_t index = std::stoul(last.substr(1, last.size() - 2));
-    YAML::Node current = chain.back();
-    if (!current.IsSequence() || index >= current.size()) {
-      throw ConfigError("--set " + o.key + ": no element " + last + " in the file");
-    }
-    current[index] = value;
-  } else {
-    chain.back()[last] = value;
-  }
-}
-
-/// Dotted key path normalised like Field paths ("controllers[1].mpc").
-std::string normalise_key(const std::string& key) {
-  std::string out;
-  for (const std::string& part : split_key(key)) {
-    if (part.front() == '[') {
-      out += part;
-    } else {
-      out += (out.empty() ? "" : ".") + part;
-    }
-  }
-  return out;
-}
-
 // ---- validation errors mapped back to the file -------------------------------------------
 
 /// Finds the deepest defined field along a dotted path starting at `start` and raises the
@@ -559,8 +481,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     detail::fail_file(source, "the file is empty; expected a scenario map");
   if (!root.IsMap()) detail::fail_file(source, "expected a map of scenario keys at the top level");
   for (const Override& o : overrides) {
-    apply_override(root, o);
-    source.overridden_keys.insert(normalise_key(o.key));
+    detail::apply_override(root, o);
+    source.overridden_keys.insert(detail::normalise_key(o.key));
   }
   const Field root_field(source, root, "");
   ParsedScenario parsed = parse_root(root_field);

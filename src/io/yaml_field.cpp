@@ -103,6 +103,11 @@ std::string Field::location() const {
     if (mark.line >= 0) {
       return source_->file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
     }
+    // No place in the file: a map that a --set made on its way to a deeper key (`mpc` of
+    // `--set controllers[0].mpc.horizon.initial=3`, or a scalar entry `- pid` made a map).
+    for (const std::string& key : source_->overridden_keys) {
+      if (key.rfind(p + ".", 0) == 0 || key.rfind(p + "[", 0) == 0) return "--set " + key;
+    }
   }
   return source_->file;
 }

@@ -181,7 +181,7 @@ const std::vector<BadInput>& table() {
        {{"nominal.mas_kg", "1"}}},
       {"--set missing element",
        kHead,
-       "--set controllers[3].label: no element [3] in the file",
+       "--set controllers[3].label: 'controllers' has 1 element (index 0): it has no element [3]",
        {{"controllers[3].label", "x"}}},
       {"--set empty value", kHead, "--set duration_s: empty value", {{"duration_s", ""}}},
   };
