@@ -8,4 +8,5 @@ out=${1:-"$root/results"}
 cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DAFMPC_BUILD_TESTS=OFF -DAFMPC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build/release" --target afmpc_cli
-"$root/build/release/bin/afmpc" reproduce --out "$out"
+# --force: a rerun replaces the files the previous reproduction wrote there (only those).
+"$root/build/release/bin/afmpc" reproduce --out "$out" --force

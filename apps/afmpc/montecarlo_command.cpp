@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -17,6 +18,7 @@
 #include "afmpc/report/monte_carlo_run.hpp"
 #include "afmpc/report/plot_distribution.hpp"
 #include "exit_codes.hpp"
+#include "output_folder.hpp"
 #include "plot_option.hpp"
 
 namespace afmpc::cli {
@@ -32,6 +34,7 @@ struct MonteCarloCliOptions {
   std::string out;
   std::vector<std::string> sets;
   bool plot = true;
+  bool force = false;
 };
 
 struct MergeCliOptions {
@@ -112,16 +115,22 @@ int run_montecarlo(const MonteCarloCliOptions& o) {
   const std::filesystem::path out = o.out.empty()
                                         ? std::filesystem::path("results") / (scenario.name + "-montecarlo")
                                         : std::filesystem::path(o.out);
+  // A shard writes only its own partial-I-of-K.json, into a folder it shares with the other
+  // shards: no folder check. A whole campaign gets a clean folder (output_folder.hpp).
+  std::optional<OutputFolder> folder;
+  if (o.shard.empty()) folder.emplace(out, o.force || o.out.empty());
   const MonteCarloPartial partial = run_monte_carlo_shard(scenario, options);
-  std::filesystem::create_directories(out);
-  if (!o.shard.empty()) {
+  if (!folder) {
+    std::filesystem::create_directories(out);
     const auto file = out / partial_file_name(partial.shard_index, partial.shard_count);
     io::write_file_atomically(file, partial_json(partial));
     std::cout << fmt::format("shard {}/{}: {} of {} draws written to {}\n", partial.shard_index,
                              partial.shard_count, partial.results.size(), partial.draws, file.string());
     return kOk;
   }
+  folder->prepare();
   write_summary(out, summarise(partial), o.plot);
+  folder->seal();
   return kOk;
 }
 
@@ -157,6 +166,9 @@ void add_montecarlo_commands(CLI::App& app) {
                   "Run only the draws with index % K == I and write partial-I-of-K.json");
   cmd->add_option("--controller", mc->controllers, "Controller label to run (repeatable; default: all)");
   cmd->add_option("--out", mc->out, "Output folder (default: results/<scenario name>-montecarlo)");
+  cmd->add_flag(
+      "--force", mc->force,
+      std::string(kForceHelp) + ". With --shard, only the shard's partial-I-of-K.json is (over)written");
   cmd->add_option("--set", mc->sets,
                   "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
   add_plot_option(*cmd, mc->plot);

@@ -7,19 +7,23 @@
 
 #include "afmpc/report/reproduction.hpp"
 #include "exit_codes.hpp"
+#include "output_folder.hpp"
 
 namespace afmpc::cli {
 namespace {
 
 struct ReproduceOptions {
-  std::string out = "results";
+  std::string out;  // "": results, replaced like --force (output_folder.hpp)
   std::string scenarios = AFMPC_SCENARIO_DIR;
+  bool force = false;
 };
 
 int reproduce(const ReproduceOptions& o) {
   ReproductionOptions options;
   options.scenario_dir = o.scenarios;
-  options.out_dir = o.out;
+  OutputFolder folder(o.out.empty() ? std::filesystem::path("results") : std::filesystem::path(o.out),
+                      o.force || o.out.empty());
+  options.out_dir = folder.path();
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   if (terminal) {
     options.progress = [](std::string_view what) {
@@ -28,8 +32,10 @@ int reproduce(const ReproduceOptions& o) {
   }
   const auto experiments = run_experiments(options);
   if (terminal) std::cerr << "\r\33[2K";
+  folder.prepare();
   write_reproduction(options, experiments);
   std::cout << "report: " << (options.out_dir / "report.md").string() << "\n";
+  folder.seal();
   return kOk;
 }
 
@@ -38,7 +44,8 @@ int reproduce(const ReproduceOptions& o) {
 void add_reproduce_command(CLI::App& app) {
   auto options = std::make_shared<ReproduceOptions>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's experiments E1-E4 and write the report");
-  cmd->add_option("--out", options->out, "Output folder")->capture_default_str();
+  cmd->add_option("--out", options->out, "Output folder (default: results)");
+  cmd->add_flag("--force", options->force, kForceHelp);
   cmd->add_option("--scenarios", options->scenarios, "Folder of experiment scenarios e*.yaml")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();

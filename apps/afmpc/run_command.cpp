@@ -15,6 +15,7 @@
 #include "afmpc/report/scenario_runner.hpp"
 #include "afmpc/version.hpp"
 #include "exit_codes.hpp"
+#include "output_folder.hpp"
 #include "plot_option.hpp"
 
 namespace afmpc::cli {
@@ -27,6 +28,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string dump_qp;
   bool plot = true;
+  bool force = false;
 };
 
 /// Appends every QP of a run to a qpset file; an I/O failure is kept and reported after the run
@@ -92,6 +94,10 @@ int run(const RunOptions& options) {
   std::vector<io::Override> overrides;
   for (const std::string& s : options.sets) overrides.push_back(io::parse_override(s));
   const Scenario scenario = io::load_scenario(options.scenario, overrides);
+  // Checked before the run; without --out the default folder is replaced (output_folder.hpp).
+  OutputFolder folder(options.out.empty() ? std::filesystem::path("results") / scenario.name
+                                          : std::filesystem::path(options.out),
+                      options.force || options.out.empty(), options.dump_qp);
   std::unique_ptr<QpFileSink> sink;
   if (!options.dump_qp.empty()) {
     if (options.controllers.size() != 1) {
@@ -118,9 +124,8 @@ int run(const RunOptions& options) {
     std::cout << sink->records() << " QPs written to " << options.dump_qp << "\n";
   }
 
-  const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results") / scenario.name
-                                                        : std::filesystem::path(options.out);
-  std::filesystem::create_directories(out);
+  const std::filesystem::path& out = folder.path();
+  folder.prepare();
   for (const io::RunRecord& run : runs) {
     std::ostringstream csv;
     io::write_trajectory_csv(csv, run.trajectory);
@@ -135,6 +140,7 @@ int run(const RunOptions& options) {
     draw_figures(out, trajectory_plot_scripts(scenario.name, runs, "", input_bounds(scenario.nominal)));
   print_summary(scenario, runs);
   std::cout << "results in " << out.string() << "\n";
+  folder.seal();  // after the last file of the run: lists them all
   return kOk;
 }
 
@@ -149,6 +155,7 @@ void add_run_command(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--out", options->out, "Output folder (default: results/<scenario name>)");
+  cmd->add_flag("--force", options->force, kForceHelp);
   cmd->add_option("--dump-qp", options->dump_qp, "Write every QP of the run, in order, to FILE (qpset v1)");
   cmd->add_option("--set", options->sets,
                   "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)")
