@@ -114,9 +114,13 @@ int run(const RunOptions& options) {
       throw io::ConfigError("--dump-qp: controller '" + spec->label +
                             "' is a PID controller and solves no QP");
     }
-    sink = std::make_unique<QpFileSink>(options.dump_qp, "afmpc run " + options.scenario + " --controller " +
-                                                             options.controllers.front() +
-                                                             ", QPs in solve order");
+    try {
+      sink = std::make_unique<QpFileSink>(
+          options.dump_qp, "afmpc run " + options.scenario + " --controller " + options.controllers.front() +
+                               ", QPs in solve order");
+    } catch (const std::runtime_error& e) {  // a path the user gave that cannot be written
+      throw io::ConfigError(std::string("--dump-qp ") + e.what());
+    }
   }
   const std::vector<io::RunRecord> runs = run_scenario(scenario, options.controllers, sink.get());
   if (sink) {

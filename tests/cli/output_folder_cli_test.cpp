@@ -109,6 +109,9 @@ TEST_F(OutputFolderCli, AQpDumpInsideTheOutFolderIsPartOfTheRun) {
     ASSERT_EQ(o.exit_code, 0) << o.err;
   }
   EXPECT_EQ(manifest(dir_ / "q"), "do-afmpc.csv\nmetrics.json\nscenario.resolved.yaml\ntiming.json\nx.qp\n");
+  const Outcome o = run("run good.yaml --out none --controller do-afmpc --dump-qp none/x.qp");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, "afmpc: --dump-qp none/x.qp: cannot open file for writing\n");
 }
 
 }  // namespace
