@@ -88,6 +88,25 @@ void print_summary(const MonteCarloSummary& s) {
   }
 }
 
+/// "" when the block varies something (a range with min < max), else why every draw is the same run.
+std::string nothing_to_draw(const MonteCarloConfig& mc) {
+  if (mc.empty()) return "the scenario has no monte_carlo block";
+  bool any_range = false;
+  bool varies = false;
+  for (const auto& range :
+       {mc.inertia_scale, mc.mass_scale, mc.disturbance_amplitude_scale, mc.disturbance_phase_rad}) {
+    any_range = any_range || range.has_value();
+    varies = varies || (range && range->min < range->max);
+  }
+  if (mc.initial_state) {
+    any_range = true;
+    varies = varies || (mc.initial_state->min.array() < mc.initial_state->max.array()).any();
+  }
+  if (varies) return "";
+  return any_range ? "every range of its monte_carlo block has min = max"
+                   : "its monte_carlo block sets no range";
+}
+
 void write_summary(const std::filesystem::path& out, const MonteCarloSummary& summary, bool plot) {
   std::filesystem::create_directories(out);
   io::write_file_atomically(out / "montecarlo.json", summary_json(summary));
@@ -101,6 +120,12 @@ int run_montecarlo(const MonteCarloCliOptions& o) {
   std::vector<io::Override> overrides;
   for (const std::string& s : o.sets) overrides.push_back(io::parse_override(s));
   const Scenario scenario = io::load_scenario(o.scenario, overrides);
+  if (const std::string why = nothing_to_draw(scenario.monte_carlo); !why.empty()) {
+    throw io::ConfigError(
+        o.scenario + ": monte_carlo: nothing to draw: " + why +
+        ", so every draw would be the same run; add a range, e.g. monte_carlo: {mass_scale: "
+        "{min: 0.9, max: 1.1}} (docs/scenario-format.md), or use afmpc run");
+  }
   MonteCarloOptions options;
   options.draws = o.draws;
   if (!o.seed.empty()) {

@@ -114,5 +114,23 @@ TEST_F(OutputFolderCli, AQpDumpInsideTheOutFolderIsPartOfTheRun) {
   EXPECT_EQ(o.err, "afmpc: --dump-qp none/x.qp: cannot open file for writing\n");
 }
 
+TEST_F(OutputFolderCli, MontecarloWithNothingToDrawIsRefused) {
+  const Outcome o = run("montecarlo good.yaml --draws 10 --out m");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(
+      o.err,
+      "afmpc: good.yaml: monte_carlo: nothing to draw: the scenario has no monte_carlo block, so every draw "
+      "would be the same run; add a range, e.g. monte_carlo: {mass_scale: {min: 0.9, max: 1.1}} "
+      "(docs/scenario-format.md), or use afmpc run\n");
+  EXPECT_NE(run("montecarlo mc.yaml --set 'monte_carlo={draws: 3}'")
+                .err.find("its monte_carlo block sets no range"),
+            std::string::npos);
+  EXPECT_NE(run("montecarlo mc.yaml --set 'monte_carlo.mass_scale.max=0.9'")
+                .err.find("every range of its monte_carlo block has min = max"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+  EXPECT_FALSE(fs::exists(dir_ / "results"));
+}
+
 }  // namespace
 }  // namespace afmpc::cli_test
