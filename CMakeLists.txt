@@ -63,8 +63,27 @@ if(AFMPC_BUILD_APPS)
   add_executable(afmpc_cli ${AFMPC_APP_SOURCES})
   set_target_properties(afmpc_cli PROPERTIES OUTPUT_NAME afmpc RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   target_link_libraries(afmpc_cli PRIVATE afmpc CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json afmpc_warnings)
-  target_compile_definitions(afmpc_cli PRIVATE AFMPC_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
   install(TARGETS afmpc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+  # `afmpc reproduce` finds the experiment scenarios beside its executable, at the same place
+  # relative to it in an install and in a build tree (apps/afmpc/scenario_dir.hpp): installed
+  # into <prefix>/share/afmpc/scenarios, and linked from <build>/share/afmpc/scenarios to the source's.
+  set(AFMPC_SCENARIOS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/afmpc/scenarios)
+  file(RELATIVE_PATH AFMPC_SCENARIOS_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_FULL_DATADIR}/afmpc/scenarios)
+  target_compile_definitions(afmpc_cli PRIVATE AFMPC_SCENARIOS_FROM_BIN="${AFMPC_SCENARIOS_FROM_BIN}"
+                             AFMPC_SCENARIOS_INSTALL_DIR="${AFMPC_SCENARIOS_INSTALL_DIR}")
+  file(GLOB AFMPC_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+  install(FILES ${AFMPC_SCENARIO_FILES} DESTINATION ${AFMPC_SCENARIOS_INSTALL_DIR})
+  cmake_path(ABSOLUTE_PATH AFMPC_SCENARIOS_FROM_BIN BASE_DIRECTORY ${PROJECT_BINARY_DIR}/bin NORMALIZE
+             OUTPUT_VARIABLE build_scenarios)
+  cmake_path(IS_PREFIX PROJECT_BINARY_DIR ${build_scenarios} NORMALIZE build_scenarios_inside)
+  if(build_scenarios_inside AND (IS_SYMLINK ${build_scenarios} OR NOT EXISTS ${build_scenarios}))
+    cmake_path(GET build_scenarios PARENT_PATH build_scenarios_parent)
+    file(MAKE_DIRECTORY ${build_scenarios_parent})
+    file(REMOVE ${build_scenarios})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scenarios ${build_scenarios} SYMBOLIC)
+  endif()
 endif()
 
 if(AFMPC_BUILD_TESTS)

@@ -16,6 +16,12 @@ cmake --build "$build"
 # The exported CMake package works for a separate project (built against the installed tree).
 rm -rf "$build/install" "$build/consumer"
 cmake --install "$build" >/dev/null
+# The installed afmpc finds its installed scenarios from any folder (`reproduce --help` says where).
+found=$(cd /tmp && "$build/install/bin/afmpc" reproduce --help | sed -n 's/^found: //p')
+if [[ "$found" != */install/share/afmpc/scenarios || ! -f "$found/e1_horizon.yaml" ]]; then
+  echo "test.sh: the installed afmpc reproduce finds '$found', not its installed scenarios" >&2
+  exit 1
+fi
 cmake -S "$root/examples/consumer" -B "$build/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$build/install" >/dev/null
 cmake --build "$build/consumer"

@@ -2,25 +2,32 @@
 
 #include <unistd.h>
 
+#include <functional>
 #include <iostream>
 #include <memory>
 
+#include "afmpc/io/config_error.hpp"
 #include "afmpc/report/reproduction.hpp"
 #include "exit_codes.hpp"
 #include "output_folder.hpp"
+#include "scenario_dir.hpp"
 
 namespace afmpc::cli {
 namespace {
 
 struct ReproduceOptions {
-  std::string out;  // "": results, replaced like --force (output_folder.hpp)
-  std::string scenarios = AFMPC_SCENARIO_DIR;
+  std::string out;        // "": results, replaced like --force (output_folder.hpp)
+  std::string scenarios;  // "": the search of scenario_dir.hpp
   bool force = false;
 };
 
 int reproduce(const ReproduceOptions& o) {
   ReproductionOptions options;
-  options.scenario_dir = o.scenarios;
+  options.scenario_dir = o.scenarios.empty() ? find_scenario_dir() : std::filesystem::path(o.scenarios);
+  if (!holds_experiments(options.scenario_dir)) {
+    throw io::ConfigError("--scenarios " + options.scenario_dir.string() +
+                          ": holds no experiment scenario e*.yaml");
+  }
   OutputFolder folder(o.out.empty() ? std::filesystem::path("results") : std::filesystem::path(o.out),
                       o.force || o.out.empty());
   options.out_dir = folder.path();
@@ -46,9 +53,10 @@ void add_reproduce_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's experiments E1-E4 and write the report");
   cmd->add_option("--out", options->out, "Output folder (default: results)");
   cmd->add_flag("--force", options->force, kForceHelp);
-  cmd->add_option("--scenarios", options->scenarios, "Folder of experiment scenarios e*.yaml")
-      ->check(CLI::ExistingDirectory)
-      ->capture_default_str();
+  cmd->add_option("--scenarios", options->scenarios,
+                  "Folder of experiment scenarios e*.yaml (default: the search below)")
+      ->check(CLI::ExistingDirectory);
+  cmd->footer(std::function<std::string()>(scenario_search_help));  // computed for --help only
   cmd->callback([options]() { throw CLI::RuntimeError(reproduce(*options)); });
 }
 

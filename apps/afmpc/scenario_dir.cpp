@@ -1,0 +1,70 @@
+#include "scenario_dir.hpp"
+
+#include <system_error>
+
+#include "afmpc/io/config_error.hpp"
+
+namespace afmpc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Why `dir` is not a scenario folder, or "" when it is one.
+std::string unfit_reason(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "no such folder";
+  if (!holds_experiments(dir)) return "holds no e*.yaml";
+  return "";
+}
+
+}  // namespace
+
+std::vector<ScenarioDirCandidate> default_scenario_dirs() {
+  std::vector<ScenarioDirCandidate> out;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && exe.is_absolute()) {
+    out.push_back({(exe.parent_path() / AFMPC_SCENARIOS_FROM_BIN).lexically_normal(),
+                   "<folder of the afmpc executable>/" AFMPC_SCENARIOS_FROM_BIN});
+  }
+  out.push_back({fs::path(".") / "scenarios", "in the current folder"});
+  return out;
+}
+
+bool holds_experiments(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > 5 && name[0] == 'e' && it->path().extension() == ".yaml" && it->is_regular_file(ec)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+fs::path find_scenario_dir() {
+  std::string searched;
+  for (const ScenarioDirCandidate& c : default_scenario_dirs()) {
+    const std::string reason = unfit_reason(c.path);
+    if (reason.empty()) return c.path;
+    searched += "\n  " + c.path.string() + " (" + c.what + "): " + reason;
+  }
+  throw io::ConfigError("reproduce: no folder of experiment scenarios (e*.yaml) found; searched:" + searched +
+                        "\npass --scenarios DIR, or run afmpc from a folder that has scenarios/");
+}
+
+std::string scenario_search_help() {
+  std::string out =
+      "Without --scenarios, the scenarios are the e*.yaml files of the first of these folders that has some:";
+  int i = 0;
+  std::string found;
+  for (const ScenarioDirCandidate& c : default_scenario_dirs()) {
+    out += "\n  " + std::to_string(++i) + ". " + c.what + ": " + c.path.string();
+    if (found.empty() && unfit_reason(c.path).empty()) found = c.path.string();
+  }
+  out += "\n  (cmake --install puts them in <prefix>/" AFMPC_SCENARIOS_INSTALL_DIR
+         "; a build tree links <build>/" AFMPC_SCENARIOS_INSTALL_DIR " to the source's scenarios/)";
+  return out + "\nfound: " + (found.empty() ? "none (pass --scenarios DIR)" : found);
+}
+
+}  // namespace afmpc::cli
