@@ -99,10 +99,10 @@ std::vector<std::string> top_level_entries(const fs::path& dir) {
 OutputFolder::OutputFolder(std::filesystem::path dir, bool replace, const std::filesystem::path& also_written)
     : dir_(std::move(dir)), replace_(replace) {
   if (!also_written.empty()) {
-    std::error_code ec;
-    const fs::path rel =
-        fs::weakly_canonical(also_written, ec).lexically_relative(fs::weakly_canonical(dir_, ec));
-    if (!ec && !rel.empty() && *rel.begin() != "..") claimed_ = rel.generic_string();
+    std::error_code ec_file, ec_dir;
+    const fs::path file = fs::weakly_canonical(also_written, ec_file);
+    const fs::path rel = file.lexically_relative(fs::weakly_canonical(dir_, ec_dir));
+    if (!ec_file && !ec_dir && !rel.empty() && *rel.begin() != "..") claimed_ = rel.generic_string();
   }
   check();
 }
@@ -161,10 +161,14 @@ void OutputFolder::prepare() {
 void OutputFolder::seal() {
   sealed_ = true;
   const Inventory inv = scan(dir_, claimed_);
-  std::vector<std::string> paths = inv.folders;  // everything is new since prepare()
-  paths.insert(paths.end(), inv.recorded.begin(), inv.recorded.end());
+  std::vector<std::string> paths = inv.recorded;  // every file is new since prepare()
   paths.insert(paths.end(), inv.unrecorded.begin(), inv.unrecorded.end());
   if (!claimed_.empty() && fs::exists(dir_ / claimed_)) paths.push_back(claimed_);
+  // The folders that hold a written file (an empty folder the user made is not claimed).
+  for (const std::string& folder : inv.folders) {
+    if (std::any_of(paths.begin(), paths.end(), [&](const std::string& p) { return p.starts_with(folder); }))
+      paths.push_back(folder);
+  }
   std::sort(paths.begin(), paths.end());
   std::string text =
       "# The files afmpc wrote into this folder, relative to it. --force (or the default folder of a\n"

@@ -61,6 +61,11 @@ TEST_F(OutputFolderCli, ForceNeverRemovesAFileAfmpcDidNotWrite) {
       "the files its .afmpc-manifest lists: move the others away or choose another --out\n");
   EXPECT_TRUE(fs::exists(dir_ / "o" / "notes.txt"));
   EXPECT_TRUE(fs::exists(dir_ / "o" / "do-afmpc.csv")) << "the refusal removed the earlier results";
+  // An empty folder of the user's is not a file: it does not block, and is never removed.
+  fs::remove(dir_ / "o" / "notes.txt");
+  fs::create_directories(dir_ / "o" / "mine");
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(run("run good.yaml --out o --force").exit_code, 0);
+  EXPECT_TRUE(fs::is_directory(dir_ / "o" / "mine"));
   // A folder afmpc did not write (no manifest), and a manifest that points outside the folder.
   write("foreign/a.csv", "x\n");
   o = run("run good.yaml --out foreign --force");
