@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -295,6 +297,14 @@ ControllerKind kind_from_name(const Field& f) {
   return ControllerKind::do_afmpc;
 }
 
+/// A label becomes `<out>/<label>.csv`: it must be a plain file name, never a path.
+bool is_file_name_label(const std::string& label) {
+  if (label.empty() || label.size() > 64 || label.front() == '.') return false;
+  return std::all_of(label.begin(), label.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '_' || c == '+' || c == '-';
+  });
+}
+
 struct ParsedScenario {
   Scenario scenario;
   std::vector<Field> controller_fields;  // layered view per controller (entry, shared blocks)
@@ -316,6 +326,11 @@ ControllerSpec read_controller(const Field& entry, const Field& shared_pid, cons
     spec.kind = kind_from_name(type);
     const Field label = entry.child("label");
     spec.label = label.defined() ? label.as_string() : controller_kind_name(spec.kind);
+    if (label.defined() && !is_file_name_label(spec.label)) {
+      label.fail(
+          "a label names the run's files: 1 to 64 of the characters A-Z a-z 0-9 . _ + -, not starting "
+          "with '.'");
+    }
     entry_pid = entry.child("pid");
     entry_mpc = entry.child("mpc");
   }

@@ -151,6 +151,12 @@ const std::vector<BadInput>& table() {
        "bad.yaml:4:55: disturbance.u1.sine.frequency_hz: got -1 (allowed: >= 0)"},
       {"duplicate labels", "name: t\nduration_s: 1\ncontrollers: [pid, pid]\n",
        "bad.yaml:3:20: controllers[1].label: 'pid' appears twice (allowed: unique labels) [default value]"},
+      {"label that is a path", "name: t\nduration_s: 1\ncontrollers: [{type: pid, label: ../evil}]\n",
+       "bad.yaml:3:34: controllers[0].label: a label names the run's files: 1 to 64 of the characters A-Z "
+       "a-z 0-9 . _ + -, not starting with '.'"},
+      {"label with a slash", "name: t\nduration_s: 1\ncontrollers: [{type: pid, label: a/b}]\n",
+       "bad.yaml:3:34: controllers[0].label: a label names the run's files: 1 to 64 of the characters A-Z "
+       "a-z 0-9 . _ + -, not starting with '.'"},
       {"integration step > ts", kHead + "integration_step_s: 0.5\n",
        "bad.yaml:4:21: integration_step_s: got 0.5 (allowed: <= sample_time_s (0.2) and "
        "dividing it exactly)"},
