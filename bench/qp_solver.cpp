@@ -1,4 +1,4 @@
-// QP solver benchmarks on the shared instance files (docs/qp-solver.md):
+// QP solver benchmarks on the instance files of tests/data/qp (docs/qp-solver.md):
 //  - Cold: every QP from scratch, including the factorisation of H (split into independent
 //    blocks where H and A allow it, qp::Settings::decompose; the _whole variants never split).
 //  - Warm: each QP from the previous one's active set, Hessian::unchanged when H repeats.

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Median solve time of a QP dump file with ASLR off, averaged over five stack positions.
 # Usage: scripts/qp-bench-pads.sh FILE [cold|warm] [BINARY]
-#   (default mode cold, default binary build/bin/afmpc).
+#   (default mode cold, default binary build/test/bin/afmpc, the test command's build).
 # Why: the time of one process depends on where its stack and heap land (4K aliasing; see
-# docs/qp-solver.md, round 5), so single runs of two binaries are not comparable. With
+# docs/qp-solver.md, "What was tried"), so single runs of two binaries are not comparable. With
 # `setarch -R` the placement is fixed, and environment pads of 0-64 bytes move the stack.
 set -euo pipefail
 file=${1:?usage: qp-bench-pads.sh FILE [cold|warm] [BINARY]}
 mode=${2:-cold}
-bin=${3:-build/bin/afmpc}
+bin=${3:-build/test/bin/afmpc}
 [[ "$mode" == cold || "$mode" == warm ]] || { echo "qp-bench-pads.sh: mode must be cold or warm" >&2; exit 2; }
 total=0
 values=""

@@ -166,7 +166,7 @@ inline void rotate(double c, double s, double* __restrict a, double* __restrict 
 
 // first ? a : b on the bit patterns, so that it cannot become a branch: the scan's choice of side
 // is data-dependent. When GCC compiled it as a branch, cachegrind's branch simulation counted 17
-// more mispredictions per rand_Np3 QP and the solve was 19 % slower (docs/qp-solver.md, round 7).
+// more mispredictions per rand_Np3 QP and the solve was 19 % slower (docs/qp-solver.md, "What was tried").
 inline double select(bool first, double a, double b) {
   const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(first);
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
@@ -1634,7 +1634,7 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
   // Split only when H is factorised anyway: that is where the split pays (three 3 x 3
   // factorisations instead of one 9 x 9, and active-set steps of length 3). A warm solve that
   // reuses the factorisation has little active-set work left, and the fixed cost of each block's
-  // solve would outweigh it (docs/qp-solver.md, round 7).
+  // solve would outweigh it (docs/qp-solver.md, "What was tried").
   const bool factorise = hessian == Hessian::changed || factor_n_ != n;
   if (settings_.decompose && factorise) {
     const int blocks = find_blocks(problem);

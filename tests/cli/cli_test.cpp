@@ -1,4 +1,4 @@
-// Issue 7: the afmpc binary rejects bad input with exit code 2 and one exact message, writes
+// The afmpc binary rejects bad input with exit code 2 and one exact message, writes
 // nothing when it rejects, is deterministic, and leaves no partial result file when interrupted.
 #include <fcntl.h>
 #include <gtest/gtest.h>

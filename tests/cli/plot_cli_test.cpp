@@ -1,5 +1,5 @@
-// `afmpc run` and `afmpc montecarlo` / `merge` draw their figures into the output folder
-// (issue 13): on by default when gnuplot is installed, never with --no-plot, and without
+// `afmpc run` and `afmpc montecarlo` / `merge` draw their figures into the output
+// folder: on by default when gnuplot is installed, never with --no-plot, and without
 // gnuplot one line on stderr and the run carries on.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

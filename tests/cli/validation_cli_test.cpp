@@ -1,4 +1,4 @@
-// Issue 13: bad numbers never reach "internal error" (exit 1). A value out of its documented
+// Bad numbers never reach "internal error" (exit 1). A value out of its documented
 // range, a reference beyond the Euler singularity, a dropped required key and a design that fails
 // numerically on settings each in range all exit with code 2 and one exact message, and write
 // nothing.

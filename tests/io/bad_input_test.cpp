@@ -1,4 +1,4 @@
-// Issue 7: every bad scenario input is rejected with a message naming the file, line, column,
+// Every bad scenario input is rejected with a message naming the file, line, column,
 // key and allowed range. One table row per input; the expected text is the whole message.
 #include <gtest/gtest.h>
 #include <sys/stat.h>

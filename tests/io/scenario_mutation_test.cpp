@@ -1,4 +1,4 @@
-// Issue 13: every mutation of a shipped scenario file (a key dropped; a value replaced by NaN, an
+// Every mutation of a shipped scenario file (a key dropped; a value replaced by NaN, an
 // infinity, a huge, tiny, negative or zero number, a string, a list or a map) is either accepted
 // or rejected with a ConfigError naming the file and the key; never another exception (which the
 // CLI reports as an internal error, exit 1). load_scenario builds every controller and the plant,

@@ -1,4 +1,4 @@
-// Issue 13: every numeric setting has a documented range (docs/scenario-format.md), enforced at
+// Every numeric setting has a documented range (docs/scenario-format.md), enforced at
 // load with a message naming the file, line, key and range; a reference may not leave the
 // attitude limits initial_state has; a design that fails numerically on settings each in range
 // is a ConfigError at the controller's block. One table row per rule; the expected text is the

@@ -1,4 +1,4 @@
-// Issue 7, faults on the real-time path: over 10^5 random (state, reference, command history)
+// Faults on the real-time path: over 10^5 random (state, reference, command history)
 // triples, with NaN/Inf entries mixed in and the QP iteration cap forced to 1 in part of the
 // runs, every command of every controller is finite and within the input bounds, and every
 // MPC first move u_c respects the rate limit w.r.t. the u_prev the controller used.

@@ -428,7 +428,7 @@ std::vector<std::filesystem::path> instance_files() {
   return files;
 }
 
-TEST(QpSolverInstances, EverySharedInstanceSolvesOptimalColdAndWarm) {
+TEST(QpSolverInstances, EveryInstanceFileSolvesOptimalColdAndWarm) {
   const auto files = instance_files();
   ASSERT_GE(files.size(), 5u);
   for (const auto& file : files) {
