@@ -30,14 +30,8 @@ int draws_rmse_column(const MonteCarloSummary& summary, std::size_t controller, 
   const std::string csv = draws_csv(header_only);
   const std::string header = csv.substr(0, csv.find('\n'));
   const std::string name = summary.controllers.at(controller).label + "_rmse_" + kChannelColumns[channel];
-  int column = 1;
-  std::size_t start = 0;
-  while (start <= header.size()) {
-    const std::size_t end = std::min(header.find(',', start), header.size());
-    if (header.compare(start, end - start, name) == 0) return column;
-    start = end + 1;
-    ++column;
-  }
+  const int column = csv_column(header, name);
+  if (column != 0) return column;
   throw std::logic_error("draws_rmse_column: no column " + name + " in draws.csv");
 }
 

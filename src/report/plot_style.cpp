@@ -86,6 +86,18 @@ std::string gnuplot_quoted(std::string_view text) {
   return out + "'";
 }
 
+int csv_column(std::string_view header, std::string_view name) {
+  int column = 1;
+  std::size_t start = 0;
+  while (start <= header.size()) {
+    const std::size_t end = std::min(header.find(',', start), header.size());
+    if (header.substr(start, end - start) == name) return column;
+    start = end + 1;
+    ++column;
+  }
+  return 0;
+}
+
 int FigureLayout::plot_width_px() { return kPlotWidthPx; }
 
 double FigureLayout::text_width_px(std::size_t chars) { return kCharPx * static_cast<double>(chars); }

@@ -209,16 +209,9 @@ PlotScript disturbance(const FigureSet& f, const std::vector<std::size_t>& obser
 }  // namespace
 
 int trajectory_column(const std::string& name) {
-  const std::string header = io::trajectory_csv_header(0);
-  int column = 1;
-  std::size_t start = 0;
-  while (start <= header.size()) {
-    const std::size_t end = std::min(header.find(',', start), header.size());
-    if (header.compare(start, end - start, name) == 0) return column;
-    start = end + 1;
-    ++column;
-  }
-  throw std::logic_error("trajectory_column: '" + name + "' is not a column of the run CSV");
+  const int column = csv_column(io::trajectory_csv_header(0), name);
+  if (column == 0) throw std::logic_error("trajectory_column: '" + name + "' is not a column of the run CSV");
+  return column;
 }
 
 std::vector<PlotScript> trajectory_plot_scripts(const std::string& title,

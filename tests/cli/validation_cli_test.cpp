@@ -3,62 +3,28 @@
 // numerically on settings each in range all exit with code 2 and one exact message, and write
 // nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "cli_fixture.hpp"
 
 namespace {
 
+using afmpc::cli_test::CliFixture;
+using afmpc::cli_test::read_text;
 namespace fs = std::filesystem;
 
-const std::string kCli = AFMPC_CLI_PATH;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class ValidationCli : public ::testing::Test {
+class ValidationCli : public CliFixture {
  protected:
-  void SetUp() override {
-    ASSERT_FALSE(kCli.empty()) << "AFMPC_CLI_PATH is empty: the afmpc_cli target was not built";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ =
-        fs::temp_directory_path() / ("afmpc_validation_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  void write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
-
-  /// `afmpc run FILE --out out` in the scratch folder: the exit code; stderr into `err`.
-  int run(const std::string& file, std::string& err) {
-    const std::string command =
-        "cd '" + dir_.string() + "' && '" + kCli + "' run " + file + " --out out >stdout.txt 2>stderr.txt";
-    const int status = std::system(command.c_str());
-    err = read_text(dir_ / "stderr.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  /// Exit code 2, exactly `expected` on stderr, and no output folder.
+  /// `afmpc run FILE --out out` in the scratch folder: exit code 2, exactly `expected` on
+  /// stderr, and no output folder.
   void expect_rejected(const std::string& file, const std::string& expected) {
-    std::string err;
-    EXPECT_EQ(run(file, err), 2) << file;
-    EXPECT_EQ(err, expected) << file;
+    const auto outcome = run("run " + file + " --out out");
+    EXPECT_EQ(outcome.exit_code, 2) << file;
+    EXPECT_EQ(outcome.err, expected) << file;
     EXPECT_FALSE(fs::exists(dir_ / "out")) << file << ": the output folder was created";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(ValidationCli, HugeOutputWeightIsOutOfItsRangeNotAnInternalError) {

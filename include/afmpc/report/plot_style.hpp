@@ -29,6 +29,9 @@ std::string reference_spec();
 /// `text` as a gnuplot single-quoted string (a quote inside is doubled).
 std::string gnuplot_quoted(std::string_view text);
 
+/// The 1-based gnuplot column of `name` in a comma-separated CSV header line; 0 when absent.
+int csv_column(std::string_view header, std::string_view name);
+
 /// A figure of `panels` panels stacked vertically, with a legend column on the right wide
 /// enough for `longest_legend` characters; the SVG canvas grows with both.
 struct FigureLayout {
