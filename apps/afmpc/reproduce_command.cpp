@@ -24,9 +24,9 @@ struct ReproduceOptions {
 int reproduce(const ReproduceOptions& o) {
   ReproductionOptions options;
   options.scenario_dir = o.scenarios.empty() ? find_scenario_dir() : std::filesystem::path(o.scenarios);
-  if (!holds_experiments(options.scenario_dir)) {
+  if (!holds_scenarios(options.scenario_dir)) {
     throw io::ConfigError("--scenarios " + options.scenario_dir.string() +
-                          ": holds no experiment scenario e*.yaml");
+                          ": holds no scenario file (*.yaml, *.yml)");
   }
   OutputFolder folder(o.out.empty() ? std::filesystem::path("results") : std::filesystem::path(o.out),
                       o.force || o.out.empty());
@@ -54,7 +54,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--out", options->out, "Output folder (default: results)");
   cmd->add_flag("--force", options->force, kForceHelp);
   cmd->add_option("--scenarios", options->scenarios,
-                  "Folder of experiment scenarios e*.yaml (default: the search below)")
+                  "Folder of scenario files *.yaml / *.yml (default: the search below)")
       ->check(CLI::ExistingDirectory);
   cmd->footer(std::function<std::string()>(scenario_search_help));  // computed for --help only
   cmd->callback([options]() { throw CLI::RuntimeError(reproduce(*options)); });

@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "afmpc/io/config_error.hpp"
+#include "afmpc/report/reproduction.hpp"
 
 namespace afmpc::cli {
 namespace {
@@ -13,7 +14,7 @@ namespace fs = std::filesystem;
 std::string unfit_reason(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return "no such folder";
-  if (!holds_experiments(dir)) return "holds no e*.yaml";
+  if (!holds_scenarios(dir)) return "holds no scenario file (*.yaml, *.yml)";
   return "";
 }
 
@@ -31,16 +32,7 @@ std::vector<ScenarioDirCandidate> default_scenario_dirs() {
   return out;
 }
 
-bool holds_experiments(const fs::path& dir) {
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() > 5 && name[0] == 'e' && it->path().extension() == ".yaml" && it->is_regular_file(ec)) {
-      return true;
-    }
-  }
-  return false;
-}
+bool holds_scenarios(const fs::path& dir) { return !scenario_files(dir).empty(); }
 
 fs::path find_scenario_dir() {
   std::string searched;
@@ -49,13 +41,15 @@ fs::path find_scenario_dir() {
     if (reason.empty()) return c.path;
     searched += "\n  " + c.path.string() + " (" + c.what + "): " + reason;
   }
-  throw io::ConfigError("reproduce: no folder of experiment scenarios (e*.yaml) found; searched:" + searched +
+  throw io::ConfigError("reproduce: no folder of scenario files (*.yaml, *.yml) found; searched:" + searched +
                         "\npass --scenarios DIR, or run afmpc from a folder that has scenarios/");
 }
 
 std::string scenario_search_help() {
   std::string out =
-      "Without --scenarios, the scenarios are the e*.yaml files of the first of these folders that has some:";
+      "Without --scenarios, the scenarios are the *.yaml / *.yml files of the first of these folders that "
+      "has "
+      "some:";
   int i = 0;
   std::string found;
   for (const ScenarioDirCandidate& c : default_scenario_dirs()) {

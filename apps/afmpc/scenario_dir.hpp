@@ -17,8 +17,8 @@ struct ScenarioDirCandidate {
 };
 std::vector<ScenarioDirCandidate> default_scenario_dirs();
 
-/// True when `dir` is a folder holding an experiment file e*.yaml (what reproduce runs).
-bool holds_experiments(const std::filesystem::path& dir);
+/// True when `dir` is a folder holding a scenario file (report's scenario_files: what reproduce runs).
+bool holds_scenarios(const std::filesystem::path& dir);
 
 /// The first default folder that holds experiments; io::ConfigError listing every place
 /// searched and why it did not fit when none does.

@@ -89,15 +89,22 @@ std::string neutral_section(const ExperimentResult& e) {
 
 }  // namespace
 
-std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options) {
+std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(options.scenario_dir)) {
-    const std::string name = entry.path().filename().string();
-    const auto ext = entry.path().extension();
-    if (entry.is_regular_file() && name[0] != '.' && (ext == ".yaml" || ext == ".yml"))
-      files.push_back(entry.path());
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const auto ext = it->path().extension();
+    std::error_code type_ec;
+    if (name[0] != '.' && (ext == ".yaml" || ext == ".yml") && it->is_regular_file(type_ec))
+      files.push_back(it->path());
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options) {
+  const std::vector<std::filesystem::path> files = scenario_files(options.scenario_dir);
   std::vector<ExperimentResult> experiments;
   for (const auto& file : files) {  // load all first: a bad file fails before any run
     ExperimentResult e;

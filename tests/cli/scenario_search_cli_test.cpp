@@ -41,15 +41,16 @@ TEST_F(ScenarioSearchCli, NoneFoundExitsTwoListingThePlacesSearched) {
   write("prefix/share/afmpc/scenarios/readme.txt", "not a scenario\n");
   const Outcome o = run("reproduce --out o", dir_ / "elsewhere", binary_.string());
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err, "afmpc: reproduce: no folder of experiment scenarios (e*.yaml) found; searched:\n  " +
+  EXPECT_EQ(o.err, "afmpc: reproduce: no folder of scenario files (*.yaml, *.yml) found; searched:\n  " +
                        (dir_ / "prefix" / "share" / "afmpc" / "scenarios").string() +
-                       " (<folder of the afmpc executable>/../share/afmpc/scenarios): holds no e*.yaml\n"
+                       " (<folder of the afmpc executable>/../share/afmpc/scenarios): holds no scenario file "
+                       "(*.yaml, *.yml)\n"
                        "  ./scenarios (in the current folder): no such folder\n"
                        "pass --scenarios DIR, or run afmpc from a folder that has scenarios/\n");
   EXPECT_FALSE(fs::exists(dir_ / "elsewhere" / "o"));
   const Outcome empty = run("reproduce --scenarios . --out o", dir_ / "elsewhere", binary_.string());
   EXPECT_EQ(empty.exit_code, 2);
-  EXPECT_EQ(empty.err, "afmpc: --scenarios .: holds no experiment scenario e*.yaml\n");
+  EXPECT_EQ(empty.err, "afmpc: --scenarios .: holds no scenario file (*.yaml, *.yml)\n");
 }
 
 }  // namespace

@@ -33,7 +33,11 @@ struct ReproductionOptions {
   std::function<void(std::string_view)> progress;  ///< called before each run (may be empty)
 };
 
-/// Loads every `*.yaml` / `*.yml` of the scenario folder (sorted by name) and runs all its controllers;
+/// The scenario files of a folder, as `run_experiments` takes them: every regular file named
+/// `*.yaml` or `*.yml` not starting with '.', sorted by name; empty when the folder cannot be read.
+std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& dir);
+
+/// Loads every file of scenario_files(scenario_dir) and runs all its controllers;
 /// a scenario with a `monte_carlo` block runs as a Monte Carlo campaign on every core instead.
 /// Throws io::ConfigError for a bad file, before any run starts.
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options);
