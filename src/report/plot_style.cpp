@@ -69,6 +69,7 @@ std::vector<CurveStyle> controller_styles(const std::vector<std::string>& labels
     take(slot);
   }
   std::vector<CurveStyle> styles;
+  styles.reserve(slots.size());
   for (const std::size_t slot : slots) styles.push_back(slot_style(slot));
   return styles;
 }

@@ -169,6 +169,7 @@ PlotScript horizon(const FigureSet& f, const std::vector<std::size_t>& adaptive)
   // Headroom above the longest horizon: a curve at the maximum stays off the border.
   s += layout.panel(0, "", "Nₚ [samples]", true) + fmt::format("set yrange [0:{}]\n", longest + 2);
   std::vector<Curve> curves;
+  curves.reserve(adaptive.size());
   for (const std::size_t i : adaptive) {
     curves.push_back({f.csv(i), f.column("t_s") + ":" + f.column("Np"), "steps", f.styles[i].spec(),
                       f.runs[i].spec->label});
@@ -219,6 +220,7 @@ std::vector<PlotScript> trajectory_plot_scripts(const std::string& title,
                                                 const std::string& folder, const InputBounds& bounds) {
   if (runs.empty()) return {};
   std::vector<std::string> labels;
+  labels.reserve(runs.size());
   for (const io::RunRecord& r : runs) labels.push_back(r.spec->label);
   const FigureSet f{title, folder, runs, controller_styles(labels), bounds};
   std::vector<PlotScript> scripts = {attitude(f), tracking_error(f), torques(f)};
