@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include "cli_fixture.hpp"
+
 extern char** environ;
 
 namespace {
@@ -26,18 +28,8 @@ namespace fs = std::filesystem;
 
 const std::string kCli = AFMPC_CLI_PATH;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using afmpc::cli_test::Outcome;
+using afmpc::cli_test::read_text;
 
 /// A fresh scratch folder per test, removed afterwards.
 class Cli : public ::testing::Test {
