@@ -39,3 +39,11 @@ add_test(NAME scripts.check_standalone_cases
                  ${PROJECT_SOURCE_DIR}/scripts/check-standalone.sh)
 add_test(NAME scripts.repository_stands_alone COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-standalone.sh)
 set_tests_properties(scripts.check_standalone_cases scripts.repository_stands_alone PROPERTIES LABELS scripts)
+
+# E1-E4 give bit for bit the recorded results (tests/data/paper_world/README.md).
+if(TARGET afmpc_cli)
+  add_test(NAME scripts.paper_world_unchanged
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_world_digest_test.sh
+                   $<TARGET_FILE:afmpc_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.paper_world_unchanged PROPERTIES LABELS scripts)
+endif()
