@@ -5,7 +5,9 @@
 /// Every function throws ParameterError("trajectory.samples", "non-empty", ...) on an empty
 /// trajectory.
 #include <cstddef>
+#include <optional>
 
+#include "afmpc/analysis/flight_metrics.hpp"
 #include "afmpc/analysis/metrics_config.hpp"
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/types.hpp"
@@ -66,6 +68,7 @@ struct RunMetrics {
   double control_effort = 0.0;
   SaturationFraction saturation;
   TimingStats step_time;
+  std::optional<FlightMetrics> flight;  ///< set for a flight-realistic run (trajectory.flight non-empty)
 };
 RunMetrics compute_metrics(const Trajectory& trajectory, const InputBounds& bounds,
                            const MetricsConfig& config = {});
