@@ -75,6 +75,7 @@ void MpcController::reset() noexcept {
   solver_.reset_warm_start();
   previous_rate_reference_.setZero();
   last_command_.setZero();
+  applied_unrecorded_ = false;
   last_problem_size_ = 0;
   last_horizon_ = 0;
   faulted_ = false;
@@ -110,7 +111,14 @@ Input MpcController::fallback_first_move(const Input& lower, const Input& upper)
   return out;
 }
 
+void MpcController::observe_applied(const Input& achieved_torque_nm) noexcept {
+  if (!applied_unrecorded_ || !achieved_torque_nm.allFinite()) return;
+  observer_->record_applied_input(achieved_torque_nm);
+  applied_unrecorded_ = false;
+}
+
 Command MpcController::step(const State& x, const ReferencePreview& reference) noexcept {
+  observe_applied(last_command_);  // no feedback arrived for the previous step: its own command
   if (!x.allFinite() || !finite_preview(reference, preview_length())) {
     return fault_command(StepFlag::non_finite_measurement);
   }
@@ -187,8 +195,8 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   command.torque = bounds_.saturate(total);
   if (!bounds_.contains(total)) flags |= StepFlag::command_saturated;
 
-  // 6. The observer sees the command actually applied.
-  if (observer_) observer_->record_applied_input(command.torque);
+  // 6. The observer records the torque actually applied (observe_applied or the next step).
+  applied_unrecorded_ = observer_.has_value();
   previous_rate_reference_ = integrated || !observer_ ? command.torque : first_move;
   last_command_ = command.torque;
   d.flags = flags;

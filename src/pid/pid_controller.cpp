@@ -44,6 +44,16 @@ PidController::PidController(const QuadrotorParams& nominal, double sample_time_
 void PidController::reset() noexcept {
   integrator_.setZero();
   last_command_.setZero();
+  allocation_cut_.setZero();
+}
+
+void PidController::observe_applied(const Input& achieved_torque_nm) noexcept {
+  if (!achieved_torque_nm.allFinite()) return;
+  for (int i = 0; i < kInputDim; ++i) {
+    const double shortfall = last_command_(i) - achieved_torque_nm(i);
+    const double tolerance = 1e-9 * bounds_.upper(i);
+    allocation_cut_(i) = shortfall > tolerance ? 1.0 : (shortfall < -tolerance ? -1.0 : 0.0);
+  }
 }
 
 Command PidController::step(const State& x, const ReferencePreview& reference) noexcept {
@@ -64,13 +74,15 @@ Command PidController::step(const State& x, const ReferencePreview& reference) n
     const double u = std::isnan(raw) ? 0.0 : std::clamp(raw, -upper, upper);
     const bool high = raw > upper, low = raw < -upper;
     saturated = saturated || high || low;
-    const bool winding_up = (high && error(i) > 0.0) || (low && error(i) < 0.0);
+    const bool cut_high = high || allocation_cut_(i) > 0.0, cut_low = low || allocation_cut_(i) < 0.0;
+    const bool winding_up = (cut_high && error(i) > 0.0) || (cut_low && error(i) < 0.0);
     if (!(anti_windup_ && winding_up)) integrator_(i) += sample_time_s_ * error(i);
     command.torque(i) = u;
   }
   if (saturated) command.diagnostics.flags = StepFlag::command_saturated;
   command.diagnostics.tracking_error = error.norm();
   last_command_ = command.torque;
+  allocation_cut_.setZero();  // until observe_applied reports on this command
   return command;
 }
 

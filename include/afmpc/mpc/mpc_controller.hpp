@@ -35,7 +35,10 @@ class QpSink {
 ///       compensation `paper`:      limits on u_c, u_prev = previous u_c, then u = sat(u_c + K_d d̂);
 ///       compensation `integrated`: B d̂ in the prediction, limits on the total u, u_prev = previous u;
 ///  5. dense dual active-set solve, warm-started from the previous active set;
-///  6. the observer records the saturated command actually applied.
+///  6. the observer records the torque actually applied: the achieved torque when the loop
+///     reports it through observe_applied() before the next step, else the saturated command
+///     (recorded at the start of the next step; the same result as recording it at once, since
+///     nothing reads the observer in between).
 /// Faults (never thrown): a non-finite measurement or reference returns the last valid command
 /// for fault_hold_s, then ramps it to zero within the rate limits; internal state is untouched,
 /// and the first valid step afterwards resets the controller (flag `recovered`). A QP that is not
@@ -50,6 +53,9 @@ class MpcController final : public Controller {
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
+  /// The observer records `achieved_torque_nm` (e.g. after rotor allocation) instead of the
+  /// command of the latest step; once per step, non-finite values ignored (docs of step()).
+  void observe_applied(const Input& achieved_torque_nm) noexcept override;
   [[nodiscard]] std::string_view name() const noexcept override { return name_; }
   [[nodiscard]] int preview_length() const noexcept override { return 1 + horizon_->capacity(); }
 
@@ -83,6 +89,7 @@ class MpcController final : public Controller {
   DiscreteAffineModel blended_;
   Input previous_rate_reference_ = Input::Zero();  // u_prev of the rate limit (u_c or total by mode)
   Input last_command_ = Input::Zero();             // last total command returned
+  bool applied_unrecorded_ = false;                // the observer has not yet recorded last_command_'s torque
   int last_problem_size_ = 0;
   int last_horizon_ = 0;
   bool faulted_ = false;

@@ -48,6 +48,11 @@ class PidController final : public Controller {
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
+  /// Anti-windup from the torque actually applied: an axis whose achieved torque fell short of
+  /// the command (|u_cmd - u_achieved| > 1e-9 upper_i, e.g. cut by the rotor allocation) does not
+  /// integrate an error that pushes further in the cut direction at the next step. Non-finite
+  /// feedback is ignored; without feedback only the controller's own clamp counts.
+  void observe_applied(const Input& achieved_torque_nm) noexcept override;
   [[nodiscard]] std::string_view name() const noexcept override { return "pid"; }
   [[nodiscard]] int preview_length() const noexcept override { return 1; }
 
@@ -68,6 +73,8 @@ class PidController final : public Controller {
   bool anti_windup_;
   Output integrator_ = Output::Zero();
   Input last_command_ = Input::Zero();
+  /// Per axis: +1 when the last command was cut from above by the allocation, -1 from below, 0 not cut.
+  Input allocation_cut_ = Input::Zero();
 };
 
 }  // namespace afmpc
