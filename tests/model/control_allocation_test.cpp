@@ -9,6 +9,7 @@
 
 #include "afmpc/model/input_bounds.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/parameter_error_field.hpp"
 
 namespace afmpc {
 namespace {
@@ -266,12 +267,7 @@ TEST(ControlAllocation, AllocateDoesNotAllocate) {
 TEST(ControlAllocation, InvalidParamsThrowNamingTheField) {
   QuadrotorParams p = flight_params();
   p.omega_max = 300.0;
-  try {
-    const ControlAllocator allocator(p);
-    FAIL() << "expected ParameterError";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.field(), "omega_max");
-  }
+  EXPECT_EQ(test::thrown_field([&] { (void)ControlAllocator(p); }), "omega_max");
 }
 
 }  // namespace

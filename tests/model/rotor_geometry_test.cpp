@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "afmpc/model/rotor_mixer.hpp"
+#include "support/parameter_error_field.hpp"
 
 namespace afmpc {
 namespace {
@@ -78,13 +79,12 @@ TEST(RotorGeometry, FrameNamesRoundTripAndUnknownNamesThrowNamingTheField) {
   for (const RotorFrame frame : {RotorFrame::plus, RotorFrame::x}) {
     EXPECT_EQ(parse_rotor_frame(rotor_frame_name(frame)), frame);
   }
+  EXPECT_EQ(test::thrown_field([] { (void)parse_rotor_frame("X"); }), "frame");
   try {
-    (void)parse_rotor_frame("X");
-    FAIL() << "expected ParameterError";
+    (void)parse_rotor_frame("quad");
   } catch (const ParameterError& e) {
-    EXPECT_EQ(e.field(), "frame");
     EXPECT_EQ(e.allowed(), "plus or x");
-    EXPECT_NE(std::string(e.what()).find("'X'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("'quad'"), std::string::npos);
   }
 }
 

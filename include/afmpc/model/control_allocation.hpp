@@ -34,8 +34,6 @@
 
 namespace afmpc {
 
-using RotorSpeeds = Eigen::Matrix<double, 4, 1>;  ///< [omega_1 .. omega_4] [rad/s], rotor_geometry.hpp order
-
 /// Settings of the allocator. Every combination is valid.
 struct AllocationConfig {
   RotorFrame frame = RotorFrame::plus;  ///< rotor geometry (plus: the paper's mixer)

@@ -24,6 +24,8 @@
 
 namespace afmpc {
 
+using RotorSpeeds = Eigen::Matrix<double, 4, 1>;  ///< [omega_1 .. omega_4] [rad/s], numbered as above
+
 /// Arrangement of the four rotors (see the file comment for numbering and positions).
 enum class RotorFrame {
   plus,  ///< arms along the body x and y axes: the paper's mixer (§1)
