@@ -75,6 +75,30 @@ TEST(ControlAllocation, InsideTheEnvelopeAchievedEqualsDemandedAndNoFlagIsSet) {
   }
 }
 
+TEST(ControlAllocation, JustOutsideTheEnvelopeTheAchievedTorqueStaysCloseToTheDemand) {
+  // Yaw may use the room a roll/pitch-saturated rotor needs, so crossing the envelope's face
+  // gives up a little, not a whole group: torques 1 % beyond a fitting demand lose at most about
+  // 1 % of that demand (a scheme that mixed roll/pitch without yaw first would lose far more).
+  const QuadrotorParams p = flight_params();
+  for (const Case c : kCases) {
+    const ControlAllocator allocator(p, {c.frame, c.airmode});
+    std::mt19937_64 rng(17);
+    for (int trial = 0; trial < 2000; ++trial) {
+      Eigen::Vector4d omega;
+      for (int i = 0; i < 4; ++i) omega(i) = uniform(rng, p.omega_min, p.omega_max);
+      const Eigen::Vector4d fitting = allocator.effectiveness() * omega.cwiseAbs2();
+      const Input demand = 1.01 * fitting.tail<3>();
+      const Allocation a = allocator.allocate(fitting(0), demand);
+      const Input scale =
+          allocator.torque_authority(0.5 * (allocator.min_thrust_n() + allocator.max_thrust_n()));
+      const Input loss = (a.torque_nm - demand).cwiseQuotient(scale);
+      EXPECT_LT(loss.cwiseAbs().maxCoeff(),
+                0.02 * (demand.cwiseQuotient(scale)).cwiseAbs().maxCoeff() + 1e-12)
+          << trial << " " << rotor_frame_name(c.frame) << c.airmode;
+    }
+  }
+}
+
 TEST(ControlAllocation, YawIsCutToTheLargestThatFitsWhileRollAndPitchAreKeptExactly) {
   const QuadrotorParams p = flight_params();
   const double hover = p.mass_kg * p.gravity;
