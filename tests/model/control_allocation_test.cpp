@@ -55,6 +55,13 @@ struct Case {
 const Case kCases[] = {
     {RotorFrame::plus, false}, {RotorFrame::plus, true}, {RotorFrame::x, false}, {RotorFrame::x, true}};
 
+/// Rotor speeds drawn uniformly in [omega_min + margin, omega_max - margin] [rad/s].
+Eigen::Vector4d random_speeds(std::mt19937_64& rng, const QuadrotorParams& p, double margin) {
+  Eigen::Vector4d omega;
+  for (int i = 0; i < 4; ++i) omega(i) = uniform(rng, p.omega_min + margin, p.omega_max - margin);
+  return omega;
+}
+
 TEST(ControlAllocation, InsideTheEnvelopeAchievedEqualsDemandedAndNoFlagIsSet) {
   // GIVEN demands produced by rotor speeds strictly inside the limits, THEN they are reproduced.
   const QuadrotorParams p = flight_params();
@@ -62,8 +69,7 @@ TEST(ControlAllocation, InsideTheEnvelopeAchievedEqualsDemandedAndNoFlagIsSet) {
     const ControlAllocator allocator(p, {c.frame, c.airmode});
     std::mt19937_64 rng(11);
     for (int trial = 0; trial < 2000; ++trial) {
-      Eigen::Vector4d omega;
-      for (int i = 0; i < 4; ++i) omega(i) = uniform(rng, p.omega_min + 1e-3, p.omega_max - 1e-3);
+      const Eigen::Vector4d omega = random_speeds(rng, p, 1e-3);
       const Eigen::Vector4d demand = allocator.effectiveness() * omega.cwiseAbs2();
       const Allocation a = allocator.allocate(demand(0), demand.tail<3>());
       // Thrust ~10 N, torques ~1 N m, rotor speeds ~1e3 rad/s: 1e-9 relative covers the 4x4 solve.
@@ -82,15 +88,13 @@ TEST(ControlAllocation, JustOutsideTheEnvelopeTheAchievedTorqueStaysCloseToTheDe
   const QuadrotorParams p = flight_params();
   for (const Case c : kCases) {
     const ControlAllocator allocator(p, {c.frame, c.airmode});
+    const Input scale =
+        allocator.torque_authority(0.5 * (allocator.min_thrust_n() + allocator.max_thrust_n()));
     std::mt19937_64 rng(17);
     for (int trial = 0; trial < 2000; ++trial) {
-      Eigen::Vector4d omega;
-      for (int i = 0; i < 4; ++i) omega(i) = uniform(rng, p.omega_min, p.omega_max);
-      const Eigen::Vector4d fitting = allocator.effectiveness() * omega.cwiseAbs2();
+      const Eigen::Vector4d fitting = allocator.effectiveness() * random_speeds(rng, p, 0.0).cwiseAbs2();
       const Input demand = 1.01 * fitting.tail<3>();
       const Allocation a = allocator.allocate(fitting(0), demand);
-      const Input scale =
-          allocator.torque_authority(0.5 * (allocator.min_thrust_n() + allocator.max_thrust_n()));
       const Input loss = (a.torque_nm - demand).cwiseQuotient(scale);
       EXPECT_LT(loss.cwiseAbs().maxCoeff(),
                 0.02 * (demand.cwiseQuotient(scale)).cwiseAbs().maxCoeff() + 1e-12)
