@@ -24,6 +24,16 @@ int run_rule_count(const Trajectory& trajectory) {
   return rules;
 }
 
+void append_flight_fields(fmt::memory_buffer& row, const FlightSample& f) {
+  auto it = std::back_inserter(row);
+  for (int i = 0; i < kStateDim; ++i) fmt::format_to(it, ",{}", f.measured(i));
+  fmt::format_to(it, ",{}", f.thrust_n);
+  for (int i = 0; i < 4; ++i) fmt::format_to(it, ",{}", f.rotor_command(i));
+  for (int i = 0; i < 4; ++i) fmt::format_to(it, ",{}", f.rotor_speed(i));
+  for (int i = 0; i < 3; ++i) fmt::format_to(it, ",{}", f.rotor_torque(i));
+  fmt::format_to(it, ",{}", f.rotor_saturated ? 1 : 0);
+}
+
 }  // namespace
 
 const char* solve_status_name(SolveStatus status) {
@@ -42,19 +52,25 @@ const char* solve_status_name(SolveStatus status) {
   return "?";
 }
 
-std::string trajectory_csv_header(int rule_count) {
+std::string trajectory_csv_header(int rule_count, bool flight) {
   std::string h =
       "t_s,phi,p,theta,q,psi,r,r_phi,r_theta,r_psi,u1_cmd,u2_cmd,u3_cmd,u1,u2,u3,d1,d2,d3,Np,Nc,qp_status,"
       "qp_iterations,flags,d_hat1,d_hat2,d_hat3,u_c1,u_c2,u_c3,tracking_error";
   for (int i = 1; i <= rule_count; ++i) h += fmt::format(",mu_{}", i);
+  if (flight) {
+    h += ",y_phi,y_p,y_theta,y_q,y_psi,y_r,thrust_n,omega_cmd1,omega_cmd2,omega_cmd3,omega_cmd4,"
+         "omega1,omega2,omega3,omega4,u_rotor1,u_rotor2,u_rotor3,rotor_saturated";
+  }
   return h;
 }
 
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {
   const int rules = run_rule_count(trajectory);
-  out << trajectory_csv_header(rules) << '\n';
+  const bool flight = !trajectory.flight.empty();
+  out << trajectory_csv_header(rules, flight) << '\n';
   fmt::memory_buffer row;
-  for (const TrajectorySample& s : trajectory.samples) {
+  for (std::size_t k = 0; k < trajectory.size(); ++k) {
+    const TrajectorySample& s = trajectory[k];
     row.clear();
     auto it = std::back_inserter(row);
     const StepDiagnostics& d = s.diagnostics;
@@ -86,6 +102,7 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {
         fmt::format_to(it, ",");
       }
     }
+    if (flight) append_flight_fields(row, trajectory.flight[k]);
     row.push_back('\n');
     out.write(row.data(), static_cast<std::streamsize>(row.size()));
   }
@@ -146,6 +163,12 @@ nlohmann::json run_json(const RunRecord& run) {
   }
   j["fault_steps"] = faults;
   j["samples"] = run.trajectory.size();
+  if (const std::optional<FlightMetrics>& f = m.flight) {  // flight-realistic runs only
+    j["max_error_rad"] = {{"phi", f->max_error(0)}, {"theta", f->max_error(1)}, {"psi", f->max_error(2)}};
+    j["oscillation"] = {{"u1", f->oscillation(0)}, {"u2", f->oscillation(1)}, {"u3", f->oscillation(2)}};
+    j["oscillation_cutoff_hz"] = kOscillationCutoffHz;
+    j["rotor_saturation_fraction"] = f->rotor_saturation;
+  }
   return j;
 }
 
@@ -161,6 +184,10 @@ std::string timing_json(const Scenario& scenario, const std::vector<RunRecord>& 
                                           {"median", t.median_s * 1e6},
                                           {"p99", t.p99_s * 1e6},
                                           {"max", t.max_s * 1e6}};
+    if (const std::optional<FlightMetrics>& f = run.metrics.flight) {
+      j["step_time_fraction_of_ts"][run.spec->label] = {
+          {"median", f->step_time_p50}, {"p99", f->step_time_p99}, {"max", f->step_time_max}};
+    }
   }
   return j.dump(2) + "\n";
 }

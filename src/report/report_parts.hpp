@@ -31,6 +31,14 @@ std::string timing_table(const ExperimentResult& e);
 /// when `e` is one of the paper's experiments.
 std::string monte_carlo_table(const ExperimentResult& e);
 
+// ---- the flight suite (flight_tables.cpp) -----------------------------------------------------
+
+/// True when a run of `e` is flight-realistic (its metrics carry FlightMetrics).
+bool has_flight_runs(const ExperimentResult& e);
+/// A flight-realistic scenario: per run RMSE and maximum error per channel, settling, rotor
+/// saturation, control effort, the oscillation score per axis and the step time as % of ts.
+std::string flight_run_table(const ExperimentResult& e);
+
 // ---- claims (paper_claims.cpp) ---------------------------------------------------------------
 
 /// The paper's claims for its experiment `e.scenario.paper_experiment`, each "confirmed" or

@@ -84,7 +84,8 @@ std::string neutral_section(const ExperimentResult& e) {
       "*Not one of the paper's experiments* (the scenario file has no `paper_experiment`): our "
       "figures only.\n\n";
   if (e.monte_carlo) return out + monte_carlo_table(e) + "\n";
-  return out + neutral_run_table(e) + fmt::format("\n### Step time\n\n{}\n", timing_table(e));
+  out += has_flight_runs(e) ? flight_run_table(e) : neutral_run_table(e);
+  return out + fmt::format("\n### Step time\n\n{}\n", timing_table(e));
 }
 
 }  // namespace
@@ -104,7 +105,9 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
 }
 
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options) {
-  const std::vector<std::filesystem::path> files = scenario_files(options.scenario_dir);
+  // The folder's scenarios, then its flight suite (docs/experiments.md "The flight suite F1-F4").
+  std::vector<std::filesystem::path> files = scenario_files(options.scenario_dir);
+  for (auto& f : scenario_files(options.scenario_dir / kFlightSuiteFolder)) files.push_back(std::move(f));
   std::vector<ExperimentResult> experiments;
   for (const auto& file : files) {  // load all first: a bad file fails before any run
     ExperimentResult e;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "afmpc/model/parameter_error.hpp"
+#include "afmpc/sim/flight_loop.hpp"
 #include "afmpc/sim/plant.hpp"
 
 namespace afmpc {
@@ -19,26 +20,29 @@ void require_positive(const char* field, double value) {
   }
 }
 
-void require_finite_signal(const std::string& name, const VectorSignal& signal) {
-  for (std::size_t i = 0; i < signal.channels.size(); ++i) {
-    const auto& terms = signal.channels[i].terms;
-    for (std::size_t j = 0; j < terms.size(); ++j) {
-      const SignalTerm& term = terms[j];
-      const std::pair<const char*, double> fields[] = {{"value", term.value},
-                                                       {"before", term.before},
-                                                       {"time_s", term.time_s},
-                                                       {"amplitude", term.amplitude},
-                                                       {"frequency_hz", term.frequency_hz},
-                                                       {"phase_rad", term.phase_rad},
-                                                       {"offset", term.offset}};
-      for (const auto& [field, value] : fields) {
-        if (!std::isfinite(value)) {
-          throw ParameterError(
-              name + ".channels[" + std::to_string(i) + "].terms[" + std::to_string(j) + "]." + field,
-              "finite", "got " + format_number(value));
-        }
+void require_finite_terms(const std::string& name, const ScalarSignal& signal) {
+  const auto& terms = signal.terms;
+  for (std::size_t j = 0; j < terms.size(); ++j) {
+    const SignalTerm& term = terms[j];
+    const std::pair<const char*, double> fields[] = {{"value", term.value},
+                                                     {"before", term.before},
+                                                     {"time_s", term.time_s},
+                                                     {"amplitude", term.amplitude},
+                                                     {"frequency_hz", term.frequency_hz},
+                                                     {"phase_rad", term.phase_rad},
+                                                     {"offset", term.offset}};
+    for (const auto& [field, value] : fields) {
+      if (!std::isfinite(value)) {
+        throw ParameterError(name + ".terms[" + std::to_string(j) + "]." + field, "finite",
+                             "got " + format_number(value));
       }
     }
+  }
+}
+
+void require_finite_signal(const std::string& name, const VectorSignal& signal) {
+  for (std::size_t i = 0; i < signal.channels.size(); ++i) {
+    require_finite_terms(name + ".channels[" + std::to_string(i) + "]", signal.channels[i]);
   }
 }
 
@@ -69,6 +73,12 @@ void ClosedLoopSetup::validate() const {
   }
   require_finite_signal("reference", reference);
   require_finite_signal("disturbance", disturbance);
+  try {
+    flight.validate(sample_time_s);
+  } catch (const ParameterError& e) {
+    throw e.nested_in("flight");
+  }
+  if (flight.vehicle) require_finite_terms("flight.vehicle.thrust_n", flight.vehicle->thrust_n);
 }
 
 long ClosedLoopSetup::sample_count() const {
@@ -77,6 +87,7 @@ long ClosedLoopSetup::sample_count() const {
 }
 
 Trajectory run_closed_loop(const ClosedLoopSetup& setup, Controller& controller) {
+  if (setup.flight.any()) return run_flight_loop(setup, controller);
   const long n = setup.sample_count();
   const double ts = setup.sample_time_s;
   const Plant plant(setup.true_params, PlantConfig{setup.integration_step_s}, setup.disturbance);

@@ -77,6 +77,9 @@ ClosedLoopSetup closed_loop_setup(const Scenario& scenario) {
   setup.initial_state = scenario.initial_state;
   setup.reference = scenario.reference;
   setup.disturbance = scenario.disturbance;
+  setup.flight = scenario.flight;
+  setup.flight.seed = scenario.seed;
+  if (setup.flight.vehicle) setup.flight.vehicle->believed = scenario.nominal;
   return setup;
 }
 

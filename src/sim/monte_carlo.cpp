@@ -135,6 +135,7 @@ Scenario apply_draw(const Scenario& base, const MonteCarloDraw& draw) {
     }
   }
   s.initial_state = draw.initial_state;
+  s.seed = draw.seed;  // the draw's own sensor-noise and turbulence streams (flight-realistic runs)
   return s;
 }
 

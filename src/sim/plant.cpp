@@ -45,11 +45,12 @@ long Plant::steps_in(double duration) const {
   return n;
 }
 
-State Plant::advance(const State& x, const Input& u_cmd, double t0, double duration) const {
+template <class DisturbanceAt>
+State Plant::integrate(const State& x, const Input& u, double t0, double duration,
+                       const DisturbanceAt& disturbance_at) const {
   const long n = steps_in(duration);
-  const Input u = applied(u_cmd);
   const double h = step_s_;
-  auto f = [&](const State& s, double t) -> State { return dynamics(params_, s, u + disturbance(t)); };
+  auto f = [&](const State& s, double t) -> State { return dynamics(params_, s, u + disturbance_at(t)); };
   State s = x;
   for (long i = 0; i < n; ++i) {
     const double t = t0 + static_cast<double>(i) * h;
@@ -60,6 +61,16 @@ State Plant::advance(const State& x, const Input& u_cmd, double t0, double durat
     s += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
   return s;
+}
+
+State Plant::advance(const State& x, const Input& u_cmd, double t0, double duration) const {
+  return integrate(x, applied(u_cmd), t0, duration, [this](double t) { return disturbance(t); });
+}
+
+State Plant::advance(const State& x, const Input& u_cmd, double t0, double duration,
+                     const std::function<Input(double)>& extra) const {
+  return integrate(x, applied(u_cmd), t0, duration,
+                   [this, &extra](double t) -> Input { return disturbance(t) + extra(t); });
 }
 
 }  // namespace afmpc

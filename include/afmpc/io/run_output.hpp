@@ -20,8 +20,12 @@ struct RunRecord {
 
 /// The CSV columns, in order (docs/results-format.md): t_s, the state, the reference, u_cmd,
 /// u_applied, d, Np, Nc, qp_status, qp_iterations, flags, d_hat (empty when not valid), u_c,
-/// tracking_error, then mu_1 .. mu_R for the rules the run reports.
-std::string trajectory_csv_header(int rule_count);
+/// tracking_error, then mu_1 .. mu_R for the rules the run reports; for a flight-realistic run
+/// (trajectory.flight non-empty, `flight`) then the measurement the controller received
+/// y_phi .. y_r, the achieved collective thrust_n, omega_cmd1..4, the true rotor speeds
+/// omega1..4, the rotors' torque u_rotor1..3 and rotor_saturated (0/1). In such a run u1..u3 are
+/// the torques the allocation achieves (docs/results-format.md).
+std::string trajectory_csv_header(int rule_count, bool flight = false);
 
 /// Writes the header and one row per sample; numbers in shortest round-trip form.
 void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory);

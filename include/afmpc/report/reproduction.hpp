@@ -37,7 +37,11 @@ struct ReproductionOptions {
 /// `*.yaml` or `*.yml` not starting with '.', sorted by name; empty when the folder cannot be read.
 std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& dir);
 
-/// Loads every file of scenario_files(scenario_dir) and runs all its controllers;
+/// The sub-folder of a scenario folder that holds the flight suite (docs/experiments.md).
+inline constexpr const char* kFlightSuiteFolder = "flight";
+
+/// Loads every file of scenario_files(scenario_dir), then of scenario_files(scenario_dir /
+/// kFlightSuiteFolder), and runs all its controllers;
 /// a scenario with a `monte_carlo` block runs as a Monte Carlo campaign on every core instead.
 /// Throws io::ConfigError for a bad file, before any run starts.
 std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options);

@@ -3,6 +3,7 @@
 #include "afmpc/control/controller.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
+#include "afmpc/sim/flight_setup.hpp"
 #include "afmpc/sim/signal.hpp"
 #include "afmpc/sim/trajectory.hpp"
 
@@ -18,11 +19,13 @@ struct ClosedLoopSetup {
   State initial_state = State::Zero();  ///< x(0), finite
   VectorSignal reference;               ///< r(t) [rad] on (phi, theta, psi)
   VectorSignal disturbance;             ///< d(t) [N m] on (u1, u2, u3), added after saturation
+  FlightSetup flight;                   ///< rotors, sensors, delays, turbulence; none by default
 
   /// Throws ParameterError naming the field: "true_params.<field>", "sample_time_s" (> 0, finite,
   /// integer multiple of integration_step_s), "duration_s" (> 0, finite, integer multiple of ts),
   /// "integration_step_s" (> 0, finite), "initial_state" (finite),
-  /// "reference.channels[i].terms[j].<field>" and the same for "disturbance" (finite values).
+  /// "reference.channels[i].terms[j].<field>" and the same for "disturbance" (finite values),
+  /// "flight.<field>" (FlightSetup::validate) and "flight.vehicle.thrust_n.terms[j].<field>".
   void validate() const;
 
   /// N = duration / ts (the run has N + 1 samples). Calls validate().
@@ -37,6 +40,7 @@ struct ClosedLoopSetup {
 ///                    if k < N: x(t_{k+1}) = plant.advance(x(t_k), u_k, t_k, ts).
 /// The preview buffer is allocated once and reused. At k = N the controller is stepped so the
 /// row is complete, but its command is not applied. Throws ParameterError from validate().
+/// When setup.flight.any(), the run is run_flight_loop's (sim/flight_loop.hpp) instead.
 Trajectory run_closed_loop(const ClosedLoopSetup& setup, Controller& controller);
 
 }  // namespace afmpc

@@ -86,7 +86,8 @@ MonteCarloDraw make_draw(const MonteCarloConfig& config, std::uint64_t base_seed
 MonteCarloDraw make_draw(const Scenario& scenario, std::uint64_t base_seed, long index);
 
 /// The scenario of one draw: `base` with the plant's inertia and mass scaled, the disturbance
-/// scaled and phase-shifted and the initial state replaced. Nominal parameters (what the
+/// scaled and phase-shifted, the initial state replaced and the seed set to the draw's (so a
+/// flight-realistic draw has its own sensor noise and turbulence). Nominal parameters (what the
 /// controllers are designed on), reference and controllers are unchanged.
 Scenario apply_draw(const Scenario& base, const MonteCarloDraw& draw);
 

@@ -1,6 +1,8 @@
 #pragma once
 /// The simulated quadrotor: the nonlinear attitude model of paper §1 integrated with classic RK4
 /// under a zero-order hold of the command (docs/experiments.md "Common to all experiments").
+#include <functional>
+
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
@@ -46,12 +48,20 @@ class Plant {
   /// 1e-9), else ParameterError("duration_s", ...). Saturating an already saturated torque is
   /// the identity, so passing an applied torque gives the same result.
   [[nodiscard]] State advance(const State& x, const Input& u_cmd, double t0, double duration) const;
+  /// The same with the torque extra(t) [N m] added to d(t) at every RK4 stage time (the flight
+  /// loop's turbulence); advance() above is this with extra = 0, bit for bit.
+  [[nodiscard]] State advance(const State& x, const Input& u_cmd, double t0, double duration,
+                              const std::function<Input(double)>& extra) const;
 
   /// Number of RK4 steps in `duration`; throws ParameterError("duration_s", ...) when it is not a
   /// positive integer multiple of the step (relative slack 1e-9).
   [[nodiscard]] long steps_in(double duration) const;
 
  private:
+  /// RK4 over `duration` from (x, t0) with u + disturbance_at(t) at every stage time.
+  template <class DisturbanceAt>
+  State integrate(const State& x, const Input& u, double t0, double duration, const DisturbanceAt& disturbance_at) const;
+
   QuadrotorParams params_;
   InputBounds bounds_;
   double step_s_;

@@ -9,6 +9,7 @@
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/pid/pid_config.hpp"
+#include "afmpc/sim/flight_setup.hpp"
 #include "afmpc/sim/monte_carlo.hpp"
 #include "afmpc/sim/signal.hpp"
 
@@ -49,6 +50,10 @@ struct Scenario {
   VectorSignal reference;    ///< (phi, theta, psi) [rad]
   VectorSignal disturbance;  ///< (u1, u2, u3) torques [N m], added after saturation
   std::vector<ControllerSpec> controllers;
+  /// The flight-realistic parts (vehicle, sensors, turbulence; docs/scenario-format.md "Flight
+  /// blocks"); none by default, which is the paper's world. closed_loop_setup() fills the
+  /// vehicle's `believed` parameters from `nominal` and the noise seed from `seed`.
+  FlightSetup flight;
   MonteCarloConfig monte_carlo;  ///< what a `afmpc montecarlo` campaign varies (empty: nothing set)
   MetricsConfig metrics;         ///< what settling and the after-transient RMSE measure
   /// "E1" .. "E4" when the scenario is one of the paper's experiments (the report judges it against
