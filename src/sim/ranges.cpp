@@ -53,11 +53,16 @@ void check_terms(const std::string& field, const ScalarSignal& signal, double ma
   for (std::size_t i = 0; i < signal.terms.size(); ++i) {
     const SignalTerm& t = signal.terms[i];
     const std::string term = field + "[" + std::to_string(i) + "]";
-    for (double v : {t.value, t.before, t.time_s, t.amplitude, t.frequency_hz, t.phase_rad, t.offset})
+    for (double v :
+         {t.value, t.before, t.time_s, t.amplitude, t.frequency_hz, t.phase_rad, t.offset, t.duration_s})
       check_finite(term, v);
-    if (t.kind == SignalTerm::Kind::step && t.time_s < 0.0) {
-      throw ParameterError(term + ".step.time_s", ">= 0 s (a run starts at t = 0)",
+    const bool gust = t.kind == SignalTerm::Kind::gust;
+    if ((t.kind == SignalTerm::Kind::step || gust) && t.time_s < 0.0) {
+      throw ParameterError(term + (gust ? ".gust.time_s" : ".step.time_s"), ">= 0 s (a run starts at t = 0)",
                            "got " + format_number(t.time_s));
+    }
+    if (gust && !(t.duration_s > 0.0)) {  // the shape divides by the duration
+      throw ParameterError(term + ".gust.duration_s", "> 0 s", "got " + format_number(t.duration_s));
     }
     if (t.kind != SignalTerm::Kind::sine) continue;
     if (t.frequency_hz < 0.0) {

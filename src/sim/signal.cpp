@@ -15,6 +15,9 @@ double SignalTerm::evaluate(double t) const {
       return t >= time_s ? value : before;
     case Kind::sine:
       return amplitude * std::sin(2.0 * std::numbers::pi * frequency_hz * t + phase_rad) + offset;
+    case Kind::gust:
+      if (t < time_s || t > time_s + duration_s) return 0.0;
+      return 0.5 * amplitude * (1.0 - std::cos(2.0 * std::numbers::pi * (t - time_s) / duration_s));
   }
   return 0.0;
 }
@@ -34,6 +37,17 @@ std::pair<double, double> sine_extremes(double x0, double x1) {
   return {high, low};
 }
 
+/// The largest |s(t)| of a gust over [t0, t1]: s rises on [start, start + T/2] and falls on
+/// [start + T/2, start + T], so it is |amplitude| when the middle is inside, else the larger end.
+double gust_magnitude(const SignalTerm& gust, double t0, double t1) {
+  const double a = std::max(t0, gust.time_s);
+  const double b = std::min(t1, gust.time_s + gust.duration_s);
+  if (a > b) return 0.0;
+  const double middle = gust.time_s + 0.5 * gust.duration_s;
+  if (a <= middle && middle <= b) return std::abs(gust.amplitude);
+  return std::max(std::abs(gust.evaluate(a)), std::abs(gust.evaluate(b)));
+}
+
 }  // namespace
 
 double SignalTerm::largest_magnitude(double t0, double t1) const {
@@ -50,6 +64,8 @@ double SignalTerm::largest_magnitude(double t0, double t1) const {
       const auto [high, low] = sine_extremes(w * t0 + phase_rad, w * t1 + phase_rad);
       return std::max(std::abs(amplitude * high + offset), std::abs(amplitude * low + offset));
     }
+    case Kind::gust:
+      return gust_magnitude(*this, t0, t1);
   }
   return 0.0;
 }
@@ -77,6 +93,15 @@ SignalTerm SignalTerm::sine_term(double amplitude, double frequency_hz, double p
   t.frequency_hz = frequency_hz;
   t.phase_rad = phase_rad;
   t.offset = offset;
+  return t;
+}
+
+SignalTerm SignalTerm::gust_term(double amplitude, double time_s, double duration_s) {
+  SignalTerm t;
+  t.kind = Kind::gust;
+  t.amplitude = amplitude;
+  t.time_s = time_s;
+  t.duration_s = duration_s;
   return t;
 }
 

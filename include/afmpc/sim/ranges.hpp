@@ -36,8 +36,9 @@ inline constexpr double kPhaseLimit = 2.0 * std::numbers::pi;
 void check_state(const std::string& field, const State& x);
 
 /// Throws ParameterError(field, ...) unless every term of `signal` has finite numbers, a step
-/// time >= 0, a phase within kPhaseLimit and a frequency in [0, max_frequency_hz] (the Nyquist
-/// frequency of the sampling that sees the signal). Fields are `field[i].<kind>.<key>`.
+/// or gust time >= 0, a gust duration > 0, a phase within kPhaseLimit and a frequency in
+/// [0, max_frequency_hz] (the Nyquist frequency of the sampling that sees the signal). Fields are
+/// `field[i].<kind>.<key>`.
 void check_terms(const std::string& field, const ScalarSignal& signal, double max_frequency_hz);
 
 /// Throws ParameterError(field, ...) when reference channel `channel` (0 phi, 1 theta, 2 psi)

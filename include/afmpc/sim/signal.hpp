@@ -1,5 +1,5 @@
 #pragma once
-/// Reference and disturbance signals of a scenario: sums of constant, step and sine terms.
+/// Reference and disturbance signals of a scenario: sums of constant, step, sine and 1-cos gust terms.
 #include <array>
 #include <vector>
 
@@ -9,19 +9,22 @@ namespace afmpc {
 
 /// One additive term of a scalar signal s(t).
 struct SignalTerm {
-  enum class Kind { constant, step, sine };
+  enum class Kind { constant, step, sine, gust };
   Kind kind = Kind::constant;
-  double value = 0.0;         ///< constant: s = value;  step: s = value for t >= time_s
-  double before = 0.0;        ///< step: s = before for t < time_s
-  double time_s = 0.0;        ///< step: switching time [s]
-  double amplitude = 0.0;     ///< sine: s = amplitude sin(2 pi frequency_hz t + phase_rad) + offset
+  double value = 0.0;      ///< constant: s = value;  step: s = value for t >= time_s
+  double before = 0.0;     ///< step: s = before for t < time_s
+  double time_s = 0.0;     ///< step: switching time [s];  gust: start time [s]
+  double amplitude = 0.0;  ///< sine: s = amplitude sin(2 pi frequency_hz t + phase_rad) + offset;  gust: peak
   double frequency_hz = 0.0;  ///< sine [Hz]
   double phase_rad = 0.0;     ///< sine [rad]
   double offset = 0.0;        ///< sine
+  double duration_s = 0.0;    ///< gust: length of the 1-cos pulse [s] (> 0 for a gust)
 
   [[nodiscard]] double evaluate(double t) const;
   /// The largest |s(t)| over t0 <= t <= t1 (exact: a step counts `before` only when it switches
-  /// after t0 and `value` only when it switches by t1; a sine's extremes inside the interval).
+  /// after t0 and `value` only when it switches by t1; a sine's extremes inside the interval; a
+  /// gust's |amplitude| when its middle lies inside, else |s| at the ends of the part of the
+  /// interval inside the pulse, 0 when none is).
   [[nodiscard]] double largest_magnitude(double t0, double t1) const;
 
   /// s = value.
@@ -31,6 +34,12 @@ struct SignalTerm {
   /// s = amplitude sin(2 pi frequency_hz t + phase_rad) + offset.
   static SignalTerm sine_term(double amplitude, double frequency_hz, double phase_rad = 0.0,
                               double offset = 0.0);
+  /// The discrete gust of MIL-F-8785C (the "1 - cosine" shape), with T = duration_s > 0:
+  ///   s(t) = amplitude / 2 (1 - cos(2 pi (t - time_s) / T))   for time_s <= t <= time_s + T,
+  ///   s(t) = 0                                                otherwise.
+  /// It rises from 0 at time_s to `amplitude` at time_s + T/2 and falls back to 0 at time_s + T,
+  /// continuous with a continuous first derivative. As a torque, amplitude is in [N m].
+  static SignalTerm gust_term(double amplitude, double time_s, double duration_s);
 };
 
 /// s(t) = sum of its terms (0 when empty).
