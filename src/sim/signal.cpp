@@ -97,12 +97,7 @@ SignalTerm SignalTerm::sine_term(double amplitude, double frequency_hz, double p
 }
 
 SignalTerm SignalTerm::gust_term(double amplitude, double time_s, double duration_s) {
-  SignalTerm t;
-  t.kind = Kind::gust;
-  t.amplitude = amplitude;
-  t.time_s = time_s;
-  t.duration_s = duration_s;
-  return t;
+  return SignalTerm{.kind = Kind::gust, .time_s = time_s, .amplitude = amplitude, .duration_s = duration_s};
 }
 
 double ScalarSignal::evaluate(double t) const {
