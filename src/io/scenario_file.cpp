@@ -584,6 +584,15 @@ void emit_signal(YAML::Emitter& out, const char* key, const ScalarSignal& s) {
         emit_number(out, t.offset);
         out << YAML::EndMap;
         break;
+      case SignalTerm::Kind::gust:
+        out << YAML::Key << "gust" << YAML::Value << YAML::BeginMap << YAML::Key << "amplitude";
+        emit_number(out, t.amplitude);
+        out << YAML::Key << "time_s";
+        emit_number(out, t.time_s);
+        out << YAML::Key << "duration_s";
+        emit_number(out, t.duration_s);
+        out << YAML::EndMap;
+        break;
     }
     out << YAML::EndMap;
   }

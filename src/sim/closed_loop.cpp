@@ -30,7 +30,8 @@ void require_finite_terms(const std::string& name, const ScalarSignal& signal) {
                                                      {"amplitude", term.amplitude},
                                                      {"frequency_hz", term.frequency_hz},
                                                      {"phase_rad", term.phase_rad},
-                                                     {"offset", term.offset}};
+                                                     {"offset", term.offset},
+                                                     {"duration_s", term.duration_s}};
     for (const auto& [field, value] : fields) {
       if (!std::isfinite(value)) {
         throw ParameterError(name + ".terms[" + std::to_string(j) + "]." + field, "finite",

@@ -9,16 +9,12 @@
 #include "afmpc/model/rotor_geometry.hpp"
 #include "afmpc/sim/delay_line.hpp"
 #include "afmpc/sim/flight_plant.hpp"
-#include "afmpc/sim/monte_carlo.hpp"
 #include "afmpc/sim/plant.hpp"
 #include "afmpc/sim/sensor_model.hpp"
 #include "afmpc/sim/turbulence.hpp"
 
 namespace afmpc {
 namespace {
-
-/// Stream id of the turbulence (sensor_model.hpp numbers the sensor streams).
-constexpr std::uint64_t kTurbulenceStream = 0x7475726275ull;  // "turbu"
 
 /// What the actuators do with the command v_k of one sample.
 struct Actuation {
@@ -35,27 +31,28 @@ class FlightWorld {
       : setup_(setup),
         torque_plant_(setup.true_params, PlantConfig{setup.integration_step_s}, setup.disturbance),
         sensors_(setup.flight.sensors, setup.sample_time_s, setup.flight.seed),
-        command_delay_(setup.flight.sensors.computation_delay ? 1 : 0, Input::Zero()) {
+        computation_delay_(setup.flight.sensors.computation_delay) {
     if (const auto& v = setup.flight.vehicle) {
       allocator_.emplace(v->believed, v->allocation);
       rotor_plant_.emplace(setup.true_params, v->allocation.frame, v->motor, setup.integration_step_s);
     }
     if (setup.flight.turbulence) {
       turbulence_.emplace(*setup.flight.turbulence, setup.integration_step_s, setup.duration_s,
-                          draw_seed(setup.flight.seed, kTurbulenceStream));
+                          setup.flight.seed);
     }
   }
 
   [[nodiscard]] FlightState initial_state() const {
     FlightState s{setup_.initial_state, RotorSpeeds::Zero()};
-    if (allocator_) s.rotor_speed = allocator_->allocate(setup_.flight.vehicle->thrust_at(0.0), Input::Zero()).omega_cmd;
+    if (allocator_)
+      s.rotor_speed = allocator_->allocate(setup_.flight.vehicle->thrust_at(0.0), Input::Zero()).omega_cmd;
     return s;
   }
 
   State measure(const State& truth) noexcept { return sensors_.measure(truth); }
 
   Actuation actuate(const Input& command, double t) noexcept {
-    const Input v = command_delay_.shift(command);
+    const Input v = computation_delay_ ? delayed_.apply(command) : command;
     Actuation a;
     if (!allocator_) {
       a.achieved = torque_plant_.applied(v);
@@ -97,7 +94,8 @@ class FlightWorld {
   std::optional<FlightPlant> rotor_plant_;
   std::optional<TurbulenceTorque> turbulence_;
   SensorModel sensors_;
-  DelayLine<Input> command_delay_;
+  bool computation_delay_;
+  CommandDelay delayed_;
 };
 
 }  // namespace
@@ -139,9 +137,9 @@ Trajectory run_flight_loop(const ClosedLoopSetup& setup, Controller& controller)
     row.disturbance = world.disturbance(t);
     row.diagnostics = command.diagnostics;
     row.step_wall_time_s = std::chrono::duration<double>(stop - start).count();
-    trajectory.flight[static_cast<std::size_t>(k)] =
-        FlightSample{measured,           actuation.achieved,        actuation.thrust_n, actuation.rotor_command,
-                     state.rotor_speed, world.rotor_torque(state), actuation.rotor_saturated};
+    trajectory.flight[static_cast<std::size_t>(k)] = FlightSample{
+        measured,          actuation.achieved,        actuation.thrust_n,       actuation.rotor_command,
+        state.rotor_speed, world.rotor_torque(state), actuation.rotor_saturated};
 
     if (k < n) state = world.advance(state, actuation, t);
   }

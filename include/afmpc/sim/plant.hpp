@@ -60,7 +60,8 @@ class Plant {
  private:
   /// RK4 over `duration` from (x, t0) with u + disturbance_at(t) at every stage time.
   template <class DisturbanceAt>
-  State integrate(const State& x, const Input& u, double t0, double duration, const DisturbanceAt& disturbance_at) const;
+  State integrate(const State& x, const Input& u, double t0, double duration,
+                  const DisturbanceAt& disturbance_at) const;
 
   QuadrotorParams params_;
   InputBounds bounds_;
