@@ -23,12 +23,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
 std::string child_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
@@ -49,6 +43,12 @@ const char* kind_name(const YAML::Node& node) {
 }
 
 }  // namespace
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
 
 std::string suggestion(const std::string& key, const std::vector<std::string>& allowed) {
   std::string best;
@@ -126,6 +126,17 @@ Field Field::child(const std::string& key) const {
   if (found.empty())
     found.push_back({YAML::Node(YAML::NodeType::Undefined), child_path(layers_.front().path, key)});
   return Field(*source_, std::move(found));
+}
+
+Field Field::required(const std::string& key, const std::string& expected) const {
+  Field c = child(key);
+  if (!c.defined())
+    c.fail(expected.empty() ? "missing required key" : "missing required key (" + expected + ")");
+  return c;
+}
+
+void Field::require_keys(std::initializer_list<const char*> keys) const {
+  for (const char* key : keys) (void)required(key);
 }
 
 Field Field::element(std::size_t i) const {
@@ -234,10 +245,13 @@ bool Field::as_bool() const {
 std::string Field::as_string() const { return scalar_text(); }
 
 std::string Field::as_choice(std::initializer_list<const char*> choices) const {
+  return as_choice(std::vector<std::string>(choices.begin(), choices.end()));
+}
+
+std::string Field::as_choice(const std::vector<std::string>& choices) const {
   std::string text = scalar_text();
-  std::vector<std::string> options(choices.begin(), choices.end());
-  if (std::find(options.begin(), options.end(), text) != options.end()) return text;
-  fail("unknown value '" + text + "' (allowed: " + join(options) + ")" + suggestion(text, options));
+  if (std::find(choices.begin(), choices.end(), text) != choices.end()) return text;
+  fail("unknown value '" + text + "' (allowed: " + join(choices) + ")" + suggestion(text, choices));
 }
 
 void Field::read_number(const char* key, double& target) const {

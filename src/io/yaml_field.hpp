@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "afmpc/io/config_error.hpp"
@@ -38,6 +39,11 @@ class Field {
 
   /// The child at `key`, layered; undefined when no layer has it.
   [[nodiscard]] Field child(const std::string& key) const;
+  /// The child at `key`; error "missing required key" (then ` (expected)` when given) if undefined.
+  [[nodiscard]] Field required(const std::string& key, const std::string& expected = "") const;
+  /// Error "missing required key" at the first of `keys` that is undefined (all checked before
+  /// any is read, so a missing key is reported before a bad value of another).
+  void require_keys(std::initializer_list<const char*> keys) const;
   /// Element i of a sequence (first defining layer only).
   [[nodiscard]] Field element(std::size_t i) const;
   [[nodiscard]] std::size_t sequence_size() const;  // throws unless a sequence
@@ -58,11 +64,19 @@ class Field {
   [[nodiscard]] std::string as_string() const;
   /// One of `choices` (exact match), else an error listing them.
   [[nodiscard]] std::string as_choice(std::initializer_list<const char*> choices) const;
+  [[nodiscard]] std::string as_choice(const std::vector<std::string>& choices) const;
+  /// The value paired with the name written, of `choices` in the order the error lists them:
+  /// `as_enum<Discretisation>({{"zoh", Discretisation::zoh}, {"euler", Discretisation::euler}})`.
+  template <typename Value>
+  [[nodiscard]] Value as_enum(std::initializer_list<std::pair<const char*, Value>> choices) const;
 
   /// Read into `target` only when defined (keeps the default otherwise).
   void read_number(const char* key, double& target) const;
   void read_int(const char* key, int& target, int min, int max) const;
   void read_bool(const char* key, bool& target) const;
+  template <typename Value>
+  void read_enum(const char* key, Value& target,
+                 std::initializer_list<std::pair<const char*, Value>> choices) const;
 
   [[noreturn]] void fail(const std::string& problem) const;
   /// "<file>:<line>:<col>" or "--set <key>" or "<file>" for this field.
@@ -74,6 +88,27 @@ class Field {
   const Source* source_;
   std::vector<Layer> layers_;
 };
+
+template <typename Value>
+Value Field::as_enum(std::initializer_list<std::pair<const char*, Value>> choices) const {
+  std::vector<std::string> names;
+  for (const auto& choice : choices) names.emplace_back(choice.first);
+  const std::string chosen = as_choice(names);  // throws unless one of the names
+  for (const auto& [name, value] : choices) {
+    if (chosen == name) return value;
+  }
+  return choices.begin()->second;  // not reached
+}
+
+template <typename Value>
+void Field::read_enum(const char* key, Value& target,
+                      std::initializer_list<std::pair<const char*, Value>> choices) const {
+  const Field c = child(key);
+  if (c.defined()) target = c.as_enum(choices);
+}
+
+/// The items separated by ", " ("a, b, c"), as the messages list allowed keys and values.
+std::string join(const std::vector<std::string>& items);
 
 /// "did you mean 'x'?" for the closest allowed key within edit distance 2, else "".
 std::string suggestion(const std::string& key, const std::vector<std::string>& allowed);
