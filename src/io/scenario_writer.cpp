@@ -1,0 +1,236 @@
+// scenario_to_yaml: the resolved scenario, every value spelled out, in the form the readers
+// (block_readers.hpp) read back to an equal Scenario.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <utility>
+
+#include "afmpc/io/scenario_file.hpp"
+#include "afmpc/model/format_number.hpp"
+
+namespace afmpc::io {
+namespace {
+
+const char* rule_name(HorizonRule rule) {
+  switch (rule) {
+    case HorizonRule::fixed:
+      return "fixed";
+    case HorizonRule::adaptive:
+      return "adaptive";
+    case HorizonRule::adaptive_unbounded:
+      return "adaptive_unbounded";
+  }
+  return "?";
+}
+
+void emit_number(YAML::Emitter& out, double v) { out << YAML::Value << format_number(v); }
+
+void emit_vector3(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < 3; ++i) out << format_number(v(i));
+  out << YAML::EndSeq;
+}
+
+void emit_params(YAML::Emitter& out, const char* key, const QuadrotorParams& p) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  const std::pair<const char*, double> fields[] = {{"mass_kg", p.mass_kg},
+                                                   {"arm_length_m", p.arm_length_m},
+                                                   {"thrust_coefficient", p.thrust_coefficient},
+                                                   {"drag_coefficient", p.drag_coefficient},
+                                                   {"inertia_xx", p.inertia_xx},
+                                                   {"inertia_yy", p.inertia_yy},
+                                                   {"inertia_zz", p.inertia_zz},
+                                                   {"omega_min", p.omega_min},
+                                                   {"omega_max", p.omega_max},
+                                                   {"gravity", p.gravity}};
+  for (const auto& [name, value] : fields) {
+    out << YAML::Key << name;
+    emit_number(out, value);
+  }
+  out << YAML::EndMap;
+}
+
+void emit_signal(YAML::Emitter& out, const char* key, const ScalarSignal& s) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+  for (const SignalTerm& t : s.terms) {
+    out << YAML::Flow << YAML::BeginMap;
+    switch (t.kind) {
+      case SignalTerm::Kind::constant:
+        out << YAML::Key << "constant";
+        emit_number(out, t.value);
+        break;
+      case SignalTerm::Kind::step:
+        out << YAML::Key << "step" << YAML::Value << YAML::BeginMap << YAML::Key << "time_s";
+        emit_number(out, t.time_s);
+        out << YAML::Key << "value";
+        emit_number(out, t.value);
+        out << YAML::Key << "before";
+        emit_number(out, t.before);
+        out << YAML::EndMap;
+        break;
+      case SignalTerm::Kind::sine:
+        out << YAML::Key << "sine" << YAML::Value << YAML::BeginMap << YAML::Key << "amplitude";
+        emit_number(out, t.amplitude);
+        out << YAML::Key << "frequency_hz";
+        emit_number(out, t.frequency_hz);
+        out << YAML::Key << "phase_rad";
+        emit_number(out, t.phase_rad);
+        out << YAML::Key << "offset";
+        emit_number(out, t.offset);
+        out << YAML::EndMap;
+        break;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void emit_vector_signal(YAML::Emitter& out, const char* key, const VectorSignal& s,
+                        const char* const names[3]) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  for (int c = 0; c < 3; ++c) emit_signal(out, names[c], s.channels[c]);
+  out << YAML::EndMap;
+}
+
+void emit_list(YAML::Emitter& out, const char* key, const std::vector<double>& values) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double v : values) out << format_number(v);
+  out << YAML::EndSeq;
+}
+
+void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
+  out << YAML::Key << "mpc" << YAML::Value << YAML::BeginMap;
+  emit_vector3(out, "output_weight", m.output_weight);
+  emit_vector3(out, "input_weight", m.input_weight);
+  emit_vector3(out, "move_weight", m.move_weight);
+  out << YAML::Key << "control_horizon" << YAML::Value << m.control_horizon;
+  out << YAML::Key << "rate_limit_fraction";
+  emit_number(out, m.rate_limit_fraction);
+  out << YAML::Key << "model" << YAML::Value << (m.model == PredictionModel::hover ? "hover" : "fuzzy");
+  out << YAML::Key << "max_qp_iterations" << YAML::Value << m.max_qp_iterations;
+  out << YAML::Key << "fault_hold_s";
+  emit_number(out, m.fault_hold_s);
+  out << YAML::Key << "fuzzy" << YAML::Value << YAML::BeginMap;
+  emit_list(out, "phi_points_rad", m.fuzzy.phi_points_rad);
+  emit_list(out, "theta_points_rad", m.fuzzy.theta_points_rad);
+  out << YAML::Key << "sigma_rad";
+  emit_number(out, m.fuzzy.sigma_rad);
+  out << YAML::Key << "discretisation" << YAML::Value
+      << (m.fuzzy.discretisation == Discretisation::zoh ? "zoh" : "euler");
+  out << YAML::EndMap;
+  out << YAML::Key << "horizon" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rule" << YAML::Value << rule_name(m.horizon.rule);
+  out << YAML::Key << "initial" << YAML::Value << m.horizon.initial;
+  out << YAML::Key << "minimum" << YAML::Value << m.horizon.minimum;
+  out << YAML::Key << "maximum" << YAML::Value << m.horizon.maximum;
+  out << YAML::Key << "threshold_rad";
+  emit_number(out, m.horizon.threshold_rad);
+  out << YAML::Key << "alpha" << YAML::Value << m.horizon.alpha;
+  out << YAML::Key << "allocation_cap" << YAML::Value << m.horizon.allocation_cap;
+  out << YAML::EndMap;
+  if (m.observer) {
+    out << YAML::Key << "observer" << YAML::Value << YAML::BeginMap;
+    emit_vector3(out, "lambda", m.observer->lambda);
+    out << YAML::Key << "compensation" << YAML::Value
+        << (m.observer->compensation == Compensation::paper ? "paper" : "integrated");
+    out << YAML::Key << "form" << YAML::Value
+        << (m.observer->form == ObserverForm::increment ? "increment" : "literal");
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
+void emit_range(YAML::Emitter& out, const char* key, const std::optional<UniformRange>& r) {
+  if (!r) return;
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min";
+  emit_number(out, r->min);
+  out << YAML::Key << "max";
+  emit_number(out, r->max);
+  out << YAML::EndMap;
+}
+
+void emit_state(YAML::Emitter& out, const char* key, const State& x) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < kStateDim; ++i) out << format_number(x(i));
+  out << YAML::EndSeq;
+}
+
+void emit_monte_carlo(YAML::Emitter& out, const MonteCarloConfig& mc) {
+  if (mc.empty()) return;
+  out << YAML::Key << "monte_carlo" << YAML::Value << YAML::BeginMap;
+  if (mc.draws > 0) out << YAML::Key << "draws" << YAML::Value << mc.draws;
+  emit_range(out, "inertia_scale", mc.inertia_scale);
+  emit_range(out, "mass_scale", mc.mass_scale);
+  emit_range(out, "disturbance_amplitude_scale", mc.disturbance_amplitude_scale);
+  emit_range(out, "disturbance_phase_rad", mc.disturbance_phase_rad);
+  if (mc.initial_state) {
+    out << YAML::Key << "initial_state" << YAML::Value << YAML::BeginMap;
+    emit_state(out, "min", mc.initial_state->min);
+    emit_state(out, "max", mc.initial_state->max);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
+void emit_metrics(YAML::Emitter& out, const MetricsConfig& m) {
+  out << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "settling" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "channels" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (std::size_t c = 0; c < m.settling.channels.size(); ++c) {
+    if (m.settling.channels[c]) out << kOutputChannelNames[c];
+  }
+  out << YAML::EndSeq << YAML::Key << "band_rad";
+  emit_number(out, m.settling.band_rad);
+  out << YAML::EndMap << YAML::Key << "transient_s";
+  emit_number(out, m.transient_s);
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string scenario_to_yaml(const Scenario& s) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
+  out << YAML::Key << "description" << YAML::Value << YAML::DoubleQuoted << s.description;
+  if (!s.paper_experiment.empty())
+    out << YAML::Key << "paper_experiment" << YAML::Value << s.paper_experiment;
+  out << YAML::Key << "sample_time_s";
+  emit_number(out, s.sample_time_s);
+  out << YAML::Key << "duration_s";
+  emit_number(out, s.duration_s);
+  out << YAML::Key << "integration_step_s";
+  emit_number(out, s.integration_step_s);
+  out << YAML::Key << "seed" << YAML::Value << s.seed;
+  emit_params(out, "nominal", s.nominal);
+  emit_params(out, "plant", s.plant);
+  out << YAML::Key << "initial_state" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < kStateDim; ++i) out << format_number(s.initial_state(i));
+  out << YAML::EndSeq;
+  static const char* const angle_channels[3] = {"phi", "theta", "psi"};
+  static const char* const torque_channels[3] = {"u1", "u2", "u3"};
+  emit_vector_signal(out, "reference", s.reference, angle_channels);
+  emit_vector_signal(out, "disturbance", s.disturbance, torque_channels);
+  emit_monte_carlo(out, s.monte_carlo);
+  emit_metrics(out, s.metrics);
+  out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
+  for (const ControllerSpec& c : s.controllers) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "type" << YAML::Value << controller_kind_name(c.kind);
+    out << YAML::Key << "label" << YAML::Value << YAML::DoubleQuoted << c.label;
+    if (c.kind == ControllerKind::pid) {
+      out << YAML::Key << "pid" << YAML::Value << YAML::BeginMap << YAML::Key << "closed_loop_pole";
+      emit_number(out, c.pid.closed_loop_pole);
+      out << YAML::Key << "anti_windup" << YAML::Value << (c.pid.anti_windup ? "true" : "false")
+          << YAML::EndMap;
+    } else {
+      emit_mpc(out, c.mpc);
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace afmpc::io
