@@ -1,0 +1,82 @@
+#include "read_controller_settings.hpp"
+
+#include <string>
+
+#include "value_readers.hpp"
+
+namespace afmpc::io::detail {
+namespace {
+
+void read_fuzzy(const Field& f, FuzzyModelConfig& fuzzy) {
+  if (!f.defined()) return;
+  f.expect_map({"phi_points_rad", "theta_points_rad", "sigma_rad", "discretisation"});
+  if (const Field c = f.child("phi_points_rad"); c.defined()) fuzzy.phi_points_rad = read_number_list(c);
+  if (const Field c = f.child("theta_points_rad"); c.defined()) fuzzy.theta_points_rad = read_number_list(c);
+  f.read_number("sigma_rad", fuzzy.sigma_rad);
+  f.read_enum("discretisation", fuzzy.discretisation,
+              {{"zoh", Discretisation::zoh}, {"euler", Discretisation::euler}});
+}
+
+void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
+  if (!f.defined()) return;
+  f.expect_map({"rule", "initial", "minimum", "maximum", "threshold_rad", "alpha", "allocation_cap"});
+  if (const Field c = f.child("rule"); c.defined()) {
+    if (!rule_allowed) c.fail("the horizon rule is set by the controller type; set it in a controller entry");
+    h.rule = c.as_enum<HorizonRule>({{"fixed", HorizonRule::fixed},
+                                     {"adaptive", HorizonRule::adaptive},
+                                     {"adaptive_unbounded", HorizonRule::adaptive_unbounded}});
+  }
+  constexpr int kLargest = 10000;  // HorizonConfig's largest Np (storage is O(Np))
+  f.read_int("initial", h.initial, 1, kLargest);
+  f.read_int("minimum", h.minimum, 1, kLargest);
+  f.read_int("maximum", h.maximum, 1, kLargest);
+  f.read_number("threshold_rad", h.threshold_rad);
+  f.read_int("alpha", h.alpha, 1, kLargest);
+  f.read_int("allocation_cap", h.allocation_cap, 1, kLargest);
+}
+
+void read_observer(const Field& f, ObserverConfig& o) {
+  if (!f.defined()) return;
+  f.expect_map({"lambda", "compensation", "form"});
+  if (const Field c = f.child("lambda"); c.defined()) o.lambda = read_vector3(c);
+  f.read_enum("compensation", o.compensation,
+              {{"paper", Compensation::paper}, {"integrated", Compensation::integrated}});
+  f.read_enum("form", o.form, {{"increment", ObserverForm::increment}, {"literal", ObserverForm::literal}});
+}
+
+/// Whether the winning layer of `f` is a controller entry's (the shared block's paths start "mpc.").
+bool written_in_entry(const Field& f) { return f.path().rfind("controllers", 0) == 0; }
+
+}  // namespace
+
+void read_pid(const Field& f, PidConfig& pid) {
+  if (!f.defined()) return;
+  f.expect_map({"closed_loop_pole", "anti_windup"});
+  f.read_number("closed_loop_pole", pid.closed_loop_pole);
+  f.read_bool("anti_windup", pid.anti_windup);
+}
+
+void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
+  f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "rate_limit_fraction",
+                "model", "fuzzy", "horizon", "observer", "max_qp_iterations", "fault_hold_s"});
+  if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
+  if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
+  if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
+  f.read_int("control_horizon", m.control_horizon, 1, kMaxControlHorizon);
+  f.read_number("rate_limit_fraction", m.rate_limit_fraction);
+  f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
+  f.read_number("fault_hold_s", m.fault_hold_s);
+  f.read_enum("model", m.model, {{"hover", PredictionModel::hover}, {"fuzzy", PredictionModel::fuzzy}});
+  read_fuzzy(f.child("fuzzy"), m.fuzzy);
+  const Field horizon = f.child("horizon");
+  const bool rule_from_entry = !horizon.child("rule").defined() || written_in_entry(horizon.child("rule"));
+  read_horizon(horizon, m.horizon, is_entry_layered && rule_from_entry);
+  const Field observer = f.child("observer");
+  if (kind == ControllerKind::do_afmpc) {
+    read_observer(observer, *m.observer);
+  } else if (observer.defined() && written_in_entry(observer)) {
+    observer.fail("observer settings apply only to controllers of type do-afmpc");
+  }
+}
+
+}  // namespace afmpc::io::detail

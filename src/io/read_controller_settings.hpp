@@ -1,0 +1,19 @@
+#pragma once
+// Internal to io: the `pid` and `mpc` settings blocks, shared at the top level or overridden in
+// a controller entry (read_controller_settings.cpp).
+#include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/pid/pid_config.hpp"
+#include "afmpc/sim/scenario.hpp"
+#include "yaml_field.hpp"
+
+namespace afmpc::io::detail {
+
+/// `closed_loop_pole`, `anti_windup`: only the keys set change `pid`.
+void read_pid(const Field& f, PidConfig& pid);
+
+/// An MPC block `f` (the shared one, or an entry's) for a controller of type `kind`: only the
+/// keys set change `m`. The horizon `rule` is accepted only in an entry (`is_entry_layered`);
+/// `observer` in an entry only for do-afmpc (the other types ignore the shared block's).
+void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered);
+
+}  // namespace afmpc::io::detail
