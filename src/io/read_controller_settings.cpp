@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "setting_names.hpp"
 #include "value_readers.hpp"
 
 namespace afmpc::io::detail {
@@ -13,8 +14,7 @@ void read_fuzzy(const Field& f, FuzzyModelConfig& fuzzy) {
   if (const Field c = f.child("phi_points_rad"); c.defined()) fuzzy.phi_points_rad = read_number_list(c);
   if (const Field c = f.child("theta_points_rad"); c.defined()) fuzzy.theta_points_rad = read_number_list(c);
   f.read_number("sigma_rad", fuzzy.sigma_rad);
-  f.read_enum("discretisation", fuzzy.discretisation,
-              {{"zoh", Discretisation::zoh}, {"euler", Discretisation::euler}});
+  f.read_enum("discretisation", fuzzy.discretisation, kDiscretisationNames);
 }
 
 void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
@@ -22,9 +22,7 @@ void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
   f.expect_map({"rule", "initial", "minimum", "maximum", "threshold_rad", "alpha", "allocation_cap"});
   if (const Field c = f.child("rule"); c.defined()) {
     if (!rule_allowed) c.fail("the horizon rule is set by the controller type; set it in a controller entry");
-    h.rule = c.as_enum<HorizonRule>({{"fixed", HorizonRule::fixed},
-                                     {"adaptive", HorizonRule::adaptive},
-                                     {"adaptive_unbounded", HorizonRule::adaptive_unbounded}});
+    h.rule = c.as_enum(kHorizonRuleNames);
   }
   constexpr int kLargest = 10000;  // HorizonConfig's largest Np (storage is O(Np))
   f.read_int("initial", h.initial, 1, kLargest);
@@ -39,9 +37,8 @@ void read_observer(const Field& f, ObserverConfig& o) {
   if (!f.defined()) return;
   f.expect_map({"lambda", "compensation", "form"});
   if (const Field c = f.child("lambda"); c.defined()) o.lambda = read_vector3(c);
-  f.read_enum("compensation", o.compensation,
-              {{"paper", Compensation::paper}, {"integrated", Compensation::integrated}});
-  f.read_enum("form", o.form, {{"increment", ObserverForm::increment}, {"literal", ObserverForm::literal}});
+  f.read_enum("compensation", o.compensation, kCompensationNames);
+  f.read_enum("form", o.form, kObserverFormNames);
 }
 
 /// Whether the winning layer of `f` is a controller entry's (the shared block's paths start "mpc.").
@@ -66,7 +63,7 @@ void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_l
   f.read_number("rate_limit_fraction", m.rate_limit_fraction);
   f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
   f.read_number("fault_hold_s", m.fault_hold_s);
-  f.read_enum("model", m.model, {{"hover", PredictionModel::hover}, {"fuzzy", PredictionModel::fuzzy}});
+  f.read_enum("model", m.model, kPredictionModelNames);
   read_fuzzy(f.child("fuzzy"), m.fuzzy);
   const Field horizon = f.child("horizon");
   const bool rule_from_entry = !horizon.child("rule").defined() || written_in_entry(horizon.child("rule"));

@@ -5,17 +5,10 @@
 
 #include "block_readers.hpp"
 #include "read_controller_settings.hpp"
+#include "setting_names.hpp"
 
 namespace afmpc::io::detail {
 namespace {
-
-ControllerKind kind_from_name(const Field& f) {
-  return f.as_enum<ControllerKind>({{"pid", ControllerKind::pid},
-                                    {"mpc", ControllerKind::mpc},
-                                    {"fuzzy-mpc", ControllerKind::fuzzy_mpc},
-                                    {"afmpc", ControllerKind::afmpc},
-                                    {"do-afmpc", ControllerKind::do_afmpc}});
-}
 
 /// A label becomes `<out>/<label>.csv`: it must be a plain file name, never a path.
 bool is_file_name_label(const std::string& label) {
@@ -30,14 +23,15 @@ bool is_file_name_label(const std::string& label) {
 ControllerSpec read_entry_head(const Field& entry, Field& entry_pid, Field& entry_mpc) {
   ControllerSpec spec;
   if (entry.is_scalar()) {
-    spec.kind = kind_from_name(entry);
+    spec.kind = entry.as_enum(kControllerKindNames);
     spec.label = controller_kind_name(spec.kind);
     entry_pid = entry.child("__none__");
     entry_mpc = entry.child("__none__");
     return spec;
   }
   entry.expect_map({"type", "label", "pid", "mpc"});
-  spec.kind = kind_from_name(entry.required("type", "one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc"));
+  spec.kind =
+      entry.required("type", "one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc").as_enum(kControllerKindNames);
   const Field label = entry.child("label");
   spec.label = label.defined() ? label.as_string() : controller_kind_name(spec.kind);
   if (label.defined() && !is_file_name_label(spec.label)) {

@@ -7,21 +7,12 @@
 
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/model/format_number.hpp"
+#include "setting_names.hpp"
 
 namespace afmpc::io {
 namespace {
 
-const char* rule_name(HorizonRule rule) {
-  switch (rule) {
-    case HorizonRule::fixed:
-      return "fixed";
-    case HorizonRule::adaptive:
-      return "adaptive";
-    case HorizonRule::adaptive_unbounded:
-      return "adaptive_unbounded";
-  }
-  return "?";
-}
+using detail::name_of;
 
 void emit_number(YAML::Emitter& out, double v) { out << YAML::Value << format_number(v); }
 
@@ -106,7 +97,7 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::Key << "control_horizon" << YAML::Value << m.control_horizon;
   out << YAML::Key << "rate_limit_fraction";
   emit_number(out, m.rate_limit_fraction);
-  out << YAML::Key << "model" << YAML::Value << (m.model == PredictionModel::hover ? "hover" : "fuzzy");
+  out << YAML::Key << "model" << YAML::Value << name_of(detail::kPredictionModelNames, m.model);
   out << YAML::Key << "max_qp_iterations" << YAML::Value << m.max_qp_iterations;
   out << YAML::Key << "fault_hold_s";
   emit_number(out, m.fault_hold_s);
@@ -116,10 +107,10 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::Key << "sigma_rad";
   emit_number(out, m.fuzzy.sigma_rad);
   out << YAML::Key << "discretisation" << YAML::Value
-      << (m.fuzzy.discretisation == Discretisation::zoh ? "zoh" : "euler");
+      << name_of(detail::kDiscretisationNames, m.fuzzy.discretisation);
   out << YAML::EndMap;
   out << YAML::Key << "horizon" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "rule" << YAML::Value << rule_name(m.horizon.rule);
+  out << YAML::Key << "rule" << YAML::Value << name_of(detail::kHorizonRuleNames, m.horizon.rule);
   out << YAML::Key << "initial" << YAML::Value << m.horizon.initial;
   out << YAML::Key << "minimum" << YAML::Value << m.horizon.minimum;
   out << YAML::Key << "maximum" << YAML::Value << m.horizon.maximum;
@@ -132,9 +123,8 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
     out << YAML::Key << "observer" << YAML::Value << YAML::BeginMap;
     emit_vector3(out, "lambda", m.observer->lambda);
     out << YAML::Key << "compensation" << YAML::Value
-        << (m.observer->compensation == Compensation::paper ? "paper" : "integrated");
-    out << YAML::Key << "form" << YAML::Value
-        << (m.observer->form == ObserverForm::increment ? "increment" : "literal");
+        << name_of(detail::kCompensationNames, m.observer->compensation);
+    out << YAML::Key << "form" << YAML::Value << name_of(detail::kObserverFormNames, m.observer->form);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

@@ -12,6 +12,10 @@
 
 namespace afmpc::io::detail {
 
+/// A value of an enum and the name a file gives it.
+template <typename Value>
+using NamedValue = std::pair<const char*, Value>;
+
 /// Where the text came from: the file name and the key paths set on the command line.
 struct Source {
   std::string file;
@@ -65,18 +69,17 @@ class Field {
   /// One of `choices` (exact match), else an error listing them.
   [[nodiscard]] std::string as_choice(std::initializer_list<const char*> choices) const;
   [[nodiscard]] std::string as_choice(const std::vector<std::string>& choices) const;
-  /// The value paired with the name written, of `choices` in the order the error lists them:
-  /// `as_enum<Discretisation>({{"zoh", Discretisation::zoh}, {"euler", Discretisation::euler}})`.
-  template <typename Value>
-  [[nodiscard]] Value as_enum(std::initializer_list<std::pair<const char*, Value>> choices) const;
+  /// The value paired with the name written, of `choices` in the order the error lists them
+  /// (a table of setting_names.hpp, e.g. `as_enum(kDiscretisationNames)`).
+  template <typename Value, std::size_t N>
+  [[nodiscard]] Value as_enum(const NamedValue<Value> (&choices)[N]) const;
 
   /// Read into `target` only when defined (keeps the default otherwise).
   void read_number(const char* key, double& target) const;
   void read_int(const char* key, int& target, int min, int max) const;
   void read_bool(const char* key, bool& target) const;
-  template <typename Value>
-  void read_enum(const char* key, Value& target,
-                 std::initializer_list<std::pair<const char*, Value>> choices) const;
+  template <typename Value, std::size_t N>
+  void read_enum(const char* key, Value& target, const NamedValue<Value> (&choices)[N]) const;
 
   [[noreturn]] void fail(const std::string& problem) const;
   /// "<file>:<line>:<col>" or "--set <key>" or "<file>" for this field.
@@ -89,20 +92,19 @@ class Field {
   std::vector<Layer> layers_;
 };
 
-template <typename Value>
-Value Field::as_enum(std::initializer_list<std::pair<const char*, Value>> choices) const {
+template <typename Value, std::size_t N>
+Value Field::as_enum(const NamedValue<Value> (&choices)[N]) const {
   std::vector<std::string> names;
   for (const auto& choice : choices) names.emplace_back(choice.first);
   const std::string chosen = as_choice(names);  // throws unless one of the names
   for (const auto& [name, value] : choices) {
     if (chosen == name) return value;
   }
-  return choices.begin()->second;  // not reached
+  return choices[0].second;  // not reached
 }
 
-template <typename Value>
-void Field::read_enum(const char* key, Value& target,
-                      std::initializer_list<std::pair<const char*, Value>> choices) const {
+template <typename Value, std::size_t N>
+void Field::read_enum(const char* key, Value& target, const NamedValue<Value> (&choices)[N]) const {
   const Field c = child(key);
   if (c.defined()) target = c.as_enum(choices);
 }
