@@ -2,6 +2,7 @@
 // (block_readers.hpp) read back to an equal Scenario.
 #include <yaml-cpp/yaml.h>
 
+#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -22,23 +23,29 @@ void emit_vector3(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v)
   out << YAML::EndSeq;
 }
 
-void emit_params(YAML::Emitter& out, const char* key, const QuadrotorParams& p) {
+/// `key: {name: number, ...}`, the numbers in the order given.
+void emit_number_map(YAML::Emitter& out, const char* key,
+                     std::initializer_list<std::pair<const char*, double>> fields) {
   out << YAML::Key << key << YAML::Value << YAML::BeginMap;
-  const std::pair<const char*, double> fields[] = {{"mass_kg", p.mass_kg},
-                                                   {"arm_length_m", p.arm_length_m},
-                                                   {"thrust_coefficient", p.thrust_coefficient},
-                                                   {"drag_coefficient", p.drag_coefficient},
-                                                   {"inertia_xx", p.inertia_xx},
-                                                   {"inertia_yy", p.inertia_yy},
-                                                   {"inertia_zz", p.inertia_zz},
-                                                   {"omega_min", p.omega_min},
-                                                   {"omega_max", p.omega_max},
-                                                   {"gravity", p.gravity}};
   for (const auto& [name, value] : fields) {
     out << YAML::Key << name;
     emit_number(out, value);
   }
   out << YAML::EndMap;
+}
+
+void emit_params(YAML::Emitter& out, const char* key, const QuadrotorParams& p) {
+  emit_number_map(out, key,
+                  {{"mass_kg", p.mass_kg},
+                   {"arm_length_m", p.arm_length_m},
+                   {"thrust_coefficient", p.thrust_coefficient},
+                   {"drag_coefficient", p.drag_coefficient},
+                   {"inertia_xx", p.inertia_xx},
+                   {"inertia_yy", p.inertia_yy},
+                   {"inertia_zz", p.inertia_zz},
+                   {"omega_min", p.omega_min},
+                   {"omega_max", p.omega_max},
+                   {"gravity", p.gravity}});
 }
 
 void emit_signal(YAML::Emitter& out, const char* key, const ScalarSignal& s) {
@@ -51,24 +58,14 @@ void emit_signal(YAML::Emitter& out, const char* key, const ScalarSignal& s) {
         emit_number(out, t.value);
         break;
       case SignalTerm::Kind::step:
-        out << YAML::Key << "step" << YAML::Value << YAML::BeginMap << YAML::Key << "time_s";
-        emit_number(out, t.time_s);
-        out << YAML::Key << "value";
-        emit_number(out, t.value);
-        out << YAML::Key << "before";
-        emit_number(out, t.before);
-        out << YAML::EndMap;
+        emit_number_map(out, "step", {{"time_s", t.time_s}, {"value", t.value}, {"before", t.before}});
         break;
       case SignalTerm::Kind::sine:
-        out << YAML::Key << "sine" << YAML::Value << YAML::BeginMap << YAML::Key << "amplitude";
-        emit_number(out, t.amplitude);
-        out << YAML::Key << "frequency_hz";
-        emit_number(out, t.frequency_hz);
-        out << YAML::Key << "phase_rad";
-        emit_number(out, t.phase_rad);
-        out << YAML::Key << "offset";
-        emit_number(out, t.offset);
-        out << YAML::EndMap;
+        emit_number_map(out, "sine",
+                        {{"amplitude", t.amplitude},
+                         {"frequency_hz", t.frequency_hz},
+                         {"phase_rad", t.phase_rad},
+                         {"offset", t.offset}});
         break;
     }
     out << YAML::EndMap;
