@@ -20,6 +20,14 @@ class Controller {
 
   virtual Command step(const State& x, const ReferencePreview& reference) noexcept = 0;
 
+  /// The torque actually applied to the vehicle for the command of the latest step() [N m], body
+  /// x, y, z. Called by the closed loop after control allocation, before the next step(), so that
+  /// observers and anti-windup see saturation the controller's own clamp does not know about
+  /// (rotor limits, allocation priorities). Optional: a loop without allocation need not call it,
+  /// and a controller must behave as documented without it. Must not allocate; a non-finite
+  /// value must be ignored. The default ignores the feedback.
+  virtual void observe_applied(const Input& /*achieved_torque_nm*/) noexcept {}
+
   /// Return to the state after construction (integrators, observer, warm start, horizon).
   virtual void reset() noexcept = 0;
 
