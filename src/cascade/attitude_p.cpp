@@ -49,7 +49,8 @@ AttitudeP::AttitudeP(const AttitudeGains& gains) noexcept : gains_(gains), gain_
 Eigen::Vector3d AttitudeP::rate_setpoint(const Eigen::Quaterniond& q, const Eigen::Quaterniond& qd,
                                          double yaw_rate_ff_rad_s, bool* clamped) const noexcept {
   Eigen::Vector3d rate = attitude_error(q, qd, gains_.yaw_weight).cwiseProduct(gain_);
-  if (yaw_rate_ff_rad_s != 0.0) rate += (q.normalized().conjugate() * Eigen::Vector3d::UnitZ()) * yaw_rate_ff_rad_s;
+  if (yaw_rate_ff_rad_s != 0.0)
+    rate += (q.normalized().conjugate() * Eigen::Vector3d::UnitZ()) * yaw_rate_ff_rad_s;
   bool any = false;
   for (int i = 0; i < 3; ++i) {
     const double limit = gains_.rate_max_rad_s(i);

@@ -50,7 +50,8 @@ Px4CascadeController::Px4CascadeController(const Px4CascadeConfig& config, const
 
 Px4CascadeController::Px4CascadeController(const Px4CascadeConfig& config, const QuadrotorParams& nominal,
                                            double sample_time_s)
-    : Px4CascadeController(config, nominal, sample_time_s, (nominal.validate(), input_bounds(nominal).upper)) {}
+    : Px4CascadeController(config, nominal, sample_time_s,
+                           (nominal.validate(), input_bounds(nominal).upper)) {}
 
 void Px4CascadeController::reset() noexcept {
   rate_.reset();

@@ -22,8 +22,8 @@ AttitudeGains default_gains(double yaw_weight = Px4CascadeConfig{}.yaw_weight) {
 TEST(AttitudeError, OfAPureRollIsTwiceTheSineOfHalfTheAngleForEveryYawWeight) {
   for (double w : {0.0, 0.4, 1.0}) {
     for (double roll : {-1.0, -0.1, 0.02, 0.5}) {
-      const Eigen::Vector3d e = attitude_error(quaternion_from_euler(0.2, 0, 0.3),
-                                               quaternion_from_euler(0.2 + roll, 0, 0.3), w);
+      const Eigen::Vector3d e =
+          attitude_error(quaternion_from_euler(0.2, 0, 0.3), quaternion_from_euler(0.2 + roll, 0, 0.3), w);
       EXPECT_NEAR(e(0), 2.0 * std::sin(roll / 2), 1e-15) << w << " " << roll;
       EXPECT_NEAR(e(1), 0.0, 1e-15);
       EXPECT_NEAR(e(2), 0.0, 1e-15);

@@ -16,9 +16,9 @@ namespace {
 
 using namespace state_index;
 
-constexpr double kTs = 0.004;          // 250 Hz, the flight suite's rate
-constexpr double kInertia = 0.029;     // J_xx of the paper [kg m^2]
-constexpr double kAuthority = 3.0;     // roll authority [N m], of an iris-like vehicle
+constexpr double kTs = 0.004;       // 250 Hz, the flight suite's rate
+constexpr double kInertia = 0.029;  // J_xx of the paper [kg m^2]
+constexpr double kAuthority = 3.0;  // roll authority [N m], of an iris-like vehicle
 const Input kAuthorities(kAuthority, kAuthority, 0.3);
 
 /// The roll channel of the linearised model, J phi'' = u, under a zero-order hold (exact):

@@ -18,12 +18,13 @@ namespace afmpc {
 /// For yaw_weight = 1, e_q is the full-attitude error 2 vec(canonical(q^-1 qd)); for 0, e_q has no
 /// component about e_z_d's yaw. The tilt part has the full tilt angle for every weight.
 /// Preconditions: q, qd unit (normalised inside), yaw_weight in [0, 1].
-Eigen::Vector3d attitude_error(const Eigen::Quaterniond& q, const Eigen::Quaterniond& qd, double yaw_weight) noexcept;
+Eigen::Vector3d attitude_error(const Eigen::Quaterniond& q, const Eigen::Quaterniond& qd,
+                               double yaw_weight) noexcept;
 
 /// Gains and limits of the attitude loop (SI); see Px4CascadeConfig for their PX4 names.
 struct AttitudeGains {
   Eigen::Vector3d p_per_s = Eigen::Vector3d::Zero();         ///< (MC_ROLL_P, MC_PITCH_P, MC_YAW_P) [1/s]
-  double yaw_weight = 1.0;                                    ///< MC_YAW_WEIGHT in [0, 1]
+  double yaw_weight = 1.0;                                   ///< MC_YAW_WEIGHT in [0, 1]
   Eigen::Vector3d rate_max_rad_s = Eigen::Vector3d::Zero();  ///< MC_*RATE_MAX, > 0 [rad/s]
 };
 

@@ -1,8 +1,7 @@
 #pragma once
 /// The body-rate PID of PX4's mc_rate_control (RateControl), on normalised torque, sampled at ts.
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "afmpc/cascade/px4_cascade_config.hpp"
 
