@@ -50,7 +50,7 @@ bool near_euler_singularity(const Eigen::Quaterniond& q, double cos_threshold) n
 }
 
 Eigen::Quaterniond canonical(const Eigen::Quaterniond& q) noexcept {
-  const Eigen::Vector4d c = q.coeffs();  // (x, y, z, w)
+  const Eigen::Vector4d& c = q.coeffs();  // (x, y, z, w)
   double lead = c(3);
   for (int i = 0; i < 3 && lead == 0.0; ++i) lead = c(i);
   return lead < 0.0 ? Eigen::Quaterniond(-q.w(), -q.x(), -q.y(), -q.z()) : q;

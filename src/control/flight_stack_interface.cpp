@@ -53,13 +53,13 @@ void FlightStackAdapter::reset() noexcept {
   last_thrust_ = 0.0;
 }
 
-State FlightStackAdapter::euler_state(const AttitudeMeasurement& m, AdapterFlag& flags) noexcept {
+State FlightStackAdapter::euler_state(const AttitudeMeasurement& m, AdapterEvents& events) noexcept {
   if (!usable(m.attitude) || !m.body_rate_rad_s.allFinite()) {
     return State::Constant(std::numeric_limits<double>::quiet_NaN());
   }
   Output angles = euler_from_quaternion(m.attitude);
   if (near_euler_singularity(m.attitude, threshold_)) {
-    flags |= AdapterFlag::euler_singularity;
+    events.euler_singularity = true;
     if (has_valid_angles_) {
       angles = last_angles_;
     } else {
@@ -76,13 +76,13 @@ State FlightStackAdapter::euler_state(const AttitudeMeasurement& m, AdapterFlag&
 }
 
 Output FlightStackAdapter::euler_reference(const AttitudeSetpoint& s, double measured_psi,
-                                           AdapterFlag& flags) const noexcept {
+                                           AdapterEvents& events) const noexcept {
   Output r = s.euler_rad;
   if (s.form == AttitudeSetpoint::Form::quaternion) {
     if (!usable(s.attitude)) return Output::Constant(std::numeric_limits<double>::quiet_NaN());
     r = euler_from_quaternion(s.attitude);
     if (near_euler_singularity(s.attitude, threshold_)) {
-      flags |= AdapterFlag::setpoint_euler_singularity;
+      events.setpoint_euler_singularity = true;
       r(1) = std::clamp(r(1), -max_pitch_rad_, max_pitch_rad_);
     }
   }
@@ -93,8 +93,8 @@ Output FlightStackAdapter::euler_reference(const AttitudeSetpoint& s, double mea
 ActuatorSetpoint FlightStackAdapter::step(const AttitudeMeasurement& measurement,
                                           const AttitudeSetpoint& setpoint) noexcept {
   ActuatorSetpoint out;
-  out.state = euler_state(measurement, out.flags);
-  out.reference = euler_reference(setpoint, out.state(state_index::kPsi), out.flags);
+  out.state = euler_state(measurement, out.events);
+  out.reference = euler_reference(setpoint, out.state(state_index::kPsi), out.events);
   std::fill(preview_.begin(), preview_.end(), out.reference);
   const Command command = controller_.step(out.state, ReferencePreview(std::span<const Output>(preview_)));
   out.diagnostics = command.diagnostics;
@@ -102,7 +102,7 @@ ActuatorSetpoint FlightStackAdapter::step(const AttitudeMeasurement& measurement
   out.torque_normalised = normalised_torque(command.torque);
   out.torque_nm = command.torque;
   if ((out.torque_normalised.array().abs() > 1.0).any()) {
-    out.flags |= AdapterFlag::torque_beyond_authority;
+    out.events.torque_beyond_authority = true;
     out.torque_normalised = out.torque_normalised.cwiseMax(-1.0).cwiseMin(1.0);
     out.torque_nm = physical_torque(out.torque_normalised);
   }
@@ -110,7 +110,7 @@ ActuatorSetpoint FlightStackAdapter::step(const AttitudeMeasurement& measurement
   if (std::isfinite(setpoint.thrust)) {
     last_thrust_ = setpoint.thrust;
   } else {
-    out.flags |= AdapterFlag::non_finite_thrust;
+    out.events.non_finite_thrust = true;
   }
   out.thrust = last_thrust_;
   out.thrust_unit = setpoint.thrust_unit;

@@ -86,7 +86,7 @@ TEST(FlightStackAdapter, HandsTheControllerTheEulerStateOfTheQuaternionAndAConst
     EXPECT_LT((recorder.current - r).cwiseAbs().maxCoeff(), 1e-14) << trial;
     EXPECT_EQ(recorder.preview_size, 7u);
     EXPECT_TRUE(recorder.preview_constant);
-    EXPECT_EQ(out.flags, AdapterFlag::none);
+    EXPECT_FALSE(out.events.any());
   }
 }
 
@@ -151,7 +151,7 @@ TEST(FlightStackAdapter, ClampsATorqueBeyondTheAuthorityAndSaysSo) {
   FlightStackAdapter adapter(recorder, Input(1.0, 2.0, 0.5));
   recorder.torque = Input(3.0, -1.0, -0.6);
   const ActuatorSetpoint out = adapter.step({}, {});
-  EXPECT_TRUE(has_flag(out.flags, AdapterFlag::torque_beyond_authority));
+  EXPECT_TRUE(out.events.torque_beyond_authority);
   EXPECT_EQ(out.torque_normalised, Eigen::Vector3d(1.0, -0.5, -1.0));
   EXPECT_EQ(out.torque_nm, Input(1.0, -1.0, -0.5));
 }
@@ -165,7 +165,7 @@ TEST(FlightStackAdapter, HoldsTheLastValidAnglesNearTheSingularityWithLiveRates)
   for (double theta : {kPi / 2 - 0.01, kPi / 2, -kPi / 2 + 1e-9}) {
     const AttitudeMeasurement singular{quaternion_from_euler(1.0, theta, 2.0), Eigen::Vector3d(-1, 2, -3)};
     const ActuatorSetpoint out = adapter.step(singular, {});
-    EXPECT_TRUE(has_flag(out.flags, AdapterFlag::euler_singularity)) << theta;
+    EXPECT_TRUE(out.events.euler_singularity) << theta;
     EXPECT_EQ(output_of(recorder.state), output_of(before)) << theta;
     EXPECT_EQ(recorder.state(kP), -1.0);
     EXPECT_EQ(recorder.state(kQ), 2.0);
@@ -187,10 +187,8 @@ TEST(FlightStackAdapter, KeepsThePx4CascadeFiniteAndBoundedThroughTheSingularity
                      AttitudeSetpoint::from_quaternion(quaternion_from_euler(0.0, kPi / 2, 0.0)));
     EXPECT_TRUE(out.torque_nm.allFinite()) << theta;
     EXPECT_LE(out.torque_normalised.cwiseAbs().maxCoeff(), 1.0) << theta;
-    EXPECT_TRUE(has_flag(out.flags, AdapterFlag::setpoint_euler_singularity));
-    EXPECT_EQ(has_flag(out.flags, AdapterFlag::euler_singularity),
-              std::abs(std::cos(theta)) < kEulerSingularityCos)
-        << theta;
+    EXPECT_TRUE(out.events.setpoint_euler_singularity);
+    EXPECT_EQ(out.events.euler_singularity, std::abs(std::cos(theta)) < kEulerSingularityCos) << theta;
   }
 }
 
@@ -231,7 +229,7 @@ TEST(FlightStackAdapter, PassesTheThrustThroughAndHoldsItWhenNonFinite) {
       adapter.step({}, AttitudeSetpoint::from_euler(Output::Zero(), std::numeric_limits<double>::infinity(),
                                                     ThrustUnit::newton));
   EXPECT_EQ(b.thrust, 15.2);
-  EXPECT_TRUE(has_flag(b.flags, AdapterFlag::non_finite_thrust));
+  EXPECT_TRUE(b.events.non_finite_thrust);
 }
 
 TEST(FlightStackAdapter, ForwardsTheAchievedTorqueInNewtonMetres) {

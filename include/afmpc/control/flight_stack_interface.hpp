@@ -44,22 +44,17 @@ struct AttitudeSetpoint {
   }
 };
 
-/// Events of the adapter (bit set), beside the controller's own StepDiagnostics::flags.
-enum class AdapterFlag : std::uint32_t {
-  none = 0,
-  euler_singularity = 1u << 0,           ///< measured |cos(theta)| < threshold: Euler angles held
-  setpoint_euler_singularity = 1u << 1,  ///< setpoint |cos(theta)| < threshold: its pitch clamped
-  torque_beyond_authority = 1u << 2,     ///< the controller's torque exceeded the authority: clamped
-  non_finite_thrust = 1u << 3,           ///< thrust setpoint NaN/Inf: the last finite one held
-};
+/// Events of the adapter, beside the controller's own StepDiagnostics::flags.
+struct AdapterEvents {
+  bool euler_singularity = false;           ///< measured |cos(theta)| < threshold: Euler angles held
+  bool setpoint_euler_singularity = false;  ///< setpoint |cos(theta)| < threshold: its pitch clamped
+  bool torque_beyond_authority = false;     ///< the controller's torque exceeded the authority: clamped
+  bool non_finite_thrust = false;           ///< thrust setpoint NaN/Inf: the last finite one held
 
-constexpr AdapterFlag operator|(AdapterFlag a, AdapterFlag b) {
-  return static_cast<AdapterFlag>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b));
-}
-constexpr AdapterFlag& operator|=(AdapterFlag& a, AdapterFlag b) { return a = a | b; }
-constexpr bool has_flag(AdapterFlag set, AdapterFlag flag) {
-  return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(flag)) != 0;
-}
+  [[nodiscard]] bool any() const noexcept {
+    return euler_singularity || setpoint_euler_singularity || torque_beyond_authority || non_finite_thrust;
+  }
+};
 
 /// What goes to the control allocation.
 struct ActuatorSetpoint {
@@ -67,7 +62,7 @@ struct ActuatorSetpoint {
   Input torque_nm = Input::Zero();                              ///< body x, y, z [N m]
   double thrust = 0.0;                                          ///< the setpoint's, in thrust_unit
   ThrustUnit thrust_unit = ThrustUnit::normalised;
-  AdapterFlag flags = AdapterFlag::none;
+  AdapterEvents events;
   State state = State::Zero();        ///< the Euler state x handed to the controller
   Output reference = Output::Zero();  ///< the Euler reference r handed to the controller
   StepDiagnostics diagnostics;        ///< the controller's
@@ -86,15 +81,15 @@ struct FlightStackOptions {
 ///     measured body rates. psi is unwrapped: it continues from the previous step's psi (no 2 pi
 ///     jumps, so integrators and observers see a continuous signal).
 ///     Near the singularity (|cos(theta)| < threshold) the angles are not trusted: the last valid
-///     (phi, theta, psi) are held, the rates stay live (damping keeps working), and the flag
+///     (phi, theta, psi) are held, the rates stay live (damping keeps working), and the event
 ///     euler_singularity is set. Before any valid step: the angles of euler_from_quaternion with
 ///     theta clamped to +-acos(threshold).
 ///  2. reference r: euler_rad, or euler_from_quaternion(attitude) (near the singularity: theta
-///     clamped to +-acos(threshold), flag setpoint_euler_singularity). Its psi is moved by a
+///     clamped to +-acos(threshold), event setpoint_euler_singularity). Its psi is moved by a
 ///     multiple of 2 pi when it is more than pi from x's psi (the same rotation, the short way).
 ///  3. the controller's step(x, preview) with the preview r held over preview_length() samples
 ///     (a buffer sized at construction).
-///  4. torque_normalised = torque ./ authority; an entry beyond +-1 is clamped (flag
+///  4. torque_normalised = torque ./ authority; an entry beyond +-1 is clamped (event
 ///     torque_beyond_authority) and torque_nm = authority .* torque_normalised; otherwise
 ///     torque_nm is the controller's torque itself.
 /// A non-finite or zero quaternion or non-finite rates give a NaN state, and a non-finite setpoint
@@ -131,8 +126,9 @@ class FlightStackAdapter {
   [[nodiscard]] const Input& torque_authority() const noexcept { return authority_; }
 
  private:
-  State euler_state(const AttitudeMeasurement& m, AdapterFlag& flags) noexcept;
-  Output euler_reference(const AttitudeSetpoint& s, double measured_psi, AdapterFlag& flags) const noexcept;
+  State euler_state(const AttitudeMeasurement& m, AdapterEvents& events) noexcept;
+  Output euler_reference(const AttitudeSetpoint& s, double measured_psi,
+                         AdapterEvents& events) const noexcept;
 
   Controller& controller_;
   Input authority_;
