@@ -29,9 +29,13 @@ void read_paper_experiment(const Field& root, ScenarioDraft& draft);  // paper_e
 
 void read_plant_params(const Field& root, ScenarioDraft& draft);  // nominal, plant (read_plant_params.cpp)
 void read_signals(const Field& root, ScenarioDraft& draft);       // reference, disturbance (read_signals.cpp)
-void read_monte_carlo(const Field& root, ScenarioDraft& draft);   // monte_carlo (read_monte_carlo.cpp)
-void read_metrics(const Field& root, ScenarioDraft& draft);       // metrics (read_metrics.cpp)
+void read_flight(const Field& root, ScenarioDraft& draft);  // vehicle, sensors, turbulence (read_flight.cpp)
+void read_monte_carlo(const Field& root, ScenarioDraft& draft);  // monte_carlo (read_monte_carlo.cpp)
+void read_metrics(const Field& root, ScenarioDraft& draft);      // metrics (read_metrics.cpp)
 void read_controllers(const Field& root,
                       ScenarioDraft& draft);  // controllers, pid, mpc (read_controllers.cpp)
+
+/// A scalar signal: a number, one term or a list of terms (read_signals.cpp).
+ScalarSignal read_signal(const Field& f);
 
 }  // namespace afmpc::io::detail

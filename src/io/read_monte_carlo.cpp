@@ -24,12 +24,13 @@ void read_monte_carlo(const Field& root, ScenarioDraft& draft) {
   const Field f = root.child("monte_carlo");
   if (!f.defined()) return;
   MonteCarloConfig& mc = draft.scenario.monte_carlo;
-  f.expect_map({"draws", "inertia_scale", "mass_scale", "disturbance_amplitude_scale",
-                "disturbance_phase_rad", "initial_state"});
+  f.expect_map({"draws", "inertia_scale", "mass_scale", "thrust_coefficient_scale",
+                "disturbance_amplitude_scale", "disturbance_phase_rad", "initial_state"});
   if (const Field c = f.child("draws"); c.defined())
     mc.draws = c.as_int(1, static_cast<int>(MonteCarloConfig::kMaxDraws));
   read_range_if_set(f, "inertia_scale", mc.inertia_scale);
   read_range_if_set(f, "mass_scale", mc.mass_scale);
+  read_range_if_set(f, "thrust_coefficient_scale", mc.thrust_coefficient_scale);
   read_range_if_set(f, "disturbance_amplitude_scale", mc.disturbance_amplitude_scale);
   read_range_if_set(f, "disturbance_phase_rad", mc.disturbance_phase_rad);
   if (const Field c = f.child("initial_state"); c.defined()) {

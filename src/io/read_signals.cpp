@@ -70,17 +70,6 @@ SignalTerm read_term(const Field& f) {
   return read_constant(f);  // not reached: expect_map allows only the kinds' keys
 }
 
-ScalarSignal read_signal(const Field& f) {
-  ScalarSignal signal;
-  if (!f.defined()) return signal;
-  if (f.is_sequence()) {
-    for (std::size_t i = 0; i < f.sequence_size(); ++i) signal.terms.push_back(read_term(f.element(i)));
-  } else {
-    signal.terms.push_back(read_term(f));
-  }
-  return signal;
-}
-
 VectorSignal read_vector_signal(const Field& f, const char* const channels[3]) {
   VectorSignal signal;
   if (!f.defined()) return signal;
@@ -95,6 +84,17 @@ VectorSignal read_vector_signal(const Field& f, const char* const channels[3]) {
 }
 
 }  // namespace
+
+ScalarSignal read_signal(const Field& f) {
+  ScalarSignal signal;
+  if (!f.defined()) return signal;
+  if (f.is_sequence()) {
+    for (std::size_t i = 0; i < f.sequence_size(); ++i) signal.terms.push_back(read_term(f.element(i)));
+  } else {
+    signal.terms.push_back(read_term(f));
+  }
+  return signal;
+}
 
 void read_signals(const Field& root, ScenarioDraft& draft) {
   static const char* const angle_channels[3] = {"phi", "theta", "psi"};

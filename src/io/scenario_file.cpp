@@ -52,6 +52,7 @@ const TopLevelBlock kTopLevelBlocks[] = {
     {{"nominal", "plant"}, detail::read_plant_params},
     {{"initial_state"}, detail::read_initial_state},
     {{"reference", "disturbance"}, detail::read_signals},
+    {{"vehicle", "sensors", "turbulence"}, detail::read_flight},
     {{"controllers", "pid", "mpc"}, detail::read_controllers, true},
     {{"monte_carlo"}, detail::read_monte_carlo},
     {{"metrics"}, detail::read_metrics},

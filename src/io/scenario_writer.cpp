@@ -8,6 +8,7 @@
 
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/model/format_number.hpp"
+#include "afmpc/model/rotor_geometry.hpp"
 #include "setting_names.hpp"
 
 namespace afmpc::io {
@@ -146,12 +147,49 @@ void emit_state(YAML::Emitter& out, const char* key, const State& x) {
   out << YAML::EndSeq;
 }
 
+/// The flight blocks (read_flight.cpp), each only when the scenario sets it.
+void emit_flight(YAML::Emitter& out, const FlightSetup& f) {
+  if (const auto& v = f.vehicle) {
+    out << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "frame" << YAML::Value << std::string(rotor_frame_name(v->allocation.frame));
+    out << YAML::Key << "airmode" << YAML::Value << (v->allocation.airmode ? "true" : "false");
+    emit_number_map(out, "motor",
+                    {{"spin_up_time_constant_s", v->motor.spin_up_time_constant_s},
+                     {"spin_down_time_constant_s", v->motor.spin_down_time_constant_s}});
+    if (!v->thrust_n.terms.empty()) emit_signal(out, "thrust_n", v->thrust_n);
+    out << YAML::EndMap;
+  }
+  if (!f.sensors.ideal()) {
+    const SensorConfig& s = f.sensors;
+    out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "gyro" << YAML::Value << YAML::BeginMap << YAML::Key << "noise_density";
+    emit_number(out, s.gyro.noise_density);
+    emit_vector3(out, "bias", s.gyro.bias);
+    out << YAML::Key << "bias_random_walk";
+    emit_number(out, s.gyro.bias_random_walk);
+    out << YAML::EndMap << YAML::Key << "attitude_noise_rad";
+    emit_number(out, s.attitude_noise_rad);
+    out << YAML::Key << "latency_s";
+    emit_number(out, s.latency_s);
+    out << YAML::Key << "computation_delay" << YAML::Value << (s.computation_delay ? "true" : "false");
+    out << YAML::EndMap;
+  }
+  if (const auto& t = f.turbulence) {
+    out << YAML::Key << "turbulence" << YAML::Value << YAML::BeginMap;
+    emit_vector3(out, "intensity_nm", t->intensity_nm);
+    out << YAML::Key << "bandwidth_hz";
+    emit_number(out, t->bandwidth_hz);
+    out << YAML::EndMap;
+  }
+}
+
 void emit_monte_carlo(YAML::Emitter& out, const MonteCarloConfig& mc) {
   if (mc.empty()) return;
   out << YAML::Key << "monte_carlo" << YAML::Value << YAML::BeginMap;
   if (mc.draws > 0) out << YAML::Key << "draws" << YAML::Value << mc.draws;
   emit_range(out, "inertia_scale", mc.inertia_scale);
   emit_range(out, "mass_scale", mc.mass_scale);
+  emit_range(out, "thrust_coefficient_scale", mc.thrust_coefficient_scale);
   emit_range(out, "disturbance_amplitude_scale", mc.disturbance_amplitude_scale);
   emit_range(out, "disturbance_phase_rad", mc.disturbance_phase_rad);
   if (mc.initial_state) {
@@ -202,6 +240,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   static const char* const torque_channels[3] = {"u1", "u2", "u3"};
   emit_vector_signal(out, "reference", s.reference, angle_channels);
   emit_vector_signal(out, "disturbance", s.disturbance, torque_channels);
+  emit_flight(out, s.flight);
   emit_monte_carlo(out, s.monte_carlo);
   emit_metrics(out, s.metrics);
   out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;

@@ -256,6 +256,7 @@ std::string partial_json(const MonteCarloPartial& p) {
     d["seed"] = r.draw.seed;
     d["inertia_scale"] = vector_json(r.draw.inertia_scale);
     d["mass_scale"] = r.draw.mass_scale;
+    d["thrust_coefficient_scale"] = r.draw.thrust_coefficient_scale;
     d["disturbance_amplitude_scale"] = r.draw.disturbance_amplitude_scale;
     d["disturbance_phase_rad"] = r.draw.disturbance_phase_rad;
     d["initial_state"] = vector_json(r.draw.initial_state);
@@ -294,6 +295,7 @@ MonteCarloPartial parse_partial_json(const std::string& text, const std::string&
       r.draw.seed = d.at("seed").get<std::uint64_t>();
       for (int i = 0; i < 3; ++i) r.draw.inertia_scale(i) = d.at("inertia_scale").at(i).get<double>();
       r.draw.mass_scale = d.at("mass_scale").get<double>();
+      r.draw.thrust_coefficient_scale = d.at("thrust_coefficient_scale").get<double>();
       r.draw.disturbance_amplitude_scale = d.at("disturbance_amplitude_scale").get<double>();
       r.draw.disturbance_phase_rad = d.at("disturbance_phase_rad").get<double>();
       for (int i = 0; i < kStateDim; ++i) r.draw.initial_state(i) = d.at("initial_state").at(i).get<double>();
@@ -336,8 +338,8 @@ std::string summary_json(const MonteCarloSummary& s) {
 
 std::string draws_csv(const MonteCarloSummary& s) {
   std::ostringstream out;
-  out << "draw,seed,inertia_scale_xx,inertia_scale_yy,inertia_scale_zz,mass_scale,disturbance_amplitude_"
-         "scale,"
+  out << "draw,seed,inertia_scale_xx,inertia_scale_yy,inertia_scale_zz,mass_scale,thrust_coefficient_scale,"
+         "disturbance_amplitude_scale,"
          "disturbance_phase_rad,x0_phi,x0_p,x0_theta,x0_q,x0_psi,x0_r";
   for (const ControllerMonteCarlo& c : s.controllers) {
     for (const char* ch : kChannelNames) out << "," << c.label << "_rmse_" << ch;
@@ -346,8 +348,9 @@ std::string draws_csv(const MonteCarloSummary& s) {
   for (const DrawResult& r : s.results) {
     out << r.draw.index << "," << r.draw.seed;
     for (int i = 0; i < 3; ++i) out << "," << format_number(r.draw.inertia_scale(i));
-    out << "," << format_number(r.draw.mass_scale) << "," << format_number(r.draw.disturbance_amplitude_scale)
-        << "," << format_number(r.draw.disturbance_phase_rad);
+    out << "," << format_number(r.draw.mass_scale) << "," << format_number(r.draw.thrust_coefficient_scale)
+        << "," << format_number(r.draw.disturbance_amplitude_scale) << ","
+        << format_number(r.draw.disturbance_phase_rad);
     for (int i = 0; i < kStateDim; ++i) out << "," << format_number(r.draw.initial_state(i));
     for (const Output& o : r.rmse) {
       for (int ch = 0; ch < 3; ++ch) out << "," << format_number(o(ch));

@@ -40,8 +40,8 @@ double in_range(double u, double min, double max) { return min + u * (max - min)
 }  // namespace
 
 bool MonteCarloConfig::empty() const {
-  return draws == 0 && !inertia_scale && !mass_scale && !disturbance_amplitude_scale &&
-         !disturbance_phase_rad && !initial_state;
+  return draws == 0 && !inertia_scale && !mass_scale && !thrust_coefficient_scale &&
+         !disturbance_amplitude_scale && !disturbance_phase_rad && !initial_state;
 }
 
 void MonteCarloConfig::validate() const {
@@ -51,6 +51,10 @@ void MonteCarloConfig::validate() const {
   if (inertia_scale)
     validate_range("inertia_scale", *inertia_scale, kSmallestScale, kLargestScale, kScaleAllowed);
   if (mass_scale) validate_range("mass_scale", *mass_scale, kSmallestScale, kLargestScale, kScaleAllowed);
+  if (thrust_coefficient_scale) {
+    validate_range("thrust_coefficient_scale", *thrust_coefficient_scale, kSmallestScale, kLargestScale,
+                   kScaleAllowed);
+  }
   if (disturbance_amplitude_scale) {
     validate_range("disturbance_amplitude_scale", *disturbance_amplitude_scale,
                    std::numeric_limits<double>::min(), kLargestScale, "in (0, 100] (a scale factor)");
@@ -95,8 +99,9 @@ MonteCarloDraw make_draw(const MonteCarloConfig& config, std::uint64_t base_seed
   draw.index = index;
   draw.seed = draw_seed(base_seed, static_cast<std::uint64_t>(index));
   std::mt19937_64 generator(draw.seed);
-  // Always 12 uniforms in this order, so each range's draws do not depend on the others being set.
-  double u[12];
+  // Always 13 uniforms in this order, so each range's draws do not depend on the others being set
+  // (the 13th, k_T, came last so that the draws of the first twelve did not change).
+  double u[13];
   for (double& value : u) value = unit_uniform(generator());
   if (const auto& r = config.inertia_scale) {
     for (int a = 0; a < 3; ++a) draw.inertia_scale(a) = in_range(u[a], r->min, r->max);
@@ -107,6 +112,8 @@ MonteCarloDraw make_draw(const MonteCarloConfig& config, std::uint64_t base_seed
   }
   if (const auto& r = config.disturbance_phase_rad)
     draw.disturbance_phase_rad = in_range(u[5], r->min, r->max);
+  if (const auto& r = config.thrust_coefficient_scale)
+    draw.thrust_coefficient_scale = in_range(u[12], r->min, r->max);
   draw.initial_state = initial_state;
   if (const auto& r = config.initial_state) {
     for (int i = 0; i < kStateDim; ++i) draw.initial_state(i) = in_range(u[6 + i], r->min(i), r->max(i));
@@ -124,6 +131,7 @@ Scenario apply_draw(const Scenario& base, const MonteCarloDraw& draw) {
   s.plant.inertia_yy *= draw.inertia_scale(1);
   s.plant.inertia_zz *= draw.inertia_scale(2);
   s.plant.mass_kg *= draw.mass_scale;
+  s.plant.thrust_coefficient *= draw.thrust_coefficient_scale;
   for (ScalarSignal& channel : s.disturbance.channels) {
     for (SignalTerm& t : channel.terms) {
       const double k = draw.disturbance_amplitude_scale;

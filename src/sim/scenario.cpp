@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "afmpc/sim/ranges.hpp"
+#include "scenario_flight_checks.hpp"
 
 namespace afmpc {
 namespace {
@@ -78,17 +79,13 @@ void validate_signals(const Scenario& s) {
 }
 
 /// A Monte Carlo draw scales the plant and the disturbance: the scales' ends must keep both valid.
+/// `scale_plant(p, k)` applies a draw's scale k to the plant parameters p.
+template <class ScalePlant>
 void check_scaled_plant(const Scenario& s, const std::string& range_name, const UniformRange& r,
-                        bool inertia) {
+                        const ScalePlant& scale_plant) {
   for (const auto& [end, scale] : {std::pair{".min", r.min}, std::pair{".max", r.max}}) {
     QuadrotorParams p = s.plant;
-    if (inertia) {
-      p.inertia_xx *= scale;
-      p.inertia_yy *= scale;
-      p.inertia_zz *= scale;
-    } else {
-      p.mass_kg *= scale;
-    }
+    scale_plant(p, scale);
     try {
       p.validate();
     } catch (const ParameterError& e) {
@@ -101,8 +98,20 @@ void check_scaled_plant(const Scenario& s, const std::string& range_name, const 
 
 void validate_monte_carlo_effects(const Scenario& s) {
   const MonteCarloConfig& mc = s.monte_carlo;
-  if (mc.inertia_scale) check_scaled_plant(s, "inertia_scale", *mc.inertia_scale, true);
-  if (mc.mass_scale) check_scaled_plant(s, "mass_scale", *mc.mass_scale, false);
+  if (mc.inertia_scale) {
+    check_scaled_plant(s, "inertia_scale", *mc.inertia_scale, [](QuadrotorParams& p, double k) {
+      p.inertia_xx *= k;
+      p.inertia_yy *= k;
+      p.inertia_zz *= k;
+    });
+  }
+  if (mc.mass_scale) {
+    check_scaled_plant(s, "mass_scale", *mc.mass_scale, [](QuadrotorParams& p, double k) { p.mass_kg *= k; });
+  }
+  if (mc.thrust_coefficient_scale) {
+    check_scaled_plant(s, "thrust_coefficient_scale", *mc.thrust_coefficient_scale,
+                       [](QuadrotorParams& p, double k) { p.thrust_coefficient *= k; });
+  }
   if (!mc.disturbance_amplitude_scale) return;
   const double scale = mc.disturbance_amplitude_scale->max;
   for (const ScalarSignal& channel : s.disturbance.channels) {
@@ -181,6 +190,7 @@ void Scenario::validate() const {
     }
   }
   validate_signals(*this);
+  detail::validate_flight(*this);
   validate_monte_carlo_effects(*this);
 }
 

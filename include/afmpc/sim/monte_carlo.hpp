@@ -44,6 +44,9 @@ struct MonteCarloConfig {
   /// controllers keep the nominal values.
   std::optional<UniformRange> inertia_scale;
   std::optional<UniformRange> mass_scale;  ///< plant mass multiplied by a draw in [min, max] (in [0.01, 100])
+  /// Plant rotor thrust coefficient k_T multiplied by a draw in [min, max] (in [0.01, 100]): the
+  /// rotors of a flight-realistic vehicle make more or less thrust and torque than believed.
+  std::optional<UniformRange> thrust_coefficient_scale;
   /// The whole disturbance signal multiplied by a draw in [min, max] (in (0, 100]): every constant's
   /// value, step's value and before, sine's amplitude and offset.
   std::optional<UniformRange> disturbance_amplitude_scale;
@@ -64,6 +67,7 @@ struct MonteCarloDraw {
   std::uint64_t seed = 0;                                   ///< draw_seed(base seed, index)
   Eigen::Vector3d inertia_scale = Eigen::Vector3d::Ones();  ///< (Jxx, Jyy, Jzz) multipliers
   double mass_scale = 1.0;
+  double thrust_coefficient_scale = 1.0;
   double disturbance_amplitude_scale = 1.0;
   double disturbance_phase_rad = 0.0;
   State initial_state = State::Zero();  ///< the scenario's initial state when the range is unset
