@@ -141,15 +141,16 @@ int certify_scenario(const CertifyOptions& options) {
   std::vector<const ControllerSpec*> specs;
   if (options.controllers.empty()) {
     for (const ControllerSpec& s : scenario.controllers)
-      if (s.kind != ControllerKind::pid) specs.push_back(&s);
+      if (is_mpc_kind(s.kind)) specs.push_back(&s);
     if (specs.empty())
       throw io::ConfigError(options.scenario +
                             ": no MPC controller to certify (certify applies to the MPC family)");
   } else {
     for (const ControllerSpec* spec : scenario.select_controllers(options.controllers)) {
-      if (spec->kind == ControllerKind::pid)
-        throw io::ConfigError("--controller: '" + spec->label +
-                              "' is a PID controller; certify applies to the MPC family");
+      if (!is_mpc_kind(spec->kind))
+        throw io::ConfigError("--controller: '" + spec->label + "' is a " +
+                              (spec->kind == ControllerKind::pid ? "PID" : controller_kind_name(spec->kind)) +
+                              " controller; certify applies to the MPC family");
       specs.push_back(spec);
     }
   }

@@ -110,9 +110,10 @@ int run(const RunOptions& options) {
       // reject it after QpFileSink had opened the file, leaving an empty dump behind).
       (void)run_scenario(scenario, options.controllers, nullptr);
     }
-    if (spec != nullptr && spec->kind == ControllerKind::pid) {
-      throw io::ConfigError("--dump-qp: controller '" + spec->label +
-                            "' is a PID controller and solves no QP");
+    if (spec != nullptr && !is_mpc_kind(spec->kind)) {
+      throw io::ConfigError("--dump-qp: controller '" + spec->label + "' is a " +
+                            (spec->kind == ControllerKind::pid ? "PID" : controller_kind_name(spec->kind)) +
+                            " controller and solves no QP");
     }
     try {
       sink = std::make_unique<QpFileSink>(

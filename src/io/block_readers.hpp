@@ -2,6 +2,7 @@
 // Internal to io: the readers of a scenario file's top-level blocks (docs/scenario-format.md).
 // Each reads the keys it owns from the root map into the scenario being read; scenario_file.cpp
 // lists them, with those keys, in the order they run (`kBlockReaders`).
+#include <optional>
 #include <vector>
 
 #include "afmpc/sim/scenario.hpp"
@@ -13,6 +14,7 @@ namespace afmpc::io::detail {
 struct ScenarioDraft {
   Scenario scenario;
   std::vector<Field> controller_fields;  // per controller: its settings, the entry's over the shared block
+  std::optional<Field> shared_px4;       // the top-level px4 block (read_px4_block), under each px4 entry's
 };
 
 /// A top-level reader: reads its own keys of `root` (the file's map) into `draft`. A reader may
@@ -31,6 +33,7 @@ void read_plant_params(const Field& root, ScenarioDraft& draft);  // nominal, pl
 void read_signals(const Field& root, ScenarioDraft& draft);       // reference, disturbance (read_signals.cpp)
 void read_monte_carlo(const Field& root, ScenarioDraft& draft);   // monte_carlo (read_monte_carlo.cpp)
 void read_metrics(const Field& root, ScenarioDraft& draft);       // metrics (read_metrics.cpp)
+void read_px4_block(const Field& root, ScenarioDraft& draft);  // px4 (read_controllers.cpp)
 void read_controllers(const Field& root,
                       ScenarioDraft& draft);  // controllers, pid, mpc (read_controllers.cpp)
 

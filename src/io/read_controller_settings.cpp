@@ -41,6 +41,18 @@ void read_observer(const Field& f, ObserverConfig& o) {
   f.read_enum("form", o.form, kObserverFormNames);
 }
 
+/// A rate map of a px4 block: `p`, `i`, `d`, `ff`, `k`, `integrator_limit`.
+void read_rate_gains(const Field& f, Px4RateGains& gains) {
+  if (!f.defined()) return;
+  f.expect_map({"p", "i", "d", "ff", "k", "integrator_limit"});
+  f.read_number("p", gains.p);
+  f.read_number("i", gains.i);
+  f.read_number("d", gains.d);
+  f.read_number("ff", gains.ff);
+  f.read_number("k", gains.k);
+  f.read_number("integrator_limit", gains.integrator_limit);
+}
+
 /// Whether the winning layer of `f` is a controller entry's (the shared block's paths start "mpc.").
 bool written_in_entry(const Field& f) { return f.path().rfind("controllers", 0) == 0; }
 
@@ -51,6 +63,27 @@ void read_pid(const Field& f, PidConfig& pid) {
   f.expect_map({"closed_loop_pole", "anti_windup"});
   f.read_number("closed_loop_pole", pid.closed_loop_pole);
   f.read_bool("anti_windup", pid.anti_windup);
+}
+
+void read_px4(const Field& f, Px4CascadeConfig& px4) {
+  if (!f.defined()) return;
+  f.expect_map({"roll_p", "pitch_p", "yaw_p", "yaw_weight", "roll_rate_max_rad_s", "pitch_rate_max_rad_s",
+                "yaw_rate_max_rad_s", "yaw_rate_feedforward", "roll_rate", "pitch_rate", "yaw_rate",
+                "d_term_cutoff_hz", "integrator_attenuation_rate_rad_s"});
+  f.read_number("roll_p", px4.roll_p);
+  f.read_number("pitch_p", px4.pitch_p);
+  f.read_number("yaw_p", px4.yaw_p);
+  f.read_number("yaw_weight", px4.yaw_weight);
+  f.read_number("roll_rate_max_rad_s", px4.roll_rate_max_rad_s);
+  f.read_number("pitch_rate_max_rad_s", px4.pitch_rate_max_rad_s);
+  f.read_number("yaw_rate_max_rad_s", px4.yaw_rate_max_rad_s);
+  f.read_bool("yaw_rate_feedforward", px4.yaw_rate_feedforward);
+  read_rate_gains(f.child("roll_rate"), px4.roll_rate);
+  read_rate_gains(f.child("pitch_rate"), px4.pitch_rate);
+  read_rate_gains(f.child("yaw_rate"), px4.yaw_rate);
+  if (const Field c = f.child("d_term_cutoff_hz"); c.defined()) px4.d_term_cutoff_hz = read_number_or_off(c);
+  if (const Field c = f.child("integrator_attenuation_rate_rad_s"); c.defined())
+    px4.integrator_attenuation_rate_rad_s = read_number_or_off(c);
 }
 
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {

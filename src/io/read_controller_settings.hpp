@@ -1,6 +1,7 @@
 #pragma once
-// Internal to io: the `pid` and `mpc` settings blocks, shared at the top level or overridden in
+// Internal to io: the `pid`, `mpc` and `px4` settings blocks, shared at the top level or overridden in
 // a controller entry (read_controller_settings.cpp).
+#include "afmpc/cascade/px4_cascade_config.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/pid/pid_config.hpp"
 #include "afmpc/sim/scenario.hpp"
@@ -10,6 +11,10 @@ namespace afmpc::io::detail {
 
 /// `closed_loop_pole`, `anti_windup`: only the keys set change `pid`.
 void read_pid(const Field& f, PidConfig& pid);
+
+/// A px4-cascade block (the keys of Px4CascadeConfig; `d_term_cutoff_hz` and
+/// `integrator_attenuation_rate_rad_s` also `off`, infinity): only the keys set change `px4`.
+void read_px4(const Field& f, Px4CascadeConfig& px4);
 
 /// An MPC block `f` (the shared one, or an entry's) for a controller of type `kind`: only the
 /// keys set change `m`. The horizon `rule` is accepted only in an entry (`is_entry_layered`);

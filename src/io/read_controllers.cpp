@@ -1,7 +1,10 @@
-// The `controllers` list and the shared `pid` and `mpc` blocks its entries start from.
+// The `controllers` list and the shared `pid`, `mpc` and `px4` blocks its entries start from.
 #include <algorithm>
 #include <cctype>
+#include <initializer_list>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "block_readers.hpp"
 #include "read_controller_settings.hpp"
@@ -18,20 +21,32 @@ bool is_file_name_label(const std::string& label) {
   });
 }
 
-/// The entry's type and label; `entry_pid` and `entry_mpc` become its settings blocks
-/// (undefined for a bare type name, `- pid`).
-ControllerSpec read_entry_head(const Field& entry, Field& entry_pid, Field& entry_mpc) {
+/// The settings blocks an entry may have; undefined where the entry has none (always for a bare
+/// type name, `- pid`).
+struct EntryBlocks {
+  Field pid;
+  Field mpc;
+  Field px4;
+};
+
+/// "pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade": the type names, for messages.
+std::string kind_names() {
+  std::vector<std::string> names;
+  for (const auto& named : kControllerKindNames) names.emplace_back(named.first);
+  return join(names);
+}
+
+/// The entry's type and label; `blocks` become its settings blocks.
+ControllerSpec read_entry_head(const Field& entry, EntryBlocks& blocks) {
   ControllerSpec spec;
   if (entry.is_scalar()) {
     spec.kind = entry.as_enum(kControllerKindNames);
     spec.label = controller_kind_name(spec.kind);
-    entry_pid = entry.child("__none__");
-    entry_mpc = entry.child("__none__");
+    blocks = {entry.child("__none__"), entry.child("__none__"), entry.child("__none__")};
     return spec;
   }
-  entry.expect_map({"type", "label", "pid", "mpc"});
-  spec.kind =
-      entry.required("type", "one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc").as_enum(kControllerKindNames);
+  entry.expect_map({"type", "label", "pid", "mpc", "px4"});
+  spec.kind = entry.required("type", "one of " + kind_names()).as_enum(kControllerKindNames);
   const Field label = entry.child("label");
   spec.label = label.defined() ? label.as_string() : controller_kind_name(spec.kind);
   if (label.defined() && !is_file_name_label(spec.label)) {
@@ -39,33 +54,59 @@ ControllerSpec read_entry_head(const Field& entry, Field& entry_pid, Field& entr
         "a label names the run's files: 1 to 64 of the characters A-Z a-z 0-9 . _ + -, not starting "
         "with '.'");
   }
-  entry_pid = entry.child("pid");
-  entry_mpc = entry.child("mpc");
+  blocks = {entry.child("pid"), entry.child("mpc"), entry.child("px4")};
   return spec;
+}
+
+/// Error at the first of `blocks` that is set: they do not apply to a controller of `kind_text`.
+void refuse(std::initializer_list<std::pair<const Field*, const char*>> blocks, const std::string& kind_text) {
+  for (const auto& [block, name] : blocks) {
+    if (block->defined()) block->fail(std::string(name) + " settings do not apply to " + kind_text);
+  }
+}
+
+/// The settings of a px4-cascade entry: the defaults, then the shared block, then the entry's.
+void read_px4_entry(const Field& entry_px4, const std::optional<Field>& shared_px4, ControllerSpec& spec,
+                    std::vector<Field>& layered_out) {
+  if (shared_px4) read_px4(*shared_px4, spec.px4);
+  read_px4(entry_px4, spec.px4);
+  layered_out.push_back(shared_px4 ? Field::over(entry_px4, *shared_px4) : entry_px4);
 }
 
 /// One entry: its type's preset, then the shared block, then the entry's own block on top.
 /// Appends the entry's layered settings (entry over shared) to `layered_out`.
 ControllerSpec read_controller(const Field& entry, const Field& shared_pid, const Field& shared_mpc,
-                               std::vector<Field>& layered_out) {
-  Field entry_pid(entry), entry_mpc(entry);
-  ControllerSpec spec = read_entry_head(entry, entry_pid, entry_mpc);
+                               const std::optional<Field>& shared_px4, std::vector<Field>& layered_out) {
+  EntryBlocks blocks{entry, entry, entry};
+  ControllerSpec spec = read_entry_head(entry, blocks);
   if (spec.kind == ControllerKind::pid) {
-    if (entry_mpc.defined()) entry_mpc.fail("mpc settings do not apply to a pid controller");
+    refuse({{&blocks.mpc, "mpc"}, {&blocks.px4, "px4"}}, "a pid controller");
     read_pid(shared_pid, spec.pid);
-    read_pid(entry_pid, spec.pid);
-    layered_out.push_back(Field::over(entry_pid, shared_pid));
+    read_pid(blocks.pid, spec.pid);
+    layered_out.push_back(Field::over(blocks.pid, shared_pid));
+  } else if (spec.kind == ControllerKind::px4_cascade) {
+    refuse({{&blocks.pid, "pid"}, {&blocks.mpc, "mpc"}}, "a px4-cascade controller");
+    read_px4_entry(blocks.px4, shared_px4, spec, layered_out);
   } else {
-    if (entry_pid.defined()) entry_pid.fail("pid settings do not apply to an MPC controller");
+    refuse({{&blocks.pid, "pid"}, {&blocks.px4, "px4"}}, "an MPC controller");
     spec.mpc = mpc_preset(spec.kind);
     if (shared_mpc.defined()) read_mpc(shared_mpc, spec.mpc, spec.kind, false);
-    if (entry_mpc.defined()) read_mpc(entry_mpc, spec.mpc, spec.kind, true);
-    layered_out.push_back(Field::over(entry_mpc, shared_mpc));
+    if (blocks.mpc.defined()) read_mpc(blocks.mpc, spec.mpc, spec.kind, true);
+    layered_out.push_back(Field::over(blocks.mpc, shared_mpc));
   }
   return spec;
 }
 
 }  // namespace
+
+void read_px4_block(const Field& root, ScenarioDraft& draft) {
+  const Field shared_px4 = root.child("px4");
+  if (!shared_px4.defined()) return;
+  // Check the shared block completely even when no controller of the scenario uses it.
+  Px4CascadeConfig unused;
+  read_px4(shared_px4, unused);
+  draft.shared_px4 = shared_px4;
+}
 
 void read_controllers(const Field& root, ScenarioDraft& draft) {
   const Field shared_pid = root.child("pid");
@@ -79,10 +120,10 @@ void read_controllers(const Field& root, ScenarioDraft& draft) {
     MpcConfig unused = mpc_preset(ControllerKind::do_afmpc);
     read_mpc(shared_mpc, unused, ControllerKind::do_afmpc, false);
   }
-  const Field controllers = root.required("controllers", "a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc");
+  const Field controllers = root.required("controllers", "a list of " + kind_names());
   for (std::size_t i = 0; i < controllers.sequence_size(); ++i) {
-    draft.scenario.controllers.push_back(
-        read_controller(controllers.element(i), shared_pid, shared_mpc, draft.controller_fields));
+    draft.scenario.controllers.push_back(read_controller(controllers.element(i), shared_pid, shared_mpc,
+                                                         draft.shared_px4, draft.controller_fields));
   }
 }
 

@@ -53,6 +53,7 @@ const TopLevelBlock kTopLevelBlocks[] = {
     {{"initial_state"}, detail::read_initial_state},
     {{"reference", "disturbance"}, detail::read_signals},
     {{"controllers", "pid", "mpc"}, detail::read_controllers, true},
+    {{"px4"}, detail::read_px4_block},  // the shared px4-cascade settings, layered under the entries'
     {{"monte_carlo"}, detail::read_monte_carlo},
     {{"metrics"}, detail::read_metrics},
     {{"paper_experiment"}, detail::read_paper_experiment},

@@ -2,6 +2,7 @@
 // (block_readers.hpp) read back to an equal Scenario.
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <initializer_list>
 #include <string>
 #include <utility>
@@ -23,14 +24,20 @@ void emit_vector3(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v)
   out << YAML::EndSeq;
 }
 
-/// `key: {name: number, ...}`, the numbers in the order given.
-void emit_number_map(YAML::Emitter& out, const char* key,
-                     std::initializer_list<std::pair<const char*, double>> fields) {
-  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+using NamedNumbers = std::initializer_list<std::pair<const char*, double>>;
+
+/// `name: number` for each of `fields`, in the order given, into the open map.
+void emit_numbers(YAML::Emitter& out, NamedNumbers fields) {
   for (const auto& [name, value] : fields) {
     out << YAML::Key << name;
     emit_number(out, value);
   }
+}
+
+/// `key: {name: number, ...}`, the numbers in the order given.
+void emit_number_map(YAML::Emitter& out, const char* key, NamedNumbers fields) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  emit_numbers(out, fields);
   out << YAML::EndMap;
 }
 
@@ -131,6 +138,36 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::EndMap;
 }
 
+/// A px4 number that may be infinite: `off` (read_number_or_off reads it back).
+void emit_number_or_off(YAML::Emitter& out, const char* key, double v) {
+  out << YAML::Key << key << YAML::Value << (std::isinf(v) && v > 0.0 ? std::string("off") : format_number(v));
+}
+
+void emit_rate_gains(YAML::Emitter& out, const char* key, const Px4RateGains& g) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  emit_numbers(out, {{"p", g.p}, {"i", g.i}, {"d", g.d}, {"ff", g.ff}, {"k", g.k},
+                     {"integrator_limit", g.integrator_limit}});
+  out << YAML::EndMap;
+}
+
+void emit_px4(YAML::Emitter& out, const Px4CascadeConfig& c) {
+  out << YAML::Key << "px4" << YAML::Value << YAML::BeginMap;
+  emit_numbers(out, {{"roll_p", c.roll_p},
+                     {"pitch_p", c.pitch_p},
+                     {"yaw_p", c.yaw_p},
+                     {"yaw_weight", c.yaw_weight},
+                     {"roll_rate_max_rad_s", c.roll_rate_max_rad_s},
+                     {"pitch_rate_max_rad_s", c.pitch_rate_max_rad_s},
+                     {"yaw_rate_max_rad_s", c.yaw_rate_max_rad_s}});
+  out << YAML::Key << "yaw_rate_feedforward" << YAML::Value << (c.yaw_rate_feedforward ? "true" : "false");
+  emit_rate_gains(out, "roll_rate", c.roll_rate);
+  emit_rate_gains(out, "pitch_rate", c.pitch_rate);
+  emit_rate_gains(out, "yaw_rate", c.yaw_rate);
+  emit_number_or_off(out, "d_term_cutoff_hz", c.d_term_cutoff_hz);
+  emit_number_or_off(out, "integrator_attenuation_rate_rad_s", c.integrator_attenuation_rate_rad_s);
+  out << YAML::EndMap;
+}
+
 void emit_range(YAML::Emitter& out, const char* key, const std::optional<UniformRange>& r) {
   if (!r) return;
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min";
@@ -214,6 +251,8 @@ std::string scenario_to_yaml(const Scenario& s) {
       emit_number(out, c.pid.closed_loop_pole);
       out << YAML::Key << "anti_windup" << YAML::Value << (c.pid.anti_windup ? "true" : "false")
           << YAML::EndMap;
+    } else if (c.kind == ControllerKind::px4_cascade) {
+      emit_px4(out, c.px4);
     } else {
       emit_mpc(out, c.mpc);
     }

@@ -84,7 +84,7 @@ std::string e1_reading(const ExperimentResult& e) {
   const MpcConfig* weights = nullptr;
   for (const io::RunRecord& r : e.runs) {
     saturation.add(r.metrics.saturation.any);
-    if (r.spec->kind == ControllerKind::pid || r.spec->mpc.horizon.rule != HorizonRule::fixed) continue;
+    if (!is_mpc_kind(r.spec->kind) || r.spec->mpc.horizon.rule != HorizonRule::fixed) continue;
     if (!r.metrics.settling.settled || r.spec->mpc.fuzzy.discretisation != Discretisation::zoh) continue;
     for (const PaperSettlingRow& row : kPaperE1) {
       if (row.horizon != r.spec->mpc.horizon.initial) continue;
@@ -189,14 +189,15 @@ std::string variant_sentence(const ExperimentResult& e) {
   const io::RunRecord* fixed = find_run(e, "fuzzy-mpc-Np10");
   const io::RunRecord* adaptive = find_run(e, "afmpc");
   const io::RunRecord* hover = find_run(e, "mpc");
-  if (!fixed || !adaptive) return "";
+  // By label: a user's scenario may give these labels to controllers that are not MPCs.
+  if (!fixed || !adaptive || !is_mpc_kind(fixed->spec->kind) || !is_mpc_kind(adaptive->spec->kind)) return "";
   const MpcConfig& fm = fixed->spec->mpc;
   const MpcConfig& am = adaptive->spec->mpc;
   const bool one_change = fm.model == am.model && fm.fuzzy.discretisation == am.fuzzy.discretisation &&
                           fm.horizon.rule == HorizonRule::fixed && am.horizon.rule == HorizonRule::adaptive &&
                           !fm.observer && !am.observer;
   if (!one_change) return "";
-  if (hover != nullptr && (hover->spec->mpc.model != PredictionModel::hover ||
+  if (hover != nullptr && (!is_mpc_kind(hover->spec->kind) || hover->spec->mpc.model != PredictionModel::hover ||
                            hover->spec->mpc.horizon.rule != HorizonRule::fixed ||
                            hover->spec->mpc.horizon.initial != fm.horizon.initial))
     hover = nullptr;
@@ -239,6 +240,13 @@ std::string observer_gain_sentence(const ExperimentResult& e) {
                             100.0 * kPaperE3RollBelowAfmpc);
 }
 
+/// How a controller that is not an MPC without observer removes E3's disturbance, for the reading.
+std::string how_it_removes(const ControllerSpec& spec) {
+  if (spec.kind == ControllerKind::pid) return "PID, with its integral action,";
+  if (spec.kind == ControllerKind::px4_cascade) return spec.label + ", with its rate integrator,";
+  return spec.label + ", which estimates and cancels the matched torque,";
+}
+
 /// E3: what removes the disturbance decides the table.
 std::string e3_reading(const ExperimentResult& e) {
   Range none_rmse, none_ratio;
@@ -248,16 +256,13 @@ std::string e3_reading(const ExperimentResult& e) {
     const auto paper = paper_rmse("E3", label);
     if (r == nullptr || !paper) continue;
     const double ratio = r->metrics.rmse(0) / paper->rmse[0];
-    if (r->spec->kind != ControllerKind::pid && !r->spec->mpc.observer) {
+    if (is_mpc_kind(r->spec->kind) && !r->spec->mpc.observer) {
       none_rmse.add(r->metrics.rmse(0));
       none_ratio.add(ratio);
       continue;
     }
-    others.push_back(fmt::format("{} {:.4f} ({:.2f} × the paper's)",
-                                 r->spec->kind == ControllerKind::pid
-                                     ? "PID, with its integral action,"
-                                     : r->spec->label + ", which estimates and cancels the matched torque,",
-                                 r->metrics.rmse(0), ratio));
+    others.push_back(
+        fmt::format("{} {:.4f} ({:.2f} × the paper's)", how_it_removes(*r->spec), r->metrics.rmse(0), ratio));
   }
   if (none_rmse.empty()) return "";
   std::string text = fmt::format(

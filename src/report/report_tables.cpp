@@ -48,8 +48,8 @@ std::string paper_settling_table(const ExperimentResult& e) {
       "|---|---|---|---|---|---|\n",
       e.scenario.metrics.settling.describe());
   for (const io::RunRecord& run : e.runs) {
-    const bool fixed =
-        run.spec->kind != ControllerKind::pid && run.spec->mpc.horizon.rule == HorizonRule::fixed;
+    const bool mpc = is_mpc_kind(run.spec->kind);  // pid and px4-cascade have no horizon
+    const bool fixed = mpc && run.spec->mpc.horizon.rule == HorizonRule::fixed;
     const int np = run.spec->mpc.horizon.initial;
     std::string paper = "–", ratio = "–";
     const SettlingTime& st = run.metrics.settling;
@@ -59,7 +59,7 @@ std::string paper_settling_table(const ExperimentResult& e) {
       if (st.settled) ratio = fmt::format("{:.2f}", st.time_s / row.settling_time_s);
     }
     out += fmt::format("| {} | {} | {} | {} | {} | {:.4f} |\n", run.spec->label,
-                       fixed ? std::to_string(np) : "adaptive", settle_text(st), paper, ratio,
+                       fixed ? std::to_string(np) : (mpc ? "adaptive" : "–"), settle_text(st), paper, ratio,
                        run.metrics.rmse(0));
   }
   return out;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "afmpc/cascade/px4_cascade.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/pid/pid_controller.hpp"
 #include "afmpc/sim/plant.hpp"
@@ -17,11 +18,15 @@ const char* const kMpcDesignKeys =
 const char* const kPidDesignKeys =
     "settings the design can solve; it depends on closed_loop_pole of this pid block, nominal and "
     "sample_time_s";
+const char* const kPx4DesignKeys =
+    "settings the controller can be built from; it depends on this px4 block, nominal (the torque "
+    "authority) and sample_time_s";
 
 [[noreturn]] void design_failed(const ControllerSpec& spec, const std::string& what) {
-  const bool pid = spec.kind == ControllerKind::pid;
-  throw ParameterError(pid ? "pid" : "mpc", pid ? kPidDesignKeys : kMpcDesignKeys,
-                       "the controller design failed: " + what);
+  const std::string problem = "the controller design failed: " + what;
+  if (spec.kind == ControllerKind::pid) throw ParameterError("pid", kPidDesignKeys, problem);
+  if (spec.kind == ControllerKind::px4_cascade) throw ParameterError("px4", kPx4DesignKeys, problem);
+  throw ParameterError("mpc", kMpcDesignKeys, problem);
 }
 
 /// The designed matrices and limits of an MPC are finite (they feed every QP of a run).
@@ -43,6 +48,10 @@ void check_finite(const ControllerSpec& spec, const PidController& c) {
       design_failed(spec, "the PID gains are not finite");
   }
   if (!c.bounds().upper.allFinite()) design_failed(spec, "the torque bounds are not finite");
+}
+
+void check_finite(const ControllerSpec& spec, const Px4CascadeController& c) {
+  if (!c.torque_authority().allFinite()) design_failed(spec, "the torque authority is not finite");
 }
 
 template <typename Built, typename... Args>
@@ -92,8 +101,11 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Sc
     case ControllerKind::afmpc:
     case ControllerKind::do_afmpc:
       return build<MpcController>(spec, scenario.nominal, scenario.sample_time_s, spec.mpc, spec.label);
+    case ControllerKind::px4_cascade:
+      // Torque authority: the paper's box input_bounds(nominal).upper (docs/px4-cascade.md).
+      return build<Px4CascadeController>(spec, spec.px4, scenario.nominal, scenario.sample_time_s);
   }
-  throw ParameterError("type", "pid, mpc, fuzzy-mpc, afmpc, do-afmpc", "unknown controller kind");
+  throw ParameterError("type", "pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade", "unknown controller kind");
 }
 
 void check_buildable(const Scenario& scenario) {

@@ -51,6 +51,30 @@ void validate_timing(const Scenario& s) {
   }
 }
 
+/// The reference samples a controller reads per step: r(t_k) .. r(t_k + (n - 1) ts).
+int preview_samples(const ControllerSpec& c) {
+  if (is_mpc_kind(c.kind)) return c.mpc.horizon.capacity();
+  if (c.kind == ControllerKind::px4_cascade && c.px4.yaw_rate_feedforward) return 2;
+  return 1;
+}
+
+/// The settings block of a controller's kind, as a scenario file names it.
+const char* settings_block_name(ControllerKind kind) {
+  if (kind == ControllerKind::pid) return "pid";
+  if (kind == ControllerKind::px4_cascade) return "px4";
+  return "mpc";
+}
+
+void validate_settings(const ControllerSpec& c) {
+  if (c.kind == ControllerKind::pid) {
+    c.pid.validate();
+  } else if (c.kind == ControllerKind::px4_cascade) {
+    c.px4.validate();
+  } else {
+    c.mpc.validate();
+  }
+}
+
 /// Every term's numbers; reference channels within their attitude limits over every time a
 /// controller sees them (the run and the longest preview beyond its end); torques <= 1e6 N m.
 void validate_signals(const Scenario& s) {
@@ -58,7 +82,7 @@ void validate_signals(const Scenario& s) {
   static const char* const torque_names[3] = {"u1", "u2", "u3"};
   int longest_preview = 1;
   for (const ControllerSpec& c : s.controllers) {
-    if (c.kind != ControllerKind::pid) longest_preview = std::max(longest_preview, c.mpc.horizon.capacity());
+    longest_preview = std::max(longest_preview, preview_samples(c));
   }
   const double seen_until = s.duration_s + longest_preview * s.sample_time_s;
   for (int c = 0; c < 3; ++c) {
@@ -129,8 +153,24 @@ const char* controller_kind_name(ControllerKind kind) {
       return "afmpc";
     case ControllerKind::do_afmpc:
       return "do-afmpc";
+    case ControllerKind::px4_cascade:
+      return "px4-cascade";
   }
   return "?";
+}
+
+bool is_mpc_kind(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::mpc:
+    case ControllerKind::fuzzy_mpc:
+    case ControllerKind::afmpc:
+    case ControllerKind::do_afmpc:
+      return true;
+    case ControllerKind::pid:
+    case ControllerKind::px4_cascade:
+      return false;
+  }
+  return false;
 }
 
 MpcConfig mpc_preset(ControllerKind kind) {
@@ -171,13 +211,9 @@ void Scenario::validate() const {
       throw ParameterError(prefix + ".label", "unique labels", "'" + c.label + "' appears twice");
     }
     try {
-      if (c.kind == ControllerKind::pid) {
-        c.pid.validate();
-      } else {
-        c.mpc.validate();
-      }
+      validate_settings(c);
     } catch (const ParameterError& e) {
-      throw e.nested_in(prefix + (c.kind == ControllerKind::pid ? ".pid" : ".mpc"));
+      throw e.nested_in(prefix + "." + settings_block_name(c.kind));
     }
   }
   validate_signals(*this);

@@ -47,9 +47,9 @@ const std::vector<BadInput>& table() {
       {"missing name", "duration_s: 1\ncontrollers: [pid]\n", "bad.yaml: name: missing required key"},
       {"missing duration", "name: t\ncontrollers: [pid]\n", "bad.yaml: duration_s: missing required key"},
       {"missing controllers", "name: t\nduration_s: 1\n",
-       "bad.yaml: controllers: missing required key (a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc)"},
+       "bad.yaml: controllers: missing required key (a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade)"},
       {"controller without type", "name: t\nduration_s: 1\ncontrollers: [{label: a}]\n",
-       "bad.yaml: controllers[0].type: missing required key (one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc)"},
+       "bad.yaml: controllers[0].type: missing required key (one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade)"},
       {"step without value", kHead + "reference: {phi: {step: {time_s: 1}}}\n",
        "bad.yaml: reference.phi.step.value: missing required key"},
       {"empty controller list", "name: t\nduration_s: 1\ncontrollers: []\n",
@@ -58,7 +58,7 @@ const std::vector<BadInput>& table() {
       {"misspelled top-level key", kHead + "duraton_s: 2\n",
        "bad.yaml:4:1: duraton_s: unknown key 'duraton_s' (allowed: name, description, sample_time_s, "
        "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, "
-       "controllers, pid, mpc, monte_carlo, metrics, paper_experiment); did you mean 'duration_s'?"},
+       "controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you mean 'duration_s'?"},
       {"misspelled parameter", kHead + "nominal: {mass: 1}\n",
        "bad.yaml:4:11: nominal.mass: unknown key 'mass' (allowed: mass_kg, arm_length_m, thrust_coefficient, "
        "drag_coefficient, inertia_xx, inertia_yy, inertia_zz, omega_min, omega_max, gravity)"},
@@ -66,8 +66,8 @@ const std::vector<BadInput>& table() {
        "bad.yaml:4:17: mpc.horizon.maximun: unknown key 'maximun' (allowed: rule, initial, minimum, maximum, "
        "threshold_rad, alpha, allocation_cap); did you mean 'maximum'?"},
       {"unknown controller type", "name: t\nduration_s: 1\ncontrollers: [pdi]\n",
-       "bad.yaml:3:15: controllers[0]: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, do-afmpc); "
-       "did you mean 'pid'?"},
+       "bad.yaml:3:15: controllers[0]: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, do-afmpc, "
+       "px4-cascade); did you mean 'pid'?"},
       {"unknown enum value", kMpcHead + "mpc: {fuzzy: {discretisation: tustin}}\n",
        "bad.yaml:4:31: mpc.fuzzy.discretisation: unknown value 'tustin' (allowed: zoh, euler)"},
       {"unknown signal channel", kHead + "reference: {roll: 0.1}\n",

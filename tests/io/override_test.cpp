@@ -77,7 +77,7 @@ TEST(Override, TheTypeOfAnExpandedEntryKeepsItsLineInTheFile) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
                  "t.yaml:4:5: controllers[0].type: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, "
-                 "do-afmpc); did you mean 'pid'?");
+                 "do-afmpc, px4-cascade); did you mean 'pid'?");
   }
 }
 

@@ -100,7 +100,7 @@ TEST(ScenarioFile, UnknownKeyNamesLineAndSuggestion) {
       error_of("name: t\nduration_s: 1\ncontrollers: [pid]\nsample_tme_s: 0.1\n"),
       "test.yaml:4:1: sample_tme_s: unknown key 'sample_tme_s' (allowed: name, description, sample_time_s, "
       "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, "
-      "controllers, pid, mpc, monte_carlo, metrics, paper_experiment); did you mean 'sample_time_s'?");
+      "controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you mean 'sample_time_s'?");
 }
 
 TEST(ScenarioFile, WrongTypesAndMissingKeys) {
@@ -113,8 +113,8 @@ TEST(ScenarioFile, WrongTypesAndMissingKeys) {
             "test.yaml:2:13: duration_s: expected a finite number, got .nan");
   EXPECT_EQ(
       error_of("name: t\nduration_s: 1\ncontrollers: [pdi]\n"),
-      "test.yaml:3:15: controllers[0]: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, do-afmpc); "
-      "did you mean 'pid'?");
+      "test.yaml:3:15: controllers[0]: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, do-afmpc, "
+      "px4-cascade); did you mean 'pid'?");
   EXPECT_EQ(error_of("name: t\nduration_s: 1\ncontrollers: [pid]\ninitial_state: [0, 0]\n"),
             "test.yaml:4:16: initial_state: expected 6 numbers [phi, p, theta, q, psi, r], got 2");
   EXPECT_EQ(error_of(""), "test.yaml: the file is empty; expected a scenario map");

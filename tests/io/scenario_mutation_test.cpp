@@ -1,8 +1,9 @@
-// Every mutation of a shipped scenario file (a key dropped; a value replaced by NaN, an
-// infinity, a huge, tiny, negative or zero number, a string, a list or a map) is either accepted
-// or rejected with a ConfigError naming the file and the key; never another exception (which the
-// CLI reports as an internal error, exit 1). load_scenario builds every controller and the plant,
-// so a numerical failure of a design is part of what is checked; nothing is simulated.
+// Every mutation of a shipped scenario file and of the px4-cascade fuzz seed (a key dropped; a
+// value replaced by NaN, an infinity, a huge, tiny, negative or zero number, a string, a list or a
+// map) is either accepted or rejected with a ConfigError naming the file and the key; never
+// another exception (which the CLI reports as an internal error, exit 1). load_scenario builds
+// every controller and the plant, so a numerical failure of a design is part of what is checked;
+// nothing is simulated.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -170,20 +171,23 @@ void check_case(const std::string& file, const std::string& what, const Path& pa
   }
 }
 
-std::vector<fs::path> shipped_scenarios() {
+/// The shipped scenarios, and the fuzz seed with px4-cascade entries and a shared px4 block (no
+/// shipped scenario has one), so that the px4 keys are mutated too.
+std::vector<fs::path> mutated_scenarios() {
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(fs::path(AFMPC_SOURCE_DIR) / "scenarios")) {
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
+  files.push_back(fs::path(AFMPC_SOURCE_DIR) / "fuzz" / "corpus" / "scenario" / "px4_cascade.yaml");
   return files;
 }
 
 TEST(ScenarioMutation, EveryMutationOfTheShippedScenariosIsAcceptedOrRejectedWithTheKey) {
   const auto start = std::chrono::steady_clock::now();
   Tally tally;
-  const std::vector<fs::path> files = shipped_scenarios();
-  ASSERT_GE(files.size(), 5u);
+  const std::vector<fs::path> files = mutated_scenarios();
+  ASSERT_GE(files.size(), 6u);
   for (const fs::path& file : files) {
     const YAML::Node original = YAML::LoadFile(file.string());
     const std::string name = file.filename().string();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "afmpc/analysis/metrics_config.hpp"
+#include "afmpc/cascade/px4_cascade_config.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
@@ -15,25 +16,31 @@
 
 namespace afmpc {
 
-/// The controllers of the paper's comparison. Each MPC kind is a preset of MpcConfig:
-/// mpc = hover model + fixed Np; fuzzy-mpc = T-S model + fixed Np; afmpc = T-S + adaptive Np;
-/// do-afmpc = afmpc + disturbance observer.
-enum class ControllerKind { pid, mpc, fuzzy_mpc, afmpc, do_afmpc };
+/// The controllers of the paper's comparison, and PX4's cascade as a flight-stack baseline
+/// (docs/px4-cascade.md). Each MPC kind is a preset of MpcConfig: mpc = hover model + fixed Np;
+/// fuzzy-mpc = T-S model + fixed Np; afmpc = T-S + adaptive Np; do-afmpc = afmpc + disturbance
+/// observer.
+enum class ControllerKind { pid, mpc, fuzzy_mpc, afmpc, do_afmpc, px4_cascade };
 
-/// "pid", "mpc", "fuzzy-mpc", "afmpc", "do-afmpc".
+/// "pid", "mpc", "fuzzy-mpc", "afmpc", "do-afmpc", "px4-cascade".
 const char* controller_kind_name(ControllerKind kind);
+
+/// Whether `kind` is one of the MPC family (mpc, fuzzy-mpc, afmpc, do-afmpc): a controller whose
+/// ControllerSpec::mpc is used, that solves QPs and that `afmpc certify` applies to.
+bool is_mpc_kind(ControllerKind kind);
 
 /// The MPC configuration a kind stands for (docs/experiments.md "Controllers"), on default shared settings:
 /// mpc = hover model + fixed Np; fuzzy-mpc = T-S + fixed; afmpc = T-S + adaptive; do-afmpc = afmpc +
-/// observer. For pid it is the afmpc preset (unused).
+/// observer. For pid and px4-cascade it is the afmpc preset (unused).
 MpcConfig mpc_preset(ControllerKind kind);
 
 /// One controller of a scenario, fully resolved (preset + shared block + entry overrides).
 struct ControllerSpec {
   std::string label;  ///< unique within the scenario; the preset name unless the entry gives one
   ControllerKind kind = ControllerKind::pid;
-  PidConfig pid;  ///< used when kind == pid
-  MpcConfig mpc;  ///< used by the MPC kinds
+  PidConfig pid;         ///< used when kind == pid
+  MpcConfig mpc;         ///< used by the MPC kinds (is_mpc_kind)
+  Px4CascadeConfig px4;  ///< used when kind == px4_cascade
 };
 
 /// Everything a closed-loop run needs. Units SI, angles in rad.
