@@ -1,8 +1,10 @@
 // `afmpc run` on a scenario with a px4-cascade controller beside pid: PX4's default gains at
 // 250 Hz on the paper's vehicle settle a 0.2 rad roll step (docs/px4-cascade.md), the resolved
 // scenario spells out the px4 block, and `--set controllers[i].px4.<key>` reaches the entry.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "cli_fixture.hpp"
@@ -21,23 +23,29 @@ const std::string kScenario =
     "reference: {phi: {step: {time_s: 0.2, value: 0.2}}}\n"
     "controllers: [pid, px4-cascade]\n";
 
-/// The columns of the last row of a trajectory CSV, by the header's names.
-double last_value(const std::string& csv, const std::string& column) {
+/// The largest |r_phi - phi| of a trajectory CSV over the rows with t_s >= `from_s`.
+double largest_roll_error_from(const std::string& csv, double from_s) {
   std::istringstream in(csv);
-  std::string header, line, last;
-  std::getline(in, header);
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, cell, ',');) names.push_back(cell);
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t t = column("t_s"), phi = column("phi"), r_phi = column("r_phi");
+  EXPECT_LT(std::max({t, phi, r_phi}), names.size()) << line;
+  double largest = 0.0;
+  int rows = 0;
   while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
+    std::vector<std::string> values;  // some columns are not numbers (qp_status)
+    for (std::istringstream v(line); std::getline(v, cell, ',');) values.push_back(cell);
+    if (values.size() <= std::max({t, phi, r_phi}) || std::stod(values[t]) < from_s) continue;
+    largest = std::max(largest, std::abs(std::stod(values[r_phi]) - std::stod(values[phi])));
+    ++rows;
   }
-  std::vector<std::string> names, values;
-  std::string cell;
-  for (std::istringstream h(header); std::getline(h, cell, ',');) names.push_back(cell);
-  for (std::istringstream v(last); std::getline(v, cell, ',');) values.push_back(cell);
-  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
-    if (names[i] == column) return std::stod(values[i]);
-  }
-  ADD_FAILURE() << "no column " << column << " in " << header;
-  return std::nan("");
+  EXPECT_GT(rows, 0);
+  return largest;
 }
 
 TEST_F(Px4CascadeCli, PX4DefaultsAt250HzSettleARollStepOfThePapersVehicle) {
@@ -46,9 +54,9 @@ TEST_F(Px4CascadeCli, PX4DefaultsAt250HzSettleARollStepOfThePapersVehicle) {
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.out.find("px4-cascade"), std::string::npos) << o.out;
   const std::string csv = read_text(dir_ / "o" / "px4-cascade.csv");
-  const double error = last_value(csv, "r_phi") - last_value(csv, "phi");
-  // Settled: within 10 % of the step (0.02 rad) at t = 2 s, 1.8 s after it.
-  EXPECT_LT(std::abs(error), 0.02) << "phi error at the end " << error << " rad";
+  // Settled: within 10 % of the step (0.02 rad) over the last 0.25 s of the run (measured: inside
+  // from t = 1.66 s, 0.013 rad at 2 s, after a 37 % overshoot; docs/px4-cascade.md).
+  EXPECT_LT(largest_roll_error_from(csv, 1.75), 0.02);
   EXPECT_TRUE(fs::exists(dir_ / "o" / "pid.csv"));
   const std::string resolved = read_text(dir_ / "o" / "scenario.resolved.yaml");
   EXPECT_NE(resolved.find("  - type: px4-cascade\n    label: \"px4-cascade\"\n    px4:\n      roll_p: 6.5\n"),

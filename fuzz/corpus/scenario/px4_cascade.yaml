@@ -12,5 +12,5 @@ px4:
 controllers:
   - pid
   - {type: px4-cascade, label: px4-ff, px4: {yaw_rate_feedforward: true, pitch_rate: {k: 1.1}, d_term_cutoff_hz: off, integrator_attenuation_rate_rad_s: off}}
-  - px4-cascade
+  - {type: px4-cascade, label: px4-b, px4: {roll_rate: {i: 0.25}}}
   - {type: mpc, mpc: {horizon: {initial: 4}}}
