@@ -59,7 +59,8 @@ ControllerSpec read_entry_head(const Field& entry, EntryBlocks& blocks) {
 }
 
 /// Error at the first of `blocks` that is set: they do not apply to a controller of `kind_text`.
-void refuse(std::initializer_list<std::pair<const Field*, const char*>> blocks, const std::string& kind_text) {
+void refuse(std::initializer_list<std::pair<const Field*, const char*>> blocks,
+            const std::string& kind_text) {
   for (const auto& [block, name] : blocks) {
     if (block->defined()) block->fail(std::string(name) + " settings do not apply to " + kind_text);
   }

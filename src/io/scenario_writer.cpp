@@ -140,12 +140,17 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
 
 /// A px4 number that may be infinite: `off` (read_number_or_off reads it back).
 void emit_number_or_off(YAML::Emitter& out, const char* key, double v) {
-  out << YAML::Key << key << YAML::Value << (std::isinf(v) && v > 0.0 ? std::string("off") : format_number(v));
+  out << YAML::Key << key << YAML::Value
+      << (std::isinf(v) && v > 0.0 ? std::string("off") : format_number(v));
 }
 
 void emit_rate_gains(YAML::Emitter& out, const char* key, const Px4RateGains& g) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
-  emit_numbers(out, {{"p", g.p}, {"i", g.i}, {"d", g.d}, {"ff", g.ff}, {"k", g.k},
+  emit_numbers(out, {{"p", g.p},
+                     {"i", g.i},
+                     {"d", g.d},
+                     {"ff", g.ff},
+                     {"k", g.k},
                      {"integrator_limit", g.integrator_limit}});
   out << YAML::EndMap;
 }

@@ -17,9 +17,10 @@ double read_number_or_off(const Field& f) {
   if (!f.is_scalar()) return f.as_number();  // the number reader's message for a list or map
   const std::string text = f.as_string();
   if (text == "off") return std::numeric_limits<double>::infinity();
-  static const std::set<std::string> infinity = {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF",
-                                                 "inf",  "+inf", "infinity"};
-  if (infinity.count(text) != 0) f.fail("expected a number or off, got " + text + " (write off for infinity)");
+  static const std::set<std::string> infinity = {".inf",  ".Inf", ".INF", "+.inf",   "+.Inf",
+                                                 "+.INF", "inf",  "+inf", "infinity"};
+  if (infinity.count(text) != 0)
+    f.fail("expected a number or off, got " + text + " (write off for infinity)");
   return f.as_number();
 }
 

@@ -197,9 +197,10 @@ std::string variant_sentence(const ExperimentResult& e) {
                           fm.horizon.rule == HorizonRule::fixed && am.horizon.rule == HorizonRule::adaptive &&
                           !fm.observer && !am.observer;
   if (!one_change) return "";
-  if (hover != nullptr && (!is_mpc_kind(hover->spec->kind) || hover->spec->mpc.model != PredictionModel::hover ||
-                           hover->spec->mpc.horizon.rule != HorizonRule::fixed ||
-                           hover->spec->mpc.horizon.initial != fm.horizon.initial))
+  if (hover != nullptr &&
+      (!is_mpc_kind(hover->spec->kind) || hover->spec->mpc.model != PredictionModel::hover ||
+       hover->spec->mpc.horizon.rule != HorizonRule::fixed ||
+       hover->spec->mpc.horizon.initial != fm.horizon.initial))
     hover = nullptr;
   const double f = fixed->metrics.rmse(0), a = adaptive->metrics.rmse(0);
   std::string out = fmt::format(

@@ -105,7 +105,8 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Sc
       // Torque authority: the paper's box input_bounds(nominal).upper (docs/px4-cascade.md).
       return build<Px4CascadeController>(spec, spec.px4, scenario.nominal, scenario.sample_time_s);
   }
-  throw ParameterError("type", "pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade", "unknown controller kind");
+  throw ParameterError("type", "pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade",
+                       "unknown controller kind");
 }
 
 void check_buildable(const Scenario& scenario) {

@@ -70,8 +70,9 @@ TEST_F(Px4CascadeCli, PX4DefaultsAt250HzSettleARollStepOfThePapersVehicle) {
 
 TEST_F(Px4CascadeCli, SetReachesTheSettingsOfAScalarPx4Entry) {
   write("px4.yaml", kScenario);
-  const Outcome o = run("run px4.yaml --set 'controllers[1].px4.roll_p=5' --set 'px4.d_term_cutoff_hz=off' "
-                        "--controller px4-cascade --out o --no-plot");
+  const Outcome o =
+      run("run px4.yaml --set 'controllers[1].px4.roll_p=5' --set 'px4.d_term_cutoff_hz=off' "
+          "--controller px4-cascade --out o --no-plot");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string resolved = read_text(dir_ / "o" / "scenario.resolved.yaml");
   EXPECT_NE(resolved.find("      roll_p: 5\n"), std::string::npos) << resolved;

@@ -47,9 +47,11 @@ const std::vector<BadInput>& table() {
       {"missing name", "duration_s: 1\ncontrollers: [pid]\n", "bad.yaml: name: missing required key"},
       {"missing duration", "name: t\ncontrollers: [pid]\n", "bad.yaml: duration_s: missing required key"},
       {"missing controllers", "name: t\nduration_s: 1\n",
-       "bad.yaml: controllers: missing required key (a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade)"},
+       "bad.yaml: controllers: missing required key (a list of pid, mpc, fuzzy-mpc, afmpc, do-afmpc, "
+       "px4-cascade)"},
       {"controller without type", "name: t\nduration_s: 1\ncontrollers: [{label: a}]\n",
-       "bad.yaml: controllers[0].type: missing required key (one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc, px4-cascade)"},
+       "bad.yaml: controllers[0].type: missing required key (one of pid, mpc, fuzzy-mpc, afmpc, do-afmpc, "
+       "px4-cascade)"},
       {"step without value", kHead + "reference: {phi: {step: {time_s: 1}}}\n",
        "bad.yaml: reference.phi.step.value: missing required key"},
       {"empty controller list", "name: t\nduration_s: 1\ncontrollers: []\n",

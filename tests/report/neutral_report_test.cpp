@@ -3,6 +3,7 @@
 // section (its figures, no paper columns, no claims, no reading of the ratios).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -91,6 +92,39 @@ TEST(NeutralReport, AMixedFolderIsAReproductionWithTheUserScenarioMarkedNeutral)
   // The reading of the ratios covers the paper's experiment only.
   EXPECT_NE(report.find("- **E3.**"), std::string::npos);
   EXPECT_EQ(report.find("- **user.**"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(NeutralReport, APx4CascadeRowIsReportedLikeAnyOtherController) {
+  const fs::path dir = folder_with(
+      "px4", {{"px4.yaml",
+               "name: px4\nsample_time_s: 0.004\nintegration_step_s: 0.0005\nduration_s: 1\n"
+               "reference: {phi: {step: {time_s: 0.2, value: 0.2}}}\ncontrollers: [pid, px4-cascade]\n"}});
+  const std::vector<ExperimentResult> experiments = run_experiments({dir, {}, {}});
+  ASSERT_EQ(experiments.size(), 1u);
+  ASSERT_EQ(experiments[0].runs.size(), 2u);
+  const std::string report = reproduction_report(experiments);
+  const io::RunRecord& px4 = experiments[0].runs[1];
+  char row[120];
+  std::snprintf(row, sizeof row, "| px4-cascade | %.4f | %.4f | %.4f |", px4.metrics.rmse(0),
+                px4.metrics.rmse(1), px4.metrics.rmse(2));
+  EXPECT_NE(report.find(row), std::string::npos) << row << "\n" << report;
+  fs::remove_all(dir);
+}
+
+TEST(NeutralReport, APx4CascadeEntryInAPaperExperimentIsAVariantRowThatDecidesNoClaim) {
+  std::string e3 = shipped("e3_disturbance.yaml");  // shortened, the paper's four and a px4-cascade
+  e3.replace(e3.find("duration_s: 60"), 14, "duration_s: 4");
+  e3 = e3.substr(0, e3.find("  # Variants")) + "  - {type: px4-cascade, label: px4}\n" +
+       e3.substr(e3.find("# Shared settings"));
+  const fs::path dir = folder_with("px4_e3", {{"e3.yaml", e3}});
+  const std::vector<ExperimentResult> experiments = run_experiments({dir, {}, {}});
+  ASSERT_EQ(experiments.size(), 1u);
+  const std::string report = reproduction_report(experiments);
+  const std::string paper = section(report, "E3");
+  EXPECT_NE(paper.find("| px4 |"), std::string::npos) << paper;
+  EXPECT_NE(paper.find("\"roll RMSE 36 % below AFMPC\""), std::string::npos) << paper;
+  EXPECT_NE(report.find("- **E3.**"), std::string::npos);
   fs::remove_all(dir);
 }
 
