@@ -1,0 +1,36 @@
+# F2 - attitude tracking at 250 Hz (docs/experiments.md "The flight suite F1-F4").
+name: F2-tracking
+description: Attitude sines of 1, 0.75 and 0.5 Hz on roll, pitch and yaw from rest at 250 Hz; rotors with lag, X frame, gyro noise.
+sample_time_s: 0.004
+duration_s: 10
+integration_step_s: 0.0005
+nominal:
+  omega_min: 300   # a realistic idle; the paper's 805 rad/s is its hover speed (docs/experiments.md)
+vehicle:
+  frame: x
+  airmode: false
+  motor: {spin_up_time_constant_s: 0.0125, spin_down_time_constant_s: 0.025}
+sensors:
+  gyro: {noise_density: 8.7266e-4, bias: [0.003, -0.002, 0.001], bias_random_walk: 0}
+  attitude_noise_rad: 0.001
+metrics: {settling: {channels: [phi], band_rad: 0.05}, transient_s: 1}
+reference:
+  phi:   {sine: {amplitude: 0.3, frequency_hz: 1.0}}    # 0.3 sin(2 pi 1.0 t)
+  theta: {sine: {amplitude: 0.3, frequency_hz: 0.75}}   # 0.3 sin(2 pi 0.75 t)
+  psi:   {sine: {amplitude: 0.2, frequency_hz: 0.5}}    # 0.2 sin(2 pi 0.5 t)
+controllers: [pid, px4-cascade, mpc, afmpc, do-afmpc]
+# The shared settings of E1-E4 (docs/experiments.md "Controllers"), unchanged: nothing is tuned here.
+pid:
+  closed_loop_pole: 0.6
+mpc:
+  output_weight: [1, 1, 1]
+  input_weight: [0.1, 0.1, 0.1]
+  control_horizon: 3
+  rate_limit_fraction: 0.5
+  fuzzy:
+    phi_points_rad: [-0.5, 0, 0.5]
+    theta_points_rad: [-0.5, 0, 0.5]
+    sigma_rad: 0.25
+    discretisation: zoh
+  horizon: {initial: 10, minimum: 3, maximum: 20, threshold_rad: 0.01, alpha: 1}
+  observer: {lambda: [0.5, 0.5, 0.5], compensation: paper}
