@@ -1,0 +1,25 @@
+#pragma once
+// The parts a qp::Solver composes, and the memory they keep between solves.
+#include <vector>
+
+#include "afmpc/qp/solver.hpp"
+#include "block_split.hpp"
+#include "solve_types.hpp"
+#include "workspace.hpp"
+
+namespace afmpc::qp {
+
+struct Solver::State {
+  detail::RowAnalysisCache row_cache;  // the analysis of the last finite A
+  detail::FactorStore factors;         // the factorisation kept for Hessian::unchanged
+  detail::RuntimeWorkspace heap;       // the run-time-size kernel's arrays
+  detail::WarmStartMemory warm;        // the last final active set
+  detail::BlockSplit split;            // the independent-block split and its kept layout
+  std::vector<int> identity;           // 0, 1, 2, ...: the index maps of an unsplit solve
+
+  // Sized for max_n variables and max_m rows (in the order of the solver's first layout of its
+  // heap arrays).
+  State(int max_n, int max_m);
+};
+
+}  // namespace afmpc::qp
