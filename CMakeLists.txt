@@ -16,6 +16,7 @@ option(AFMPC_BUILD_APPS "Build the afmpc command-line tool" ON)
 option(AFMPC_WERROR "Treat warnings in the project's own code as errors" ON)
 option(AFMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AFMPC_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+option(AFMPC_QP_PORTABLE "QP solver: plain C++ two-lane helpers instead of GCC vector extensions (same results, bit for bit)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -48,6 +49,9 @@ target_link_libraries(afmpc PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json:
                       $<BUILD_INTERFACE:afmpc_warnings>)
 target_compile_features(afmpc PUBLIC cxx_std_20)
 set_target_properties(afmpc PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(AFMPC_QP_PORTABLE)
+  target_compile_definitions(afmpc PRIVATE AFMPC_QP_PORTABLE)  # src/qp/lanes.hpp
+endif()
 
 # The commit the build came from, for the reports (configure time; "unknown" outside git).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
