@@ -31,8 +31,8 @@ AFMPC_QP_ALWAYS_INLINE bool factorize_block(const KernelTask& task, Scalar pivot
 
 }  // namespace
 
-// External templates, one function per size (as the run-time and each compile-time kernel were
-// measured), not inlined into the dispatch.
+// The kernel of one size: one function per size, not inlined into the dispatch, so each keeps
+// its own frame and the page alignment of its KernelStorage.
 template <int N, int M>
 Status solve_block(KernelTask& task, KernelContext& ctx) noexcept {
   const ProblemView& qp = task.qp;

@@ -74,9 +74,9 @@ void BlockSplit::size(int max_n, int max_m) {
 }
 
 bool BlockSplit::split_pays(int n, int m, int blocks) const noexcept {
-  // At these sizes a compile-time kernel is worth more than the split: the whole n = 9 QP is not
-  // split into a block without one (the fuzzy model's H at rest splits into roll and pitch, n = 6,
-  // and yaw, which is slower than the whole QP's kernel).
+  // A QP of a size with a compile-time kernel is split only into blocks that have one too (the
+  // hover model's n = 9 QP into its three n = m = 3 axes): a block on the run-time kernel costs
+  // more than the whole QP on the compile-time one.
   if (!has_fixed_size_kernel(n, m)) return true;
   for (int b = 0; b < blocks; ++b) {
     const Extent e = extent(b);

@@ -18,6 +18,10 @@ namespace afmpc::qp::detail {
 
 template <int N, int M>
 struct DualIteration {
+  static constexpr int kBlock = 64;  // constraints per violation mask
+  static constexpr int kRowMasks = (kMaxConstraints + kBlock - 1) / kBlock;
+  static_assert(kMaxVariables <= kBlock, "the bounds' candidates fit one mask");
+
   int n;
   int m;
   Constraints<N, M>& cons;
@@ -40,10 +44,6 @@ struct DualIteration {
   int warm_kept = 0;             // constraints kept from the warm-start set
   bool ax_current = false;       // ax = A x for the current x
   bool row_norms_ready = false;  // row_norm2 formed
-
-  static constexpr int kBlock = 64;  // constraints per violation mask
-  static constexpr int kRowMasks = (kMaxConstraints + kBlock - 1) / kBlock;
-  static_assert(kMaxVariables <= kBlock, "the bounds' candidates fit one mask");
 
   AFMPC_QP_ALWAYS_INLINE Status finish(Status status) noexcept {
     return out.write(status, as, cons, x, ax, ax_current, sax, it, warm_kept);

@@ -2,9 +2,9 @@
 // The types the parts of the QP solver share: the view of one QP, one kernel call (a block of
 // the problem, or all of it), and the memory a kernel call reads and writes besides its task.
 //
-// Parts and their order of dependence (each includes only those before it):
-//   dense_kernels <- factorization <- constraints <- active_set <- dual_iteration
-//   <- block_kernel <- block_split <- Solver (solver.cpp)
+// Parts and their order of dependence (each includes only those before it, and this header):
+//   lanes <- dense_kernels <- factorization <- constraints <- active_set <- block_output
+//   <- dual_iteration <- block_kernel (with workspace) <- block_split <- Solver (solver.cpp)
 // None includes include/afmpc/qp/solver.hpp: the public types they use are in types.hpp.
 #include <algorithm>
 #include <cstdint>
