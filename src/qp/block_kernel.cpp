@@ -14,6 +14,71 @@ namespace afmpc::qp::detail {
 
 namespace {
 
+// The parts of one block solve on its workspace w.
+template <int N, int M>
+AFMPC_QP_ALWAYS_INLINE Constraints<N, M> constraints_on(const Workspace& w, const ProblemView& qp, int n,
+                                                        int m) noexcept {
+  return {.n = n,
+          .m = m,
+          .A = qp.a,
+          .lo = w.lower,
+          .hi = w.upper,
+          .pos = w.position,
+          .pen = w.penalty,
+          .norm1 = w.norm1,
+          .sp_idx = w.sp_index,
+          .sp_val = w.sp_value,
+          .np = w.dense_normal};
+}
+
+template <int N, int M>
+AFMPC_QP_ALWAYS_INLINE ActiveSet<N, M> active_set_on(const Workspace& w, Constraints<N, M>& cons,
+                                                     const Settings& st) noexcept {
+  return {.n = cons.n,
+          .m = cons.m,
+          .cons = cons,
+          .dependency_tolerance = st.dependency_tolerance,
+          .Q = w.q1,
+          .J1 = w.j1,
+          .R = w.r,
+          .rinv = w.rinv,
+          .act = w.active,
+          .sd = w.side,
+          .bA = w.b,
+          .u = w.u,
+          .d = w.d1,
+          .zw = w.zw,
+          .j1_row2 = w.j1_row2,
+          .j1_rowdot2 = w.j1_rowdot2,
+          .arow = w.dense_row};
+}
+
+template <int N, int M>
+AFMPC_QP_ALWAYS_INLINE DualIteration<N, M> dual_iteration_on(const Workspace& w, Constraints<N, M>& cons,
+                                                             const InverseFactors<N>& factors,
+                                                             ActiveSet<N, M>& as, BlockOutput<N, M>& out,
+                                                             const Settings& st,
+                                                             int max_iterations) noexcept {
+  return {.n = cons.n,
+          .m = cons.m,
+          .cons = cons,
+          .factors = factors,
+          .as = as,
+          .out = out,
+          .activation_tolerance = st.activation_tolerance,
+          .dep2 = st.dependency_tolerance * st.dependency_tolerance,
+          .max_iterations = max_iterations,
+          .x = w.x,
+          .g = w.q1_f,
+          .rs = w.dual_step,
+          .mw = w.mw,
+          .z = w.z,
+          .ax = w.ax,
+          .sax = w.abs_ax,
+          .score = w.score,
+          .row_norm2 = w.row_norm2};
+}
+
 // Factorises H into task.factors; on failure, the status to end with (a NaN or infinite entry of
 // the lower triangle always fails, as it reaches the pivot of its row: only then is H checked).
 template <int N>
@@ -42,34 +107,17 @@ Status solve_block(KernelTask& task, KernelContext& ctx) noexcept {
   if (task.clear_result) clear_result<N, M>(ctx.result, ctx.warm, n, m);
   KernelStorage<N, M> storage;
   const Workspace w = storage.bind(ctx.heap);
-  Constraints<N, M> cons{n,         m,       qp.a,       w.lower,    w.upper,       w.position,
-                         w.penalty, w.norm1, w.sp_index, w.sp_value, w.dense_normal};
-  ActiveSet<N, M> as{n,          m,      cons,      st.dependency_tolerance,
-                     w.q1,       w.j1,   w.r,       w.rinv,
-                     w.active,   w.side, w.b,       w.u,
-                     w.d1,       w.zw,   w.j1_row2, w.j1_rowdot2,
-                     w.dense_row};
-  const InverseFactors<N> factors{task.factors.j0, task.factors.linv, task.factors.bound_norm2, n};
-  BlockOutput<N, M> out{ctx.result, ctx.warm,     task.variable,
-                        task.row,   task.total_n, st.feasibility_tolerance};
-  DualIteration<N, M> dual{n,
-                           m,
-                           cons,
-                           factors,
-                           as,
-                           out,
-                           st.activation_tolerance,
-                           st.dependency_tolerance * st.dependency_tolerance,
-                           task.max_iterations,
-                           w.x,
-                           w.q1_f,
-                           w.dual_step,
-                           w.mw,
-                           w.z,
-                           w.ax,
-                           w.abs_ax,
-                           w.score,
-                           w.row_norm2};
+  Constraints<N, M> cons = constraints_on<N, M>(w, qp, n, m);
+  ActiveSet<N, M> as = active_set_on<N, M>(w, cons, st);
+  const InverseFactors<N> factors{
+      .j0 = task.factors.j0, .linv = task.factors.linv, .bound_norm2 = task.factors.bound_norm2, .n = n};
+  BlockOutput<N, M> out{.res = ctx.result,
+                        .warm = ctx.warm,
+                        .gvar = task.variable,
+                        .grow = task.row,
+                        .total_n = task.total_n,
+                        .feasibility_tolerance = st.feasibility_tolerance};
+  DualIteration<N, M> dual = dual_iteration_on<N, M>(w, cons, factors, as, out, st, task.max_iterations);
 
   // 1. Sides, rows and the data checks.
   DataCheck check = cons.read_sides(qp);
