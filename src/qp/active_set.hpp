@@ -16,12 +16,8 @@
 
 namespace afmpc::qp::detail {
 
-template <int N, int M>
-struct ActiveSet {
-  int n;
-  int m;
-  Constraints<N, M>& cons;  // its pos and pen mark the active constraints
-  Scalar dependency_tolerance;
+// The arrays of the active set (in the kernel's Workspace).
+struct ActiveSetArrays {
   Scalar* Q;        // Q1, columns 0..q-1
   Scalar* J1;       // J1 = L^-T Q1, same columns
   Scalar* R;        // R, columns 0..q-1
@@ -37,7 +33,22 @@ struct ActiveSet {
   Scalar* j1_row2;
   Scalar* j1_rowdot2;
   Scalar* arow;  // scratch: a dense row of A
-  int q = 0;     // active constraints
+};
+
+template <int N, int M>
+struct ActiveSet : ActiveSetArrays {
+  ActiveSet(const ActiveSetArrays& arrays, Constraints<N, M>& constraints, Scalar dependency_tol) noexcept
+      : ActiveSetArrays(arrays),
+        n(constraints.n),
+        m(constraints.m),
+        cons(constraints),
+        dependency_tolerance(dependency_tol) {}
+
+  int n;
+  int m;
+  Constraints<N, M>& cons;  // its pos and pen mark the active constraints
+  Scalar dependency_tolerance;
+  int q = 0;  // active constraints
 
   void reset() noexcept {
     q = 0;

@@ -14,71 +14,6 @@ namespace afmpc::qp::detail {
 
 namespace {
 
-// The parts of one block solve on its workspace w.
-template <int N, int M>
-AFMPC_QP_ALWAYS_INLINE Constraints<N, M> constraints_on(const Workspace& w, const ProblemView& qp, int n,
-                                                        int m) noexcept {
-  return {.n = n,
-          .m = m,
-          .A = qp.a,
-          .lo = w.lower,
-          .hi = w.upper,
-          .pos = w.position,
-          .pen = w.penalty,
-          .norm1 = w.norm1,
-          .sp_idx = w.sp_index,
-          .sp_val = w.sp_value,
-          .np = w.dense_normal};
-}
-
-template <int N, int M>
-AFMPC_QP_ALWAYS_INLINE ActiveSet<N, M> active_set_on(const Workspace& w, Constraints<N, M>& cons,
-                                                     const Settings& st) noexcept {
-  return {.n = cons.n,
-          .m = cons.m,
-          .cons = cons,
-          .dependency_tolerance = st.dependency_tolerance,
-          .Q = w.q1,
-          .J1 = w.j1,
-          .R = w.r,
-          .rinv = w.rinv,
-          .act = w.active,
-          .sd = w.side,
-          .bA = w.b,
-          .u = w.u,
-          .d = w.d1,
-          .zw = w.zw,
-          .j1_row2 = w.j1_row2,
-          .j1_rowdot2 = w.j1_rowdot2,
-          .arow = w.dense_row};
-}
-
-template <int N, int M>
-AFMPC_QP_ALWAYS_INLINE DualIteration<N, M> dual_iteration_on(const Workspace& w, Constraints<N, M>& cons,
-                                                             const InverseFactors<N>& factors,
-                                                             ActiveSet<N, M>& as, BlockOutput<N, M>& out,
-                                                             const Settings& st,
-                                                             int max_iterations) noexcept {
-  return {.n = cons.n,
-          .m = cons.m,
-          .cons = cons,
-          .factors = factors,
-          .as = as,
-          .out = out,
-          .activation_tolerance = st.activation_tolerance,
-          .dep2 = st.dependency_tolerance * st.dependency_tolerance,
-          .max_iterations = max_iterations,
-          .x = w.x,
-          .g = w.q1_f,
-          .rs = w.dual_step,
-          .mw = w.mw,
-          .z = w.z,
-          .ax = w.ax,
-          .sax = w.abs_ax,
-          .score = w.score,
-          .row_norm2 = w.row_norm2};
-}
-
 // Factorises H into task.factors; on failure, the status to end with (a NaN or infinite entry of
 // the lower triangle always fails, as it reaches the pivot of its row: only then is H checked).
 template <int N>
@@ -107,8 +42,8 @@ Status solve_block(KernelTask& task, KernelContext& ctx) noexcept {
   if (task.clear_result) clear_result<N, M>(ctx.result, ctx.warm, n, m);
   KernelStorage<N, M> storage;
   const Workspace w = storage.bind(ctx.heap);
-  Constraints<N, M> cons = constraints_on<N, M>(w, qp, n, m);
-  ActiveSet<N, M> as = active_set_on<N, M>(w, cons, st);
+  Constraints<N, M> cons(w.constraints, n, m, qp.a);
+  ActiveSet<N, M> as(w.active_set, cons, st.dependency_tolerance);
   const InverseFactors<N> factors{
       .j0 = task.factors.j0, .linv = task.factors.linv, .bound_norm2 = task.factors.bound_norm2, .n = n};
   BlockOutput<N, M> out{.res = ctx.result,
@@ -117,23 +52,23 @@ Status solve_block(KernelTask& task, KernelContext& ctx) noexcept {
                         .grow = task.row,
                         .total_n = task.total_n,
                         .feasibility_tolerance = st.feasibility_tolerance};
-  DualIteration<N, M> dual = dual_iteration_on<N, M>(w, cons, factors, as, out, st, task.max_iterations);
+  DualIteration<N, M> dual(w.iteration, cons, factors, as, out, st, task.max_iterations);
 
   // 1. Sides, rows and the data checks.
   DataCheck check = cons.read_sides(qp);
   as.reset();
-  for (int j = 0; j < m; ++j) w.row_norm2[j] = -1.0;
+  for (int j = 0; j < m; ++j) w.iteration.row_norm2[j] = -1.0;
   cons.analyse_rows(task.rows, task.keep_row_structure ? &ctx.row_cache : nullptr, check);
   task.factor_ok = !task.refactor;  // this H is not factorised yet: Hessian::unchanged must not reuse
   if (check.nan_bound || check.non_finite) {
-    for (int i = 0; i < n; ++i) w.x[i] = 0.0;
+    for (int i = 0; i < n; ++i) w.iteration.x[i] = 0.0;
     return dual.finish(Status::invalid_problem);
   }
   // 2. The factorisation of H (reused when unchanged).
   if (task.refactor) {
     Status failure = Status::optimal;
     if (!factorize_block<N>(task, st.pivot_tolerance, failure)) {
-      for (int i = 0; i < n; ++i) w.x[i] = 0.0;
+      for (int i = 0; i < n; ++i) w.iteration.x[i] = 0.0;
       return dual.finish(failure);
     }
     task.factor_ok = true;

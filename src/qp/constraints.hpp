@@ -51,14 +51,9 @@ struct DataCheck {
   bool any_equality = false;
 };
 
-// The constraint data of one block solve (compile-time sizes N, M; 0: run-time), on the kernel's
-// workspace arrays.
-template <int N, int M>
-struct Constraints {
-  int n;
-  int m;
-  const Scalar* A;  // m x n, column-major
-  Scalar* lo;       // n + m sides, infinite ones cleaned to +-inf
+// The arrays of the constraint data (in the kernel's Workspace).
+struct ConstraintArrays {
+  Scalar* lo;  // n + m sides, infinite ones cleaned to +-inf
   Scalar* hi;
   int* pos;  // active position per constraint, -1 inactive, -2 ignored (a zero row)
   // 0 for a free constraint, -inf for an active or ignored one: added to a violation it gives
@@ -67,7 +62,18 @@ struct Constraints {
   Scalar* norm1;     // ||a_j||_1 per row
   int (*sp_idx)[2];  // a row's first two non-zeros (index, value), padded with (0, 0.0)
   Scalar (*sp_val)[2];
-  Scalar* np;                // scratch: a dense normal
+  Scalar* np;  // scratch: a dense normal
+};
+
+// The constraint data of one block solve (compile-time sizes N, M; 0: run-time).
+template <int N, int M>
+struct Constraints : ConstraintArrays {
+  Constraints(const ConstraintArrays& arrays, int n_rt, int m_rt, const Scalar* a) noexcept
+      : ConstraintArrays(arrays), n(n_rt), m(m_rt), A(a) {}
+
+  int n;
+  int m;
+  const Scalar* A;           // m x n, column-major
   bool sparse_rows = false;  // every row has at most two non-zeros (sp_idx / sp_val valid)
 
   [[nodiscard]] bool is_equality(int c) const noexcept { return lo[c] == hi[c]; }

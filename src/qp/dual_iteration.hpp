@@ -16,11 +16,38 @@
 
 namespace afmpc::qp::detail {
 
+// The arrays of the iteration (in the kernel's Workspace).
+struct IterationArrays {
+  Scalar* x;
+  Scalar* g;          // Q1' L^-1 f (start)
+  Scalar* rs;         // R^-1 d1: the dual step direction; R^-T b at the start
+  Scalar* mw;         // m = L^-1 n of the candidate
+  Scalar* z;          // z = L^-T zw, the primal step direction
+  Scalar* ax;         // A x
+  Scalar* sax;        // |A| |x|
+  Scalar* score;      // the scan's penalised violations
+  Scalar* row_norm2;  // ||L^-1 a_j||^2 of each row, formed on the first scan with a violated row
+};
+
 template <int N, int M>
-struct DualIteration {
+struct DualIteration : IterationArrays {
   static constexpr int kBlock = 64;  // constraints per violation mask
   static constexpr int kRowMasks = (kMaxConstraints + kBlock - 1) / kBlock;
   static_assert(kMaxVariables <= kBlock, "the bounds' candidates fit one mask");
+
+  DualIteration(const IterationArrays& arrays, Constraints<N, M>& constraints,
+                const InverseFactors<N>& inverse, ActiveSet<N, M>& active, BlockOutput<N, M>& output,
+                const Settings& st, int iteration_cap) noexcept
+      : IterationArrays(arrays),
+        n(constraints.n),
+        m(constraints.m),
+        cons(constraints),
+        factors(inverse),
+        as(active),
+        out(output),
+        activation_tolerance(st.activation_tolerance),
+        dep2(st.dependency_tolerance * st.dependency_tolerance),
+        max_iterations(iteration_cap) {}
 
   int n;
   int m;
@@ -31,15 +58,6 @@ struct DualIteration {
   Scalar activation_tolerance;
   Scalar dep2;  // dependency_tolerance^2
   int max_iterations;
-  Scalar* x;
-  Scalar* g;                     // Q1' L^-1 f (start)
-  Scalar* rs;                    // R^-1 d1: the dual step direction; R^-T b at the start
-  Scalar* mw;                    // m = L^-1 n of the candidate
-  Scalar* z;                     // z = L^-T zw, the primal step direction
-  Scalar* ax;                    // A x
-  Scalar* sax;                   // |A| |x|
-  Scalar* score;                 // the scan's penalised violations
-  Scalar* row_norm2;             // ||L^-1 a_j||^2 of each row, formed on the first scan with a violated row
   int it = 0;                    // dual iterations of this block
   int warm_kept = 0;             // constraints kept from the warm-start set
   bool ax_current = false;       // ax = A x for the current x

@@ -11,7 +11,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "active_set.hpp"
 #include "afmpc/qp/types.hpp"
+#include "constraints.hpp"
+#include "dual_iteration.hpp"
 #include "scalar.hpp"
 
 namespace afmpc::qp::detail {
@@ -34,22 +37,11 @@ struct RuntimeWorkspace {
   void size(int max_n, int max_m);
 };
 
-// The arrays one block solve works on (names as in the parts that use them).
+// The arrays one block solve works on, grouped by the part that uses them.
 struct Workspace {
-  Scalar* q1;  // Q1 (w = L'x space), n x n
-  Scalar* j1;  // J1 = L^-T Q1 (x space), n x n
-  Scalar* r;   // R, n x n
-  Scalar *d1, *z, *dual_step, *u, *dense_normal, *x, *q1_f, *rinv, *mw, *zw, *b;  // n + 1 each
-  Scalar *ax, *abs_ax, *norm1;                                                    // m + 1 each
-  Scalar *lower, *upper;                                                          // n + m each
-  int* active;
-  std::int8_t* side;
-  int* position;       // n + m
-  int (*sp_index)[2];  // m: a row's first two non-zeros, as (index, value) pairs
-  Scalar (*sp_value)[2];
-  Scalar *score, *penalty;         // n + m each
-  Scalar *row_norm2, *j1_rowdot2;  // m each
-  Scalar *j1_row2, *dense_row;     // n each
+  ConstraintArrays constraints;
+  ActiveSetArrays active_set;
+  IterationArrays iteration;
 };
 
 // Stack storage of a kernel with compile-time sizes: the n-sized arrays when N > 0, the
@@ -82,37 +74,35 @@ struct KernelStorage {
 
   // The workspace of this kernel: the stack arrays where they are sized, the heap's otherwise.
   Workspace bind(RuntimeWorkspace& heap) noexcept {
+    // An array of the n-sized group (or of the (n + m)-sized one): the stack's where it is sized.
+    const auto by_n = [](auto* stack, auto& in_heap) { return local_n ? stack : in_heap.data(); };
+    const auto by_c = [](auto* stack, auto& in_heap) { return local_c ? stack : in_heap.data(); };
     Workspace w{};
-    w.q1 = local_n ? q1 : heap.q1.data();
-    w.j1 = local_n ? j1 : heap.j1.data();
-    w.r = local_n ? r : heap.r.data();
-    w.d1 = local_n ? vectors[0] : heap.d1.data();
-    w.z = local_n ? vectors[1] : heap.z.data();
-    w.dual_step = local_n ? vectors[2] : heap.dual_step.data();
-    w.u = local_n ? vectors[3] : heap.u.data();
-    w.dense_normal = local_n ? vectors[4] : heap.dense_normal.data();
-    w.x = local_n ? vectors[5] : heap.x.data();
-    w.q1_f = local_n ? vectors[6] : heap.q1_f.data();
-    w.b = local_n ? vectors[7] : heap.b.data();
-    w.rinv = local_n ? vectors[8] : heap.rinv.data();
-    w.mw = local_n ? vectors[9] : heap.mw.data();
-    w.zw = local_n ? vectors[10] : heap.zw.data();
-    w.ax = local_c ? row_vectors[0] : heap.ax.data();
-    w.abs_ax = local_c ? row_vectors[1] : heap.abs_ax.data();
-    w.norm1 = local_c ? row_vectors[2] : heap.norm1.data();
-    w.lower = local_c ? sides[0] : heap.lower.data();
-    w.upper = local_c ? sides[1] : heap.upper.data();
-    w.active = local_n ? active : heap.active.data();
-    w.side = local_n ? side : heap.side.data();
-    w.position = local_c ? position : heap.position.data();
-    w.sp_index = sp_index;
-    w.sp_value = sp_value;
-    w.score = local_c ? score : heap.score.data();
-    w.penalty = local_c ? penalty : heap.penalty.data();
-    w.row_norm2 = local_c ? row_norm2 : heap.row_norm2.data();
-    w.j1_rowdot2 = local_c ? j1_rowdot2 : heap.j1_rowdot2.data();
-    w.j1_row2 = local_n ? j1_row2 : heap.j1_row2.data();
-    w.dense_row = local_n ? dense_row : heap.dense_row.data();
+    w.constraints = {by_c(sides[0], heap.lower),
+                     by_c(sides[1], heap.upper),
+                     by_c(position, heap.position),
+                     by_c(penalty, heap.penalty),
+                     by_c(row_vectors[2], heap.norm1),
+                     sp_index,
+                     sp_value,
+                     by_n(vectors[4], heap.dense_normal)};
+    w.active_set = {by_n(q1, heap.q1),
+                    by_n(j1, heap.j1),
+                    by_n(r, heap.r),
+                    by_n(vectors[8], heap.rinv),
+                    by_n(active, heap.active),
+                    by_n(side, heap.side),
+                    by_n(vectors[7], heap.b),
+                    by_n(vectors[3], heap.u),
+                    by_n(vectors[0], heap.d1),
+                    by_n(vectors[10], heap.zw),
+                    by_n(j1_row2, heap.j1_row2),
+                    by_c(j1_rowdot2, heap.j1_rowdot2),
+                    by_n(dense_row, heap.dense_row)};
+    w.iteration = {
+        by_n(vectors[5], heap.x),          by_n(vectors[6], heap.q1_f), by_n(vectors[2], heap.dual_step),
+        by_n(vectors[9], heap.mw),         by_n(vectors[1], heap.z),    by_c(row_vectors[0], heap.ax),
+        by_c(row_vectors[1], heap.abs_ax), by_c(score, heap.score),     by_c(row_norm2, heap.row_norm2)};
     return w;
   }
 };
