@@ -37,7 +37,7 @@ struct ActiveSetArrays {
 
 template <int N, int M>
 struct ActiveSet : ActiveSetArrays {
-  ActiveSet(const ActiveSetArrays& arrays, Constraints<N, M>& constraints, Scalar dependency_tol) noexcept
+  ActiveSet(ActiveSetArrays arrays, Constraints<N, M>& constraints, Scalar dependency_tol) noexcept
       : ActiveSetArrays(arrays),
         n(constraints.n),
         m(constraints.m),

@@ -68,7 +68,7 @@ struct ConstraintArrays {
 // The constraint data of one block solve (compile-time sizes N, M; 0: run-time).
 template <int N, int M>
 struct Constraints : ConstraintArrays {
-  Constraints(const ConstraintArrays& arrays, int n_rt, int m_rt, const Scalar* a) noexcept
+  Constraints(ConstraintArrays arrays, int n_rt, int m_rt, const Scalar* a) noexcept
       : ConstraintArrays(arrays), n(n_rt), m(m_rt), A(a) {}
 
   int n;

@@ -35,9 +35,9 @@ struct DualIteration : IterationArrays {
   static constexpr int kRowMasks = (kMaxConstraints + kBlock - 1) / kBlock;
   static_assert(kMaxVariables <= kBlock, "the bounds' candidates fit one mask");
 
-  DualIteration(const IterationArrays& arrays, Constraints<N, M>& constraints,
-                const InverseFactors<N>& inverse, ActiveSet<N, M>& active, BlockOutput<N, M>& output,
-                const Settings& st, int iteration_cap) noexcept
+  DualIteration(IterationArrays arrays, Constraints<N, M>& constraints, const InverseFactors<N>& inverse,
+                ActiveSet<N, M>& active, BlockOutput<N, M>& output, const Settings& st,
+                int iteration_cap) noexcept
       : IterationArrays(arrays),
         n(constraints.n),
         m(constraints.m),
