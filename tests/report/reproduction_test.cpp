@@ -22,7 +22,8 @@ std::vector<ExperimentResult> all_experiments() {
 
 TEST(Reproduction, RunsEveryExperimentScenarioWithAllItsControllers) {
   const auto experiments = all_experiments();
-  ASSERT_EQ(experiments.size(), 5u);
+  // The paper's E1-E4 and the E4 Monte Carlo, then the flight suite of scenarios/flight/.
+  ASSERT_EQ(experiments.size(), 14u);
   EXPECT_EQ(experiments[0].id, "E1");
   EXPECT_EQ(experiments[3].id, "E4");
   EXPECT_EQ(experiments[4].id, "E4MC");
@@ -36,10 +37,40 @@ TEST(Reproduction, RunsEveryExperimentScenarioWithAllItsControllers) {
     EXPECT_EQ(e.runs.size(), e.scenario.controllers.size()) << e.id;
     for (const io::RunRecord& r : e.runs) {
       // N + 1 samples, t_N = duration (docs/experiments.md).
-      EXPECT_EQ(r.trajectory.size(), static_cast<std::size_t>(std::lround(e.scenario.duration_s / 0.2)) + 1);
+      EXPECT_EQ(r.trajectory.size(),
+                static_cast<std::size_t>(std::lround(e.scenario.duration_s / e.scenario.sample_time_s)) + 1);
       EXPECT_TRUE(r.metrics.rmse.allFinite()) << e.id << " " << r.spec->label;
+      // Flight-realistic runs, and only they, carry the rotor record and its metrics.
+      EXPECT_EQ(r.metrics.flight.has_value(), e.scenario.flight.any()) << e.id;
+      EXPECT_EQ(r.trajectory.flight.size(), e.scenario.flight.any() ? r.trajectory.size() : 0u) << e.id;
     }
   }
+}
+
+TEST(Reproduction, TheFlightSuiteRunsEveryControllerAtItsRates) {
+  const auto experiments = all_experiments();
+  const char* const ids[] = {"f1_steps",          "f2_tracking", "f2_tracking_1khz",
+                             "f2_tracking_500hz", "f3_gusts",    "f3_gusts_1khz",
+                             "f3_gusts_500hz",    "f4_mismatch", "f4_mismatch_montecarlo"};
+  for (std::size_t i = 0; i < std::size(ids); ++i) {
+    const ExperimentResult& e = experiments[5 + i];
+    EXPECT_EQ(e.id, ids[i]);
+    EXPECT_TRUE(e.scenario.flight.vehicle.has_value()) << e.id;
+    EXPECT_TRUE(e.scenario.paper_experiment.empty()) << e.id;
+    const double ts = e.id.find("1khz") != std::string::npos    ? 0.001
+                      : e.id.find("500hz") != std::string::npos ? 0.002
+                                                                : 0.004;
+    EXPECT_EQ(e.scenario.sample_time_s, ts) << e.id;
+  }
+  const ExperimentResult& mc = experiments.back();
+  ASSERT_TRUE(mc.monte_carlo.has_value());
+  EXPECT_EQ(mc.monte_carlo->draws, 40);
+  EXPECT_EQ(mc.monte_carlo->controllers.size(), 5u);
+  const std::string report = reproduction_report(experiments);
+  EXPECT_NE(report.find("## f3_gusts — F3-gusts"), std::string::npos);
+  EXPECT_NE(report.find("| controller | RMSE [rad] | max error [rad] | settle [s] | rotors at a limit [%]"),
+            std::string::npos);
+  EXPECT_NE(report.find("| px4-cascade | "), std::string::npos);
 }
 
 TEST(Reproduction, ReportPutsThePapersFiguresBesideOursWithTheRatio) {
