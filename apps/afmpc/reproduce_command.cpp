@@ -50,7 +50,8 @@ int reproduce(const ReproduceOptions& o) {
 
 void add_reproduce_command(CLI::App& app) {
   auto options = std::make_shared<ReproduceOptions>();
-  CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's experiments E1-E4 and write the report");
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce", "Run the paper's experiments E1-E4 and the flight suite F1-F4, and write the report");
   cmd->add_option("--out", options->out, "Output folder (default: results)");
   cmd->add_flag("--force", options->force, kForceHelp);
   cmd->add_option("--scenarios", options->scenarios,

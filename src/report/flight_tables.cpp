@@ -28,7 +28,7 @@ std::string flight_run_table(const ExperimentResult& e) {
     out += fmt::format(
         "| {} | {:.4f} / {:.4f} / {:.4f} | {:.3f} / {:.3f} / {:.3f} | {} | {:.1f} | {:.4g} | {:.3f} / {:.3f} "
         "/ "
-        "{:.3f} | {:.1f} / {:.1f} / {:.1f} |\n",
+        "{:.3f} | {:.3f} / {:.3f} / {:.2f} |\n",
         run.spec->label, m.rmse(0), m.rmse(1), m.rmse(2), f.max_error(0), f.max_error(1), f.max_error(2),
         settle, 100.0 * f.rotor_saturation, m.control_effort, f.oscillation(0), f.oscillation(1),
         f.oscillation(2), 100.0 * f.step_time_p50, 100.0 * f.step_time_p99, 100.0 * f.step_time_max);
