@@ -21,7 +21,7 @@ Output max_error(const Trajectory& trajectory) {
 Input command_oscillation(const Trajectory& trajectory, const InputBounds& bounds, double cutoff_hz) {
   if (!std::isfinite(cutoff_hz) || cutoff_hz <= 0.0)
     throw ParameterError("cutoff_hz", "> 0 and finite", "got " + format_number(cutoff_hz));
-  const std::size_t applied_rows = trajectory.size() > 0 ? trajectory.size() - 1 : 0;
+  const std::size_t applied_rows = trajectory.empty() ? 0 : trajectory.size() - 1;
   if (applied_rows < 2) return Input::Zero();
   const double tau = 1.0 / (2.0 * std::numbers::pi * cutoff_hz);
   const double a = tau / (tau + trajectory.sample_time_s);
@@ -36,7 +36,7 @@ Input command_oscillation(const Trajectory& trajectory, const InputBounds& bound
 }
 
 double rotor_saturation_fraction(const Trajectory& trajectory) {
-  const std::size_t rows = trajectory.flight.size() > 0 ? trajectory.flight.size() - 1 : 0;
+  const std::size_t rows = trajectory.flight.empty() ? 0 : trajectory.flight.size() - 1;
   if (rows == 0) return 0.0;
   std::size_t saturated = 0;
   for (std::size_t k = 0; k < rows; ++k) saturated += trajectory.flight[k].rotor_saturated ? 1 : 0;

@@ -59,8 +59,10 @@ const std::vector<BadInput>& table() {
       // ---- unknown or misspelled keys
       {"misspelled top-level key", kHead + "duraton_s: 2\n",
        "bad.yaml:4:1: duraton_s: unknown key 'duraton_s' (allowed: name, description, sample_time_s, "
-       "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, vehicle, "
-       "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you mean "
+       "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, "
+       "vehicle, "
+       "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you "
+       "mean "
        "'duration_s'?"},
       {"misspelled parameter", kHead + "nominal: {mass: 1}\n",
        "bad.yaml:4:11: nominal.mass: unknown key 'mass' (allowed: mass_kg, arm_length_m, thrust_coefficient, "

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "afmpc/io/scenario_file.hpp"
+#include "scenario_error.hpp"
 
 namespace afmpc::io {
 namespace {
@@ -26,15 +27,6 @@ const std::string kFlight = kMinimal +
                             "  computation_delay: true\n"
                             "turbulence: {intensity_nm: 0.02, bandwidth_hz: 3}\n"
                             "disturbance: {u1: {gust: {amplitude: 0.4, time_s: 0.2, duration_s: 0.3}}}\n";
-
-std::string error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  try {
-    (void)parse_scenario(yaml, "test.yaml", overrides);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(FlightBlocks, WithoutThemAScenarioIsThePapersWorld) {
   const Scenario s = parse_scenario(kMinimal, "test.yaml");

@@ -5,21 +5,13 @@
 #include <string>
 
 #include "afmpc/io/scenario_file.hpp"
+#include "scenario_error.hpp"
 
 namespace afmpc::io {
 namespace {
 
 const std::string kSource = std::string(AFMPC_SOURCE_DIR) + "/scenarios/";
 const std::string kMinimal = "name: t\nduration_s: 10\ncontrollers: [pid]\n";
-
-std::string error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  try {
-    (void)parse_scenario(yaml, "test.yaml", overrides);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(MetricsBlock, DefaultsAreTheE1SettlingRollIn005RadAndNoTransient) {
   const Scenario s = parse_scenario(kMinimal, "test.yaml");

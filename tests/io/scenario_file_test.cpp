@@ -6,20 +6,12 @@
 #include <numbers>
 #include <string>
 
+#include "scenario_error.hpp"
+
 namespace afmpc::io {
 namespace {
 
 const std::string kSource = std::string(AFMPC_SOURCE_DIR) + "/scenarios/";
-
-/// The message of the ConfigError that parsing `yaml` raises ("" when it parses).
-std::string error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  try {
-    (void)parse_scenario(yaml, "test.yaml", overrides);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 const std::string kMinimal =
     "name: t\n"
@@ -100,7 +92,8 @@ TEST(ScenarioFile, UnknownKeyNamesLineAndSuggestion) {
       error_of("name: t\nduration_s: 1\ncontrollers: [pid]\nsample_tme_s: 0.1\n"),
       "test.yaml:4:1: sample_tme_s: unknown key 'sample_tme_s' (allowed: name, description, sample_time_s, "
       "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, vehicle, "
-      "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you mean "
+      "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you "
+      "mean "
       "'sample_time_s'?");
 }
 
