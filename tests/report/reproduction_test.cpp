@@ -1,12 +1,14 @@
 #include "afmpc/report/reproduction.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "afmpc/report/paper_results.hpp"
 
@@ -15,12 +17,31 @@ namespace {
 
 const std::filesystem::path kScenarios = std::filesystem::path(AFMPC_SOURCE_DIR) / "scenarios";
 
+/// Every shipped scenario: the paper's experiments, then the flight suite (scenarios/flight/).
 std::vector<ExperimentResult> all_experiments() {
   static const std::vector<ExperimentResult> experiments = run_experiments({kScenarios, {}, {}});
   return experiments;
 }
 
-TEST(Reproduction, RunsEveryExperimentScenarioWithAllItsControllers) {
+/// The paper's experiments alone: a folder linking the shipped scenarios/*.yaml without their
+/// flight suite (each test is its own process, and the flight suite would triple its time).
+std::vector<ExperimentResult> paper_experiments() {
+  static const std::vector<ExperimentResult> experiments = [] {
+    // One folder per test process: ctest runs these tests in parallel processes.
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("afmpc_reproduction_paper_scenarios." + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    for (const auto& file : scenario_files(kScenarios))
+      std::filesystem::create_symlink(file, dir / file.filename());
+    auto result = run_experiments({dir, {}, {}});
+    std::filesystem::remove_all(dir);
+    return result;
+  }();
+  return experiments;
+}
+
+TEST(Reproduction, RunsEveryShippedScenarioWithAllItsControllers) {
   const auto experiments = all_experiments();
   // The paper's E1-E4 and the E4 Monte Carlo, then the flight suite of scenarios/flight/.
   ASSERT_EQ(experiments.size(), 14u);
@@ -45,10 +66,7 @@ TEST(Reproduction, RunsEveryExperimentScenarioWithAllItsControllers) {
       EXPECT_EQ(r.trajectory.flight.size(), e.scenario.flight.any() ? r.trajectory.size() : 0u) << e.id;
     }
   }
-}
-
-TEST(Reproduction, TheFlightSuiteRunsEveryControllerAtItsRates) {
-  const auto experiments = all_experiments();
+  // The flight suite, after the paper's experiments, in file-name order.
   const char* const ids[] = {"f1_steps",          "f2_tracking", "f2_tracking_1khz",
                              "f2_tracking_500hz", "f3_gusts",    "f3_gusts_1khz",
                              "f3_gusts_500hz",    "f4_mismatch", "f4_mismatch_montecarlo"};
@@ -74,7 +92,7 @@ TEST(Reproduction, TheFlightSuiteRunsEveryControllerAtItsRates) {
 }
 
 TEST(Reproduction, ReportPutsThePapersFiguresBesideOursWithTheRatio) {
-  const auto experiments = all_experiments();
+  const auto experiments = paper_experiments();
   const std::string report = reproduction_report(experiments);
   EXPECT_NE(report.find("\"DO-AFMPC maintains the lowest errors under model mismatch\""), std::string::npos);
   for (const char* heading : {"## E1", "## E2", "## E3", "## E4", "## E4MC"})
@@ -102,7 +120,7 @@ const io::RunRecord& run_of(const ExperimentResult& e, const std::string& label)
 }
 
 TEST(Reproduction, TheReadingOfTheRatiosIsGeneratedFromTheNumbers) {
-  std::vector<ExperimentResult> experiments = all_experiments();
+  std::vector<ExperimentResult> experiments = paper_experiments();
   std::string report = reproduction_report(experiments);
   ASSERT_NE(report.find("## Reading the ratios"), std::string::npos);
   // E2: theta's start-up, with our own whole-run and after-transient figures.
@@ -138,7 +156,7 @@ TEST(Reproduction, TheReadingOfTheRatiosIsGeneratedFromTheNumbers) {
 TEST(Reproduction, WritesReportSummaryCsvAndSaysWhetherPlotsWereDrawn) {
   const auto out = std::filesystem::temp_directory_path() / "afmpc_reproduction_test";
   std::filesystem::remove_all(out);
-  const auto experiments = all_experiments();
+  const auto experiments = paper_experiments();
   write_reproduction({kScenarios, out, {}}, experiments);
   EXPECT_TRUE(std::filesystem::exists(out / "report.md"));
   EXPECT_TRUE(std::filesystem::exists(out / "E2" / "do-afmpc.csv"));
