@@ -62,7 +62,9 @@ class FlightWorld {
     a.achieved = alloc.torque_nm;
     a.thrust_n = alloc.thrust_n;
     a.rotor_command = alloc.omega_cmd;
-    a.rotor_saturated = alloc.saturation.any();
+    const QuadrotorParams& believed = setup_.flight.vehicle->believed;
+    a.rotor_saturated = (alloc.omega_cmd.array() <= believed.omega_min * (1.0 + 1e-9)).any() ||
+                        (alloc.omega_cmd.array() >= believed.omega_max * (1.0 - 1e-9)).any();
     return a;
   }
 

@@ -125,6 +125,35 @@ TEST(FlightLoop, HoverWithNothingToDoStaysAtRest) {
   PidController pid(setup.flight.vehicle->believed, kTs);
   const Trajectory t = run_closed_loop(setup, pid);
   for (const TrajectorySample& s : t.samples) EXPECT_LT(s.x.cwiseAbs().maxCoeff(), 1e-9);
+  for (const FlightSample& f : t.flight) EXPECT_FALSE(f.rotor_saturated);
+}
+
+/// Asks for a constant torque, whatever it measures.
+class ConstantTorque final : public Controller {
+ public:
+  explicit ConstantTorque(const Input& u) : u_(u) {}
+  Command step(const State& /*x*/, const ReferencePreview& /*reference*/) noexcept override {
+    return {u_, {}};
+  }
+  void reset() noexcept override {}
+  [[nodiscard]] std::string_view name() const noexcept override { return "constant"; }
+  [[nodiscard]] int preview_length() const noexcept override { return 1; }
+
+ private:
+  Input u_;
+};
+
+TEST(FlightLoop, ARollDemandBeyondTheAuthoritySaturatesTheRotorsAndIsCut) {
+  ClosedLoopSetup setup = roll_step_setup();
+  setup.true_params.omega_min = 300.0;
+  setup.flight.vehicle = x_vehicle();
+  ConstantTorque c(Input(10.0, 0.0, 0.0));  // the X frame's roll authority at hover is about 2.4 N m
+  const Trajectory t = run_closed_loop(setup, c);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_TRUE(t.flight[k].rotor_saturated) << k;
+    EXPECT_LT(t[k].applied(0), 2.5) << k;
+    EXPECT_GT(t[k].applied(0), 2.0) << k;
+  }
 }
 
 TEST(FlightLoop, NoiseAndTurbulenceAreReproduciblePerSeedAndDifferBetweenSeeds) {
