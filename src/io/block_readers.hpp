@@ -31,7 +31,7 @@ void read_paper_experiment(const Field& root, ScenarioDraft& draft);  // paper_e
 
 void read_plant_params(const Field& root, ScenarioDraft& draft);  // nominal, plant (read_plant_params.cpp)
 void read_signals(const Field& root, ScenarioDraft& draft);       // reference, disturbance (read_signals.cpp)
-void read_flight(const Field& root, ScenarioDraft& draft);       // vehicle, sensors, turbulence (read_flight.cpp)
+void read_flight(const Field& root, ScenarioDraft& draft);  // vehicle, sensors, turbulence (read_flight.cpp)
 void read_monte_carlo(const Field& root, ScenarioDraft& draft);  // monte_carlo (read_monte_carlo.cpp)
 void read_metrics(const Field& root, ScenarioDraft& draft);      // metrics (read_metrics.cpp)
 void read_px4_block(const Field& root, ScenarioDraft& draft);    // px4 (read_controllers.cpp)
