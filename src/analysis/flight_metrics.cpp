@@ -43,8 +43,8 @@ double rotor_saturation_fraction(const Trajectory& trajectory) {
   return static_cast<double>(saturated) / static_cast<double>(rows);
 }
 
-FlightMetrics flight_metrics(const Trajectory& trajectory, const InputBounds& bounds) {
-  const TimingStats step_time = step_time_stats(trajectory);
+FlightMetrics flight_metrics(const Trajectory& trajectory, const InputBounds& bounds,
+                             const TimingStats& step_time) {
   FlightMetrics m;
   m.max_error = max_error(trajectory);
   m.oscillation = command_oscillation(trajectory, bounds, kOscillationCutoffHz);

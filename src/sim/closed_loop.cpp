@@ -1,7 +1,6 @@
 #include "afmpc/sim/closed_loop.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -10,6 +9,7 @@
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/sim/flight_loop.hpp"
 #include "afmpc/sim/plant.hpp"
+#include "loop_parts.hpp"
 
 namespace afmpc {
 namespace {
@@ -93,34 +93,22 @@ Trajectory run_closed_loop(const ClosedLoopSetup& setup, Controller& controller)
   const double ts = setup.sample_time_s;
   const Plant plant(setup.true_params, PlantConfig{setup.integration_step_s}, setup.disturbance);
 
-  Trajectory trajectory;
-  trajectory.controller_name = std::string(controller.name());
-  trajectory.sample_time_s = ts;
-  trajectory.samples.resize(static_cast<std::size_t>(n) + 1);
-
-  std::vector<Output> preview(static_cast<std::size_t>(std::max(1, controller.preview_length())));
-  const ReferencePreview preview_view{std::span<const Output>(preview)};
+  Trajectory trajectory = detail::sized_trajectory(controller, ts, n);
+  detail::PreviewBuffer preview(controller, setup.reference, ts);
 
   controller.reset();
   State x = setup.initial_state;
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * ts;
-    for (std::size_t j = 0; j < preview.size(); ++j) {
-      preview[j] = setup.reference.evaluate(t + static_cast<double>(j) * ts);
-    }
-    const auto start = std::chrono::steady_clock::now();
-    const Command command = controller.step(x, preview_view);
-    const auto stop = std::chrono::steady_clock::now();
-
     TrajectorySample& row = trajectory.samples[static_cast<std::size_t>(k)];
+    const Command command = detail::timed_step(controller, x, preview.at(t), row.step_wall_time_s);
     row.t_s = t;
     row.x = x;
-    row.reference = preview.front();
+    row.reference = preview.current();
     row.command = command.torque;
     row.applied = plant.applied(command.torque);
     row.disturbance = plant.disturbance(t);
     row.diagnostics = command.diagnostics;
-    row.step_wall_time_s = std::chrono::duration<double>(stop - start).count();
 
     if (k < n) x = plant.advance(x, row.applied, t, ts);
   }

@@ -1,7 +1,6 @@
 #include "afmpc/sim/flight_loop.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include "afmpc/sim/plant.hpp"
 #include "afmpc/sim/sensor_model.hpp"
 #include "afmpc/sim/turbulence.hpp"
+#include "loop_parts.hpp"
 
 namespace afmpc {
 namespace {
@@ -107,38 +107,27 @@ Trajectory run_flight_loop(const ClosedLoopSetup& setup, Controller& controller)
   const double ts = setup.sample_time_s;
   FlightWorld world(setup);
 
-  Trajectory trajectory;
-  trajectory.controller_name = std::string(controller.name());
-  trajectory.sample_time_s = ts;
-  trajectory.samples.resize(static_cast<std::size_t>(n) + 1);
+  Trajectory trajectory = detail::sized_trajectory(controller, ts, n);
   trajectory.flight.resize(static_cast<std::size_t>(n) + 1);
-
-  std::vector<Output> preview(static_cast<std::size_t>(std::max(1, controller.preview_length())));
-  const ReferencePreview preview_view{std::span<const Output>(preview)};
+  detail::PreviewBuffer preview(controller, setup.reference, ts);
 
   controller.reset();
   FlightState state = world.initial_state();
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * ts;
-    for (std::size_t j = 0; j < preview.size(); ++j) {
-      preview[j] = setup.reference.evaluate(t + static_cast<double>(j) * ts);
-    }
+    TrajectorySample& row = trajectory.samples[static_cast<std::size_t>(k)];
     const State measured = world.measure(state.x);
-    const auto start = std::chrono::steady_clock::now();
-    const Command command = controller.step(measured, preview_view);
-    const auto stop = std::chrono::steady_clock::now();
+    const Command command = detail::timed_step(controller, measured, preview.at(t), row.step_wall_time_s);
     const Actuation actuation = world.actuate(command.torque, t);
     controller.observe_applied(actuation.achieved);
 
-    TrajectorySample& row = trajectory.samples[static_cast<std::size_t>(k)];
     row.t_s = t;
     row.x = state.x;
-    row.reference = preview.front();
+    row.reference = preview.current();
     row.command = command.torque;
     row.applied = actuation.achieved;
     row.disturbance = world.disturbance(t);
     row.diagnostics = command.diagnostics;
-    row.step_wall_time_s = std::chrono::duration<double>(stop - start).count();
     trajectory.flight[static_cast<std::size_t>(k)] = FlightSample{
         measured,          actuation.achieved,        actuation.thrust_n,       actuation.rotor_command,
         state.rotor_speed, world.rotor_torque(state), actuation.rotor_saturated};

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "afmpc/model/control_allocation.hpp"
 #include "afmpc/model/format_number.hpp"
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/sim/plant.hpp"
@@ -20,9 +21,9 @@ void check_vehicle(const Scenario& s, const VehicleSetup& v) {
   }
   if (v.thrust_n.terms.empty()) return;  // hover, m g: inside the range whenever the rotors can hover
   ranges::check_terms("vehicle.thrust_n", v.thrust_n, 0.5 / s.sample_time_s);
-  const QuadrotorParams& p = s.nominal;
-  const double lowest = 4.0 * p.thrust_coefficient * p.omega_min * p.omega_min;
-  const double highest = 4.0 * p.thrust_coefficient * p.omega_max * p.omega_max;
+  const ControlAllocator allocator(s.nominal, v.allocation);  // nominal is valid: checked before
+  const double lowest = allocator.min_thrust_n();
+  const double highest = allocator.max_thrust_n();
   const long n = integer_multiple(s.duration_s, s.sample_time_s);
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * s.sample_time_s;

@@ -37,7 +37,11 @@ struct FlightMetrics {
   double step_time_max = 0.0;         ///< longest step() wall time / ts
 };
 
-/// All of the above (the step times from step_time_stats of metrics.hpp).
-FlightMetrics flight_metrics(const Trajectory& trajectory, const InputBounds& bounds);
+struct TimingStats;  // analysis/metrics.hpp
+
+/// All of the above; `step_time` is the run's step_time_stats (metrics.hpp), computed once by
+/// compute_metrics.
+FlightMetrics flight_metrics(const Trajectory& trajectory, const InputBounds& bounds,
+                             const TimingStats& step_time);
 
 }  // namespace afmpc
