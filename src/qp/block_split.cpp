@@ -8,6 +8,7 @@
 #include "block_kernel.hpp"
 #include "constraints.hpp"
 #include "dense_kernels.hpp"
+#include "factorization.hpp"
 
 namespace afmpc::qp::detail {
 
@@ -110,6 +111,27 @@ void BlockSplit::assemble_factors(FactorStore& factors, int n) noexcept {
     factor_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(nb);
   }
   factors.blocks = 1;
+}
+
+void BlockSplit::unconstrained_minimiser(const FactorStore& factors, const double* f,
+                                         double* x0) const noexcept {
+  std::size_t factor_offset = 0;
+  double fb[kMaxVariables];
+  double scratch[kMaxVariables];
+  double xb[kMaxVariables];
+  for (int b = 0; b < factors.blocks; ++b) {
+    const auto [nb, mb, vars, rows] = extent(b);
+    const double* j0 = block_j0_.data() + factor_offset;
+    for (int k = 0; k < nb; ++k) fb[k] = f[vars[k]];
+    if (nb == 3) {
+      InverseFactors<3>{.j0 = j0, .linv = nullptr, .bound_norm2 = nullptr, .n = 3}.minimiser(fb, scratch, xb);
+    } else {
+      InverseFactors<0>{.j0 = j0, .linv = nullptr, .bound_norm2 = nullptr, .n = nb}.minimiser(fb, scratch,
+                                                                                              xb);
+    }
+    for (int k = 0; k < nb; ++k) x0[vars[k]] = xb[k];
+    factor_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(nb);
+  }
 }
 
 bool BlockSplit::h_connects_all(const double* h, int n, bool& h_same) noexcept {

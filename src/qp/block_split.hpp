@@ -43,6 +43,8 @@ class BlockSplit {
                FactorStore& factors) noexcept;
   // Puts the kept blocks' factors in place in `factors` (the whole H, unchanged since).
   void assemble_factors(FactorStore& factors, int n) noexcept;
+  // x0 = -H^-1 f from the kept blocks' factors (the whole H, unchanged since), block by block.
+  void unconstrained_minimiser(const FactorStore& factors, const double* f, double* x0) const noexcept;
 
  private:
   // Block `block` of the layout: its numbers of variables and rows and their indices.

@@ -204,6 +204,13 @@ struct InverseFactors {
       for (int j = 0; j < n; ++j) out[j] = dot<0>(j0 + j * n, f, j + 1);
     }
   }
+
+  // x0 = -H^-1 f = -L^-T (L^-1 f), the unconstrained minimiser; `scratch` holds L^-1 f (n).
+  void minimiser(const Scalar* f, Scalar* scratch, Scalar* x0) const noexcept {
+    times_inverse_l(f, scratch);
+    to_x_space(scratch, x0);
+    for (int i = 0; i < n; ++i) x0[i] = -x0[i];
+  }
 };
 
 }  // namespace afmpc::qp::detail

@@ -29,6 +29,16 @@ const char* to_string(Status status) noexcept {
   return "unknown";
 }
 
+detail::WarmStartVerdict Solver::State::judge_warm_start(const Problem& problem) noexcept {
+  double* x0 = start_point.data();
+  if (factors.blocks > 1) {
+    split.unconstrained_minimiser(factors, problem.gradient.data(), x0);
+  } else {
+    detail::unconstrained_minimiser(factors.view(), problem.num_variables(), problem.gradient.data(), x0);
+  }
+  return detail::judge_warm_set(problem, warm, x0);
+}
+
 Solver::State::State(int max_n, int max_m) {
   const auto n = static_cast<std::size_t>(max_n);
   row_cache.size(max_n, max_m);
@@ -40,6 +50,7 @@ Solver::State::State(int max_n, int max_m) {
   split.size(max_n, max_m);
   identity.resize(std::max(n, static_cast<std::size_t>(max_m)) + 1);
   for (std::size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<int>(i);
+  start_point.assign(n, 0.0);
 }
 
 namespace {
@@ -135,6 +146,7 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
     result_.primal_feasible = false;
     result_.active_set_size = 0;
     result_.blocks = 1;
+    result_.warm_start_declined = false;
     s.warm.final_size = -1;
     return Status::invalid_problem;
   }
@@ -147,12 +159,18 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
     warm.start_size = warm.final_size;
   }
   detail::KernelContext ctx{settings_, result_, warm, s.row_cache, s.heap};
-  // Split only when H is factorised anyway: that is where the split pays (three 3 x 3
-  // factorisations instead of one 9 x 9, and active-set steps of length 3). A warm solve that
-  // reuses the factorisation has little active-set work left, and the fixed cost of each block's
-  // solve would outweigh it.
   const bool factorise = hessian == Hessian::changed || s.factors.n != n;
-  if (settings_.decompose && factorise) {
+  result_.warm_start_declined = false;
+  if (warm.start_size > 0 && !factorise) {
+    const detail::WarmStartVerdict verdict = s.judge_warm_start(problem);
+    result_.warm_start_declined = verdict == detail::WarmStartVerdict::poor;
+    if (verdict != detail::WarmStartVerdict::keep) warm.start_size = 0;
+  }
+  // Split only when H is factorised anyway, or when a declined warm start makes this a cold
+  // solve: that is where the split pays (three 3 x 3 factorisations instead of one 9 x 9, and
+  // active-set steps of length 3). A warm solve that reuses the factorisation has little
+  // active-set work left, and the fixed cost of each block's solve would outweigh it.
+  if (settings_.decompose && (factorise || result_.warm_start_declined)) {
     const int blocks = s.split.find_blocks(problem);
     if (blocks > 1 && s.split.split_pays(n, m, blocks)) {
       Status status = s.split.solve(problem, blocks, iteration_cap(settings_, n, m), ctx, s.factors);

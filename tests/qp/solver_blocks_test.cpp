@@ -33,7 +33,11 @@ Settings with_decompose(bool decompose, int max_iterations = 0) {
 
 /// Blocks of a solve (Settings::decompose): one that factorises H is split into its components;
 /// one that reuses a kept factorisation (Hessian::unchanged after a good solve) is solved whole.
-int expected_blocks(Hessian h, int components) { return h == Hessian::changed ? components : 1; }
+// A solve that factorises H splits; one that reuses the factors does not, unless it declined a
+// poor warm start and so is a cold solve.
+int expected_blocks(Hessian h, int components, const Result& r) {
+  return h == Hessian::changed || r.warm_start_declined ? components : 1;
+}
 
 double inf_norm(const Eigen::VectorXd& v) { return v.size() > 0 ? v.cwiseAbs().maxCoeff() : 0.0; }
 
@@ -593,7 +597,7 @@ TEST(QpSolverBlocks, HoverMpcShapeSplitsIntoItsThreeAxes) {
             std::pair{Start::warm, Hessian::unchanged}}) {
         ASSERT_EQ(off.solve(p), Status::optimal) << "nc " << nc << " rep " << rep;
         ASSERT_EQ(s.solve(p, start, h), Status::optimal) << "nc " << nc << " rep " << rep;
-        EXPECT_EQ(s.result().blocks, expected_blocks(h, 3)) << "nc " << nc << " rep " << rep;
+        EXPECT_EQ(s.result().blocks, expected_blocks(h, 3, s.result())) << "nc " << nc << " rep " << rep;
         // (rows 0..2 have the normals of bounds 0..2: the multipliers need not be unique)
         ASSERT_TRUE(same_solution(p, s.result(), off.result(), 1e-9, kInfinity))
             << "nc " << nc << " rep " << rep;
@@ -935,8 +939,8 @@ TEST(QpSolverBlocks, WarmStartAcrossDecomposedSolvesMatchesColdInFewerIterations
           << "seq " << seq << " step " << step;
       EXPECT_EQ(cold.result().blocks, blocks);
       EXPECT_EQ(warm.result().blocks, blocks);
-      EXPECT_EQ(warm_kept.result().blocks,
-                expected_blocks(step == 0 ? Hessian::changed : Hessian::unchanged, blocks));
+      EXPECT_EQ(warm_kept.result().blocks, expected_blocks(step == 0 ? Hessian::changed : Hessian::unchanged,
+                                                           blocks, warm_kept.result()));
       for (const Solver* w : {&warm, &warm_kept}) {
         ASSERT_TRUE(same_solution(p, w->result(), cold.result(), 1e-9, 1e-8))
             << "seq " << seq << " step " << step;
@@ -1099,9 +1103,10 @@ TEST(QpSolverBlocks, HessianUnchangedAndWarmStartSurviveCouplingChanges) {
       const int components = split_blocks(p);
       EXPECT_EQ(fresh.result().blocks, components) << where;
       EXPECT_EQ(warm_changed.result().blocks, components) << where;
-      EXPECT_EQ(s.result().blocks, expected_blocks(h, components)) << where;
-      EXPECT_EQ(cold_unchanged.result().blocks, expected_blocks(h, components)) << where;
-      EXPECT_EQ(mixed.result().blocks, expected_blocks(hm, components)) << where;
+      EXPECT_EQ(s.result().blocks, expected_blocks(h, components, s.result())) << where;
+      EXPECT_EQ(cold_unchanged.result().blocks, expected_blocks(h, components, cold_unchanged.result()))
+          << where;
+      EXPECT_EQ(mixed.result().blocks, expected_blocks(hm, components, mixed.result())) << where;
       for (const Solver* t : {&s, &cold_unchanged, &warm_changed, &mixed}) {
         ASSERT_TRUE(same_solution(p, t->result(), fresh.result(), 1e-9, 1e-8)) << where;
         ASSERT_LT(kkt_residuals(p, t->result()).worst(), kKktTolerance) << where;

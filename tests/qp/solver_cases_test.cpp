@@ -418,41 +418,6 @@ TEST(QpSolver, SolveAllocatesNothing) {
   (void)sc;
 }
 
-std::vector<std::filesystem::path> instance_files() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(AFMPC_SOURCE_DIR) / "tests" /
-                                                           "data" / "qp")) {
-    if (e.path().extension() == ".qps") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-TEST(QpSolverInstances, EveryInstanceFileSolvesOptimalColdAndWarm) {
-  const auto files = instance_files();
-  ASSERT_GE(files.size(), 5u);
-  for (const auto& file : files) {
-    const auto problems = io::read_qp_file(file);
-    ASSERT_FALSE(problems.empty());
-    Solver cold(problems[0].num_variables(), problems[0].num_constraints());
-    Solver warm(problems[0].num_variables(), problems[0].num_constraints());
-    double worst = 0.0;
-    for (std::size_t k = 0; k < problems.size(); ++k) {
-      const auto& p = problems[k];
-      ASSERT_EQ(cold.solve(p), Status::optimal) << file << " #" << k + 1;
-      const bool same_h = k > 0 && p.hessian == problems[k - 1].hessian;
-      ASSERT_EQ(warm.solve(p, Start::warm, same_h ? Hessian::unchanged : Hessian::changed), Status::optimal)
-          << file << " #" << k + 1;
-      const double kc = kkt_residuals(p, cold.result()).worst();
-      const double kw = kkt_residuals(p, warm.result()).worst();
-      ASSERT_LT(kc, kKktTolerance) << file << " #" << k + 1;
-      ASSERT_LT(kw, kKktTolerance) << file << " #" << k + 1;
-      worst = std::max({worst, kc, kw});
-    }
-    std::printf("%s: %zu QPs, worst KKT %.3g\n", file.filename().c_str(), problems.size(), worst);
-  }
-}
-
 // Rows with at most two non-zeros take the sparse (index, value) path; one extra dense row
 // that can never be violated (both sides infinite) sends the same problem down the dense path.
 // The iterates must be the same bit for bit: the sparse products are the dense sums without

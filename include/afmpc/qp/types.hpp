@@ -79,6 +79,10 @@ struct Result {
   /// prefix (re-adding the previous active set) is counted in warm_start_constraints instead.
   int iterations = 0;
   int warm_start_constraints = 0;  ///< constraints kept from the previous active set
+  /// A warm start that reuses the factorisation (Start::warm, Hessian::unchanged) was found a
+  /// poor start and the QP was solved cold: the new unconstrained minimiser -H^-1 f meets an
+  /// inequality of the previous final active set (docs/qp-solver.md, "Warm start").
+  bool warm_start_declined = false;
   /// Independent blocks the QP was solved as (Settings::decompose); 1 when not split.
   int blocks = 1;
   VariableVector x;                         ///< primal solution (or last iterate), n

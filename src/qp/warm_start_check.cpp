@@ -1,0 +1,59 @@
+// The poor-start test of a warm start: warm_start_check.hpp.
+#include "warm_start_check.hpp"
+
+#include "factorization.hpp"
+
+namespace afmpc::qp::detail {
+
+void unconstrained_minimiser(const FactorView& factors, int n, const Scalar* f, Scalar* x0) noexcept {
+  Scalar lf[kMaxVariables];
+  if (n == 9) {
+    const InverseFactors<9> inverse{
+        .j0 = factors.j0, .linv = factors.linv, .bound_norm2 = factors.bound_norm2, .n = 9};
+    inverse.minimiser(f, lf, x0);
+  } else {
+    const InverseFactors<0> inverse{
+        .j0 = factors.j0, .linv = factors.linv, .bound_norm2 = factors.bound_norm2, .n = n};
+    inverse.minimiser(f, lf, x0);
+  }
+}
+
+namespace {
+
+// Whether x0 violates constraint c on `lower` (or the upper) side: strictly, so a NaN or an
+// infinite side reads as met.
+bool violated(const Problem& problem, int c, bool lower, const Scalar* x0) noexcept {
+  const int n = problem.num_variables();
+  if (c < n) return lower ? x0[c] < problem.variable_lower[c] : x0[c] > problem.variable_upper[c];
+  const int j = c - n;
+  const int m = problem.num_constraints();
+  const Scalar* a = problem.constraint_matrix.data();
+  Scalar value = 0.0;
+  for (int k = 0; k < n; ++k) value += a[j + k * m] * x0[k];
+  return lower ? value < problem.constraint_lower[j] : value > problem.constraint_upper[j];
+}
+
+bool is_equality(const Problem& problem, int c) noexcept {
+  const int n = problem.num_variables();
+  return c < n ? problem.variable_lower[c] == problem.variable_upper[c]
+               : problem.constraint_lower[c - n] == problem.constraint_upper[c - n];
+}
+
+}  // namespace
+
+WarmStartVerdict judge_warm_set(const Problem& problem, const WarmStartMemory& warm,
+                                const Scalar* x0) noexcept {
+  bool all_violated = true;
+  for (int i = 0; i < warm.start_size && all_violated; ++i) {
+    const int c = warm.start_constraint[i];
+    all_violated = is_equality(problem, c) || violated(problem, c, warm.start_side[i] > 0, x0);
+  }
+  if (all_violated) return WarmStartVerdict::keep;
+  const int n = problem.num_variables();
+  for (int c = 0; c < n + problem.num_constraints(); ++c) {
+    if (violated(problem, c, true, x0) || violated(problem, c, false, x0)) return WarmStartVerdict::poor;
+  }
+  return WarmStartVerdict::nothing_to_add;
+}
+
+}  // namespace afmpc::qp::detail

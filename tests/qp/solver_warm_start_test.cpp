@@ -1,0 +1,108 @@
+// The poor-start test of a warm start (Result::warm_start_declined): when it declines, and that a
+// warm solve, declined or not, reaches the cold solve's KKT point.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "afmpc/io/qp_format.hpp"
+#include "afmpc/qp/solver.hpp"
+#include "instance_files.hpp"
+
+namespace afmpc::qp {
+namespace {
+
+constexpr double kKktTolerance = 1e-9;
+// Two KKT points of a strictly convex QP are the same x; 1e-9 relative to |x| leaves room for
+// the rounding of two different active-set paths.
+constexpr double kAgreement = 1e-9;
+
+// min 1/2 x^2 + f x subject to lb <= x <= 1.
+Problem one_variable(double f, double lb) {
+  Problem p = Problem::sized(1, 0);
+  p.hessian(0, 0) = 1.0;
+  p.gradient[0] = f;
+  p.variable_lower[0] = lb;
+  p.variable_upper[0] = 1.0;
+  return p;
+}
+
+TEST(QpWarmStart, KeepsASetTheNewMinimiserViolatesAndDeclinesOneItMeets) {
+  // GIVEN the optimum x = 1 on the upper bound (x0 = 2).
+  Solver s(1, 0);
+  ASSERT_EQ(s.solve(one_variable(-2.0, -1.0)), Status::optimal);
+  // WHEN x0 = 3 violates the bound again THEN the set is kept.
+  ASSERT_EQ(s.solve(one_variable(-3.0, -1.0), Start::warm, Hessian::unchanged), Status::optimal);
+  EXPECT_FALSE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start_constraints, 1);
+  EXPECT_DOUBLE_EQ(s.result().x[0], 1.0);
+  // WHEN x0 = -3 meets the upper bound and violates the lower THEN the solve starts cold.
+  ASSERT_EQ(s.solve(one_variable(3.0, -1.0), Start::warm, Hessian::unchanged), Status::optimal);
+  EXPECT_TRUE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start_constraints, 0);
+  EXPECT_DOUBLE_EQ(s.result().x[0], -1.0);
+}
+
+TEST(QpWarmStart, AFeasibleMinimiserIsTheAnswerWithoutADecline) {
+  Solver s(1, 0);
+  ASSERT_EQ(s.solve(one_variable(-2.0, -10.0)), Status::optimal);
+  // x0 = -3 meets the kept upper bound and every other side: nothing to add, no cold solve.
+  ASSERT_EQ(s.solve(one_variable(3.0, -10.0), Start::warm, Hessian::unchanged), Status::optimal);
+  EXPECT_FALSE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start_constraints, 0);
+  EXPECT_EQ(s.result().iterations, 0);
+  EXPECT_DOUBLE_EQ(s.result().x[0], -3.0);
+}
+
+// GIVEN each instance file solved in order, cold and warm (Hessian::unchanged where H repeats, as
+// `afmpc qp bench --warm`) THEN both satisfy the KKT certificate and agree; the random-state
+// files' previous sets are poor starts (declined), the closed-loop files' never are.
+TEST(QpWarmStart, WarmAgreesWithColdOnEveryInstanceFileAndDeclinesOnlyPoorStarts) {
+  const auto files = test::instance_files();
+  ASSERT_GE(files.size(), 5u);
+  for (const auto& file : files) {
+    const auto problems = io::read_qp_file(file);
+    ASSERT_FALSE(problems.empty());
+    Solver cold(problems[0].num_variables(), problems[0].num_constraints());
+    Solver warm(problems[0].num_variables(), problems[0].num_constraints());
+    int with_set = 0;  // warm solves after a non-empty final active set
+    int declined = 0;
+    double worst_gap = 0.0;
+    double worst_kkt = 0.0;
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      const auto& p = problems[k];
+      const std::string where = file.filename().string() + " #" + std::to_string(k + 1);
+      with_set += warm.result().active_set_size > 0 && k > 0;
+      ASSERT_EQ(cold.solve(p), Status::optimal) << where;
+      const bool same_h = k > 0 && p.hessian == problems[k - 1].hessian;
+      ASSERT_EQ(warm.solve(p, Start::warm, same_h ? Hessian::unchanged : Hessian::changed), Status::optimal)
+          << where;
+      declined += warm.result().warm_start_declined;
+      const double kkt_cold = kkt_residuals(p, cold.result()).worst();
+      const double kkt_warm = kkt_residuals(p, warm.result()).worst();
+      ASSERT_LT(kkt_cold, kKktTolerance) << where;
+      ASSERT_LT(kkt_warm, kKktTolerance) << where;
+      worst_kkt = std::max({worst_kkt, kkt_cold, kkt_warm});
+      const auto& xc = cold.result().x;
+      const double gap =
+          (warm.result().x - xc).lpNorm<Eigen::Infinity>() / (1.0 + xc.lpNorm<Eigen::Infinity>());
+      ASSERT_LT(gap, kAgreement) << where;
+      worst_gap = std::max(worst_gap, gap);
+    }
+    std::printf(
+        "%s: %zu QPs, worst KKT %.3g; %d warm solves after a non-empty set, %d declined, "
+        "worst warm-cold gap %.3g\n",
+        file.filename().c_str(), problems.size(), worst_kkt, with_set, declined, worst_gap);
+    if (file.filename().string().starts_with("rand_")) {
+      EXPECT_GE(declined, 9 * with_set / 10) << file;
+    } else {
+      EXPECT_EQ(declined, 0) << file;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace afmpc::qp
