@@ -29,7 +29,7 @@ const char* to_string(Status status) noexcept {
   return "unknown";
 }
 
-detail::WarmStartVerdict Solver::State::judge_warm_start(const Problem& problem) noexcept {
+detail::WarmStartJudgement Solver::State::judge_warm_start(const Problem& problem) noexcept {
   double* x0 = start_point.data();
   if (factors.blocks > 1) {
     split.unconstrained_minimiser(factors, problem.gradient.data(), x0);
@@ -147,6 +147,7 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
     result_.active_set_size = 0;
     result_.blocks = 1;
     result_.warm_start_declined = false;
+    result_.warm_start_met = 0;
     s.warm.final_size = -1;
     return Status::invalid_problem;
   }
@@ -161,10 +162,11 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
   detail::KernelContext ctx{settings_, result_, warm, s.row_cache, s.heap};
   const bool factorise = hessian == Hessian::changed || s.factors.n != n;
   result_.warm_start_declined = false;
+  result_.warm_start_met = 0;
   if (warm.start_size > 0 && !factorise) {
-    const detail::WarmStartVerdict verdict = s.judge_warm_start(problem);
-    result_.warm_start_declined = verdict == detail::WarmStartVerdict::poor;
-    if (verdict != detail::WarmStartVerdict::keep) warm.start_size = 0;
+    const detail::WarmStartJudgement judgement = s.judge_warm_start(problem);
+    result_.warm_start_declined = judgement.verdict == detail::WarmStartVerdict::poor;
+    result_.warm_start_met = judgement.met;
   }
   // Split only when H is factorised anyway, or when a declined warm start makes this a cold
   // solve: that is where the split pays (three 3 x 3 factorisations instead of one 9 x 9, and

@@ -25,7 +25,7 @@ struct Solver::State {
 
   // The poor-start test of a warm start from warm.start_* on the kept factors
   // (warm_start_check.hpp).
-  detail::WarmStartVerdict judge_warm_start(const Problem& problem) noexcept;
+  detail::WarmStartJudgement judge_warm_start(const Problem& problem) noexcept;
 };
 
 }  // namespace afmpc::qp

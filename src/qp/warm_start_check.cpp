@@ -39,21 +39,30 @@ bool is_equality(const Problem& problem, int c) noexcept {
                : problem.constraint_lower[c - n] == problem.constraint_upper[c - n];
 }
 
-}  // namespace
-
-WarmStartVerdict judge_warm_set(const Problem& problem, const WarmStartMemory& warm,
-                                const Scalar* x0) noexcept {
-  bool all_violated = true;
-  for (int i = 0; i < warm.start_size && all_violated; ++i) {
-    const int c = warm.start_constraint[i];
-    all_violated = is_equality(problem, c) || violated(problem, c, warm.start_side[i] > 0, x0);
-  }
-  if (all_violated) return WarmStartVerdict::keep;
+bool feasible(const Problem& problem, const Scalar* x0) noexcept {
   const int n = problem.num_variables();
   for (int c = 0; c < n + problem.num_constraints(); ++c) {
-    if (violated(problem, c, true, x0) || violated(problem, c, false, x0)) return WarmStartVerdict::poor;
+    if (violated(problem, c, true, x0) || violated(problem, c, false, x0)) return false;
   }
-  return WarmStartVerdict::nothing_to_add;
+  return true;
+}
+
+}  // namespace
+
+WarmStartJudgement judge_warm_set(const Problem& problem, WarmStartMemory& warm, const Scalar* x0) noexcept {
+  int inequalities = 0;
+  int met = 0;
+  for (int i = 0; i < warm.start_size; ++i) {
+    const int c = warm.start_constraint[i];
+    if (is_equality(problem, c)) continue;
+    ++inequalities;
+    met += static_cast<int>(!violated(problem, c, warm.start_side[i] > 0, x0));
+  }
+  WarmStartJudgement out{.verdict = WarmStartVerdict::keep, .met = met};
+  if (met == 0 || 2 * met < inequalities) return out;
+  warm.start_size = 0;
+  out.verdict = feasible(problem, x0) ? WarmStartVerdict::nothing_to_add : WarmStartVerdict::poor;
+  return out;
 }
 
 }  // namespace afmpc::qp::detail

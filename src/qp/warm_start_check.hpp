@@ -6,11 +6,15 @@
 // It pays only when S is (nearly) the new optimal set. A constraint of the new optimal set is,
 // but for coupling, violated at the new unconstrained minimiser x0 = -H^-1 f (a constraint met
 // by x0 and still active at the optimum needs another active constraint to push x there); a
-// constraint of S that x0 meets is one the start will most likely have to drop again. So S is a
-// good start when x0 violates every inequality of it. Otherwise the solve starts from an empty
-// set: with the kept factors when x0 is feasible (then x0 is the answer, and one scan proves it),
-// else as a cold solve (split into blocks when that pays), which then costs what a cold solve
-// costs plus this test (x0 from the kept factors, and |S| products with the normals).
+// constraint of S that x0 meets is one the start may have to drop again. With coupled
+// constraints, though, many stay active although x0 meets them (on drifting sequences of
+// block QPs about a quarter of a 13-constraint set), and re-adding them is still far cheaper than
+// finding them again. So S is kept unless x0 meets at least half of its inequalities; trimming
+// the met ones off S was measured worse than both (docs/qp-solver.md, "Warm start"). A declined
+// set starts the solve from an empty set: with the kept factors when x0 is feasible (then x0 is
+// the answer, and one scan proves it), else as a cold solve (split into blocks when that pays),
+// which then costs what a cold solve costs plus this test (x0 from the kept factors, and |S|
+// products with the normals).
 #include <cstdint>
 
 #include "afmpc/qp/problem.hpp"
@@ -23,14 +27,18 @@ void unconstrained_minimiser(const FactorView& factors, int n, const Scalar* f, 
 
 // What the test makes of the warm-start set warm.start_* at x0.
 enum class WarmStartVerdict : std::uint8_t {
-  keep,            // x0 violates every inequality of the set: start from it
-  nothing_to_add,  // x0 meets one of them but is feasible: it is the answer, from an empty set
-  poor,            // x0 meets one of them and is infeasible: solve cold
+  keep,            // x0 meets fewer than half the set's inequalities: start from the whole set
+  nothing_to_add,  // x0 meets at least half of them but is feasible: it is the answer, from an empty set
+  poor,            // x0 meets at least half of them and is infeasible: solve cold
 };
 
-// The verdict on the warm-start set at x0 (equalities are added in any case and are not tested;
-// an infinite side is always met).
-WarmStartVerdict judge_warm_set(const Problem& problem, const WarmStartMemory& warm,
-                                const Scalar* x0) noexcept;
+struct WarmStartJudgement {
+  WarmStartVerdict verdict;
+  int met;  // inequalities of the set that x0 meets
+};
+
+// The verdict on the warm-start set at x0; warm.start_size is set to 0 unless the set is kept
+// (equalities are added in any case and are not counted; an infinite side is always met).
+WarmStartJudgement judge_warm_set(const Problem& problem, WarmStartMemory& warm, const Scalar* x0) noexcept;
 
 }  // namespace afmpc::qp::detail

@@ -922,6 +922,7 @@ TEST(QpSolverBlocks, WarmStartAcrossDecomposedSolvesMatchesColdInFewerIterations
   long kept = 0;
   int solves = 0;
   int split_kept = 0;
+  long dropped = 0;
   for (int seq = 0; seq < 120; ++seq) {
     Rng rng(test::trial_seed(kSeed + 4, static_cast<std::uint64_t>(seq)));
     BlockQp qp = random_block_qp(rng, 5);
@@ -953,17 +954,22 @@ TEST(QpSolverBlocks, WarmStartAcrossDecomposedSolvesMatchesColdInFewerIterations
         warm_kept_iterations += warm_kept.result().iterations;
         kept += warm.result().warm_start_constraints;
         split_kept += warm_kept.result().blocks > 1;
+        dropped += warm_kept.result().warm_start_met;
         ++solves;
       }
     }
   }
   std::printf(
       "mean iterations over %d drifting block QPs: cold %.2f, warm %.2f (%.2f kept), warm with H "
-      "unchanged %.2f (split in %d)\n",
+      "unchanged %.2f (split in %d, %.2f met at x0)\n",
       solves, static_cast<double>(cold_iterations) / solves, static_cast<double>(warm_iterations) / solves,
-      static_cast<double>(kept) / solves, static_cast<double>(warm_kept_iterations) / solves, split_kept);
+      static_cast<double>(kept) / solves, static_cast<double>(warm_kept_iterations) / solves, split_kept,
+      static_cast<double>(dropped) / solves);
   EXPECT_LT(warm_iterations, cold_iterations);
   EXPECT_LT(warm_kept_iterations, cold_iterations);
+  // The poor-start test (Hessian::unchanged) keeps these coupled sets: no more than a quarter
+  // more iterations than the warm start that factorises.
+  EXPECT_LT(4 * warm_kept_iterations, 5 * warm_iterations);
   EXPECT_GT(kept, 0);
 }
 

@@ -46,6 +46,41 @@ TEST(QpWarmStart, KeepsASetTheNewMinimiserViolatesAndDeclinesOneItMeets) {
   EXPECT_DOUBLE_EQ(s.result().x[0], -1.0);
 }
 
+// min 1/2 |x|^2 + f'x subject to -10 <= x <= 1 (three variables).
+Problem three_variables(double f0, double f1, double f2) {
+  Problem p = Problem::sized(3, 0);
+  p.hessian.setIdentity();
+  p.gradient << f0, f1, f2;
+  p.variable_lower.setConstant(-10.0);
+  p.variable_upper.setConstant(1.0);
+  return p;
+}
+
+TEST(QpWarmStart, KeepsASetOfWhichTheNewMinimiserMeetsFewerThanHalf) {
+  // GIVEN the optimum x = (1, 1, 1) on three upper bounds (x0 = (2, 2, 2)).
+  Solver s(3, 0);
+  ASSERT_EQ(s.solve(three_variables(-2.0, -2.0, -2.0)), Status::optimal);
+  // WHEN x0 = (3, 3, -0.5) meets one of the three bounds THEN the set is kept, and the met bound
+  // is dropped by the dual iteration.
+  ASSERT_EQ(s.solve(three_variables(-3.0, -3.0, 0.5), Start::warm, Hessian::unchanged), Status::optimal);
+  EXPECT_FALSE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start_met, 1);
+  EXPECT_GT(s.result().warm_start_constraints, 0);
+  EXPECT_DOUBLE_EQ(s.result().x[0], 1.0);
+  EXPECT_DOUBLE_EQ(s.result().x[1], 1.0);
+  EXPECT_DOUBLE_EQ(s.result().x[2], -0.5);
+  // WHEN, from the three bounds again, x0 = (3, -0.5, -0.5) meets two of them THEN the set is
+  // declined and the QP solved cold.
+  ASSERT_EQ(s.solve(three_variables(-3.0, -3.0, -2.0), Start::warm, Hessian::unchanged), Status::optimal);
+  ASSERT_EQ(s.solve(three_variables(-3.0, 0.5, 0.5), Start::warm, Hessian::unchanged), Status::optimal);
+  EXPECT_TRUE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start_met, 2);
+  EXPECT_EQ(s.result().warm_start_constraints, 0);
+  EXPECT_DOUBLE_EQ(s.result().x[0], 1.0);
+  EXPECT_DOUBLE_EQ(s.result().x[1], -0.5);
+  EXPECT_DOUBLE_EQ(s.result().x[2], -0.5);
+}
+
 TEST(QpWarmStart, AFeasibleMinimiserIsTheAnswerWithoutADecline) {
   Solver s(1, 0);
   ASSERT_EQ(s.solve(one_variable(-2.0, -10.0)), Status::optimal);
@@ -59,7 +94,7 @@ TEST(QpWarmStart, AFeasibleMinimiserIsTheAnswerWithoutADecline) {
 
 // GIVEN each instance file solved in order, cold and warm (Hessian::unchanged where H repeats, as
 // `afmpc qp bench --warm`) THEN both satisfy the KKT certificate and agree; the random-state
-// files' previous sets are poor starts (declined), the closed-loop files' never are.
+// files' previous sets are mostly poor starts (declined), the closed-loop files' never are.
 TEST(QpWarmStart, WarmAgreesWithColdOnEveryInstanceFileAndDeclinesOnlyPoorStarts) {
   const auto files = test::instance_files();
   ASSERT_GE(files.size(), 5u);
@@ -70,6 +105,9 @@ TEST(QpWarmStart, WarmAgreesWithColdOnEveryInstanceFileAndDeclinesOnlyPoorStarts
     Solver warm(problems[0].num_variables(), problems[0].num_constraints());
     int with_set = 0;  // warm solves after a non-empty final active set
     int declined = 0;
+    long dropped = 0;
+    long cold_work = 0;  // dual iterations
+    long warm_work = 0;  // dual iterations and re-added constraints of the start
     double worst_gap = 0.0;
     double worst_kkt = 0.0;
     for (std::size_t k = 0; k < problems.size(); ++k) {
@@ -81,6 +119,9 @@ TEST(QpWarmStart, WarmAgreesWithColdOnEveryInstanceFileAndDeclinesOnlyPoorStarts
       ASSERT_EQ(warm.solve(p, Start::warm, same_h ? Hessian::unchanged : Hessian::changed), Status::optimal)
           << where;
       declined += warm.result().warm_start_declined;
+      dropped += warm.result().warm_start_met;
+      cold_work += cold.result().iterations;
+      warm_work += warm.result().iterations + warm.result().warm_start_constraints;
       const double kkt_cold = kkt_residuals(p, cold.result()).worst();
       const double kkt_warm = kkt_residuals(p, warm.result()).worst();
       ASSERT_LT(kkt_cold, kKktTolerance) << where;
@@ -93,11 +134,13 @@ TEST(QpWarmStart, WarmAgreesWithColdOnEveryInstanceFileAndDeclinesOnlyPoorStarts
       worst_gap = std::max(worst_gap, gap);
     }
     std::printf(
-        "%s: %zu QPs, worst KKT %.3g; %d warm solves after a non-empty set, %d declined, "
-        "worst warm-cold gap %.3g\n",
-        file.filename().c_str(), problems.size(), worst_kkt, with_set, declined, worst_gap);
+        "%s: %zu QPs, worst KKT %.3g; %d warm solves after a non-empty set, %d declined, %ld "
+        "set constraints met at x0; mean steps cold %.2f, warm %.2f; worst warm-cold gap %.3g\n",
+        file.filename().c_str(), problems.size(), worst_kkt, with_set, declined, dropped,
+        static_cast<double>(cold_work) / static_cast<double>(problems.size()),
+        static_cast<double>(warm_work) / static_cast<double>(problems.size()), worst_gap);
     if (file.filename().string().starts_with("rand_")) {
-      EXPECT_GE(declined, 9 * with_set / 10) << file;
+      EXPECT_GE(declined, 3 * with_set / 4) << file;
     } else {
       EXPECT_EQ(declined, 0) << file;
     }

@@ -36,8 +36,8 @@
 ///    inequalities with a wrong-sign multiplier are dropped one at a time until the pair is
 ///    dual feasible. This is a valid starting S-pair for GI, so the method converges to the
 ///    optimum of the new QP whatever the previous set was. With Hessian::unchanged the set is
-///    first tested: if the new unconstrained minimiser -H^-1 f meets one of its inequalities,
-///    the set is a poor start and the QP is solved cold (Result::warm_start_declined).
+///    first tested: if the new unconstrained minimiser -H^-1 f meets at least half of its
+///    inequalities, the set is a poor start and the QP is solved cold (Result::warm_start_declined).
 ///
 ///  - Independent blocks (Settings::decompose): when H is factorised, the connected components of
 ///    the variables' coupling graph (H's lower triangle and the rows of A) are solved as separate

@@ -80,9 +80,10 @@ struct Result {
   int iterations = 0;
   int warm_start_constraints = 0;  ///< constraints kept from the previous active set
   /// A warm start that reuses the factorisation (Start::warm, Hessian::unchanged) was found a
-  /// poor start and the QP was solved cold: the new unconstrained minimiser -H^-1 f meets an
-  /// inequality of the previous final active set (docs/qp-solver.md, "Warm start").
+  /// poor start and the QP was solved cold: the new unconstrained minimiser -H^-1 f meets at least
+  /// half the inequalities of the previous final active set (docs/qp-solver.md, "Warm start").
   bool warm_start_declined = false;
+  int warm_start_met = 0;  ///< inequalities of that set met by -H^-1 f (0 unless tested)
   /// Independent blocks the QP was solved as (Settings::decompose); 1 when not split.
   int blocks = 1;
   VariableVector x;                         ///< primal solution (or last iterate), n
