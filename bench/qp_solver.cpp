@@ -4,10 +4,15 @@
 //  - Warm: each QP from the previous one's active set, Hessian::unchanged when H repeats.
 //  - Floor: one in-place Cholesky factorisation of the same H plus the solve with f
 //    (the cost of the unconstrained minimiser, the least any method can do).
+//  - Hot / evicted: cold or warm as above, each solve timed alone (manual time, so both include one
+//    steady_clock read pair); evicted writes a 512 KiB buffer, a cache line at a time, before each
+//    solve, so the solver's code, workspace and the QP come from L2/L3 as in a control loop that
+//    does other work between steps.
 // Each benchmark iteration solves one QP, cycling through the file in order.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <chrono>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -83,6 +88,30 @@ void run_warm(benchmark::State& state, const std::vector<Problem>& qps) {
   }
 }
 
+// Writes one byte per 64-byte line of a 512 KiB buffer (larger than L1 and most L2s).
+void evict_caches() {
+  static std::vector<unsigned char> buffer(512 * 1024);
+  for (std::size_t i = 0; i < buffer.size(); i += 64) buffer[i] = static_cast<unsigned char>(buffer[i] + 1);
+  benchmark::ClobberMemory();
+}
+
+void run_timed(benchmark::State& state, const std::vector<Problem>& qps, bool warm, bool evict) {
+  afmpc::qp::Solver solver(qps[0].num_variables(), qps[0].num_constraints());
+  std::vector<char> same(qps.size(), 0);
+  for (std::size_t k = 1; k < qps.size(); ++k) same[k] = qps[k].hessian == qps[k - 1].hessian;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto start = warm && k > 0 ? afmpc::qp::Start::warm : afmpc::qp::Start::cold;
+    const auto hessian = warm && same[k] ? afmpc::qp::Hessian::unchanged : afmpc::qp::Hessian::changed;
+    if (evict) evict_caches();
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(solver.solve(qps[k], start, hessian));
+    const auto t1 = std::chrono::steady_clock::now();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    k = k + 1 == qps.size() ? 0 : k + 1;
+  }
+}
+
 void run_floor(benchmark::State& state, const std::vector<Problem>& qps) {
   const int n = qps[0].num_variables();
   Eigen::MatrixXd work(n, n);
@@ -117,6 +146,20 @@ void BM_Floor_mpc_n30(benchmark::State& s) {
   static const auto qps = mpc_shaped(10, 200);
   run_floor(s, qps);
 }
+
+// Hot against evicted caches, each solve timed alone.
+#define AFMPC_HOT_EVICTED(name, file, warm)                                                    \
+  void BM_##name##_hot(benchmark::State& s) { run_timed(s, instances(file), warm, false); }    \
+  void BM_##name##_evicted(benchmark::State& s) { run_timed(s, instances(file), warm, true); } \
+  BENCHMARK(BM_##name##_hot)->UseManualTime();                                                 \
+  BENCHMARK(BM_##name##_evicted)->UseManualTime();
+AFMPC_HOT_EVICTED(Cold_rand_Np3, "rand_Np3.qps", false)
+AFMPC_HOT_EVICTED(Cold_rand_Np10, "rand_Np10.qps", false)
+AFMPC_HOT_EVICTED(Cold_rand_Np20, "rand_Np20.qps", false)
+AFMPC_HOT_EVICTED(Cold_cl_Np10, "cl_Np10.qps", false)
+AFMPC_HOT_EVICTED(Warm_rand_Np3, "rand_Np3.qps", true)
+AFMPC_HOT_EVICTED(Warm_cl_Np10, "cl_Np10.qps", true)
+AFMPC_HOT_EVICTED(Warm_cl_Np20, "cl_Np20.qps", true)
 
 BENCHMARK(BM_Cold_rand_Np3);
 BENCHMARK(BM_Cold_rand_Np10);
