@@ -22,8 +22,16 @@ struct BenchOptions {
   bool warm = false;
   int reps = 1;
   bool whole = false;
+  int evict_kib = 0;
   std::string solutions;
 };
+
+// Writes one byte per 64-byte line of `buffer`, so that the solver's code, workspace and QP are
+// pushed out of the private caches as by the other work of a control step.
+void evict_caches(std::vector<unsigned char>& buffer) {
+  for (std::size_t i = 0; i < buffer.size(); i += 64) buffer[i] = static_cast<unsigned char>(buffer[i] + 1);
+  asm volatile("" : : "r"(buffer.data()) : "memory");
+}
 
 double percentile(std::vector<double> samples, double q) {
   if (samples.empty()) return 0.0;
@@ -66,11 +74,13 @@ void run_bench(const BenchOptions& o) {
   std::vector<double> samples_us;
   samples_us.reserve(problems.size() * static_cast<std::size_t>(o.reps));
   std::vector<qp::Result> first_rep(problems.size());
+  std::vector<unsigned char> evict_buffer(static_cast<std::size_t>(o.evict_kib) * 1024);
   for (int rep = 0; rep < o.reps; ++rep) {
     solver.reset_warm_start();
     for (std::size_t k = 0; k < problems.size(); ++k) {
       const qp::Start start = warm && k > 0 ? qp::Start::warm : qp::Start::cold;
       const qp::Hessian hessian = warm && same_h[k] ? qp::Hessian::unchanged : qp::Hessian::changed;
+      if (o.evict_kib > 0) evict_caches(evict_buffer);
       const auto t0 = std::chrono::steady_clock::now();
       solver.solve(problems[k], start, hessian);
       const auto t1 = std::chrono::steady_clock::now();
@@ -79,6 +89,7 @@ void run_bench(const BenchOptions& o) {
     }
   }
   std::array<int, 5> counts{};
+  std::array<int, 5> warm_starts{};  // by qp::WarmStartOutcome
   double worst_kkt = 0.0;
   long iterations = 0;
   int max_iterations = 0;
@@ -87,6 +98,7 @@ void run_bench(const BenchOptions& o) {
   for (std::size_t k = 0; k < problems.size(); ++k) {
     const auto& r = first_rep[k];
     ++counts[static_cast<std::size_t>(r.status)];
+    ++warm_starts[static_cast<std::size_t>(r.warm_start)];
     iterations += r.iterations;
     max_iterations = std::max(max_iterations, r.iterations);
     blocks += r.blocks;
@@ -95,8 +107,10 @@ void run_bench(const BenchOptions& o) {
       worst_kkt = std::max(worst_kkt, qp::kkt_residuals(problems[k], r).worst());
   }
   std::printf("file: %s (%zu QPs, n <= %d, m <= %d)\n", o.file.c_str(), problems.size(), max_n, max_m);
-  std::printf("mode: %s%s, reps: %d, samples: %zu\n", warm ? "warm" : "cold (incl. factorisation)",
+  std::printf("mode: %s%s, reps: %d, samples: %zu", warm ? "warm" : "cold (incl. factorisation)",
               o.whole ? ", whole (not split into blocks)" : "", o.reps, samples_us.size());
+  if (o.evict_kib > 0) std::printf(", %d KiB written before each solve", o.evict_kib);
+  std::printf("\n");
   std::printf("time per solve [us]: median %.3f  p99 %.3f  max %.3f\n", percentile(samples_us, 0.5),
               percentile(samples_us, 0.99), percentile(samples_us, 1.0));
   // Each QP's fastest repetition, averaged over the file: interference (another process, an
@@ -114,6 +128,14 @@ void run_bench(const BenchOptions& o) {
               static_cast<double>(iterations) / static_cast<double>(problems.size()), max_iterations);
   std::printf("blocks: mean %.2f  max %d\n",
               static_cast<double>(blocks) / static_cast<double>(problems.size()), max_blocks);
+  if (warm) {
+    const auto count = [&](qp::WarmStartOutcome outcome) {
+      return warm_starts[static_cast<std::size_t>(outcome)];
+    };
+    std::printf("warm starts: kept %d, declined unsettled %d, declined poor start %d, unconstrained %d\n",
+                count(qp::WarmStartOutcome::kept), count(qp::WarmStartOutcome::unsettled),
+                count(qp::WarmStartOutcome::poor_start), count(qp::WarmStartOutcome::unconstrained));
+  }
   std::printf("status:");
   for (std::size_t s = 0; s < counts.size(); ++s) {
     if (counts[s] > 0) std::printf(" %s %d", qp::to_string(static_cast<qp::Status>(s)), counts[s]);
@@ -148,6 +170,10 @@ void add_qp_commands(CLI::App& app) {
   bench->add_option("--reps", options->reps, "repetitions of the whole file")->check(CLI::Range(1, 1000000));
   bench->add_flag("--whole", options->whole,
                   "solve every QP as one block (qp::Settings::decompose = false), never split");
+  bench
+      ->add_option("--evict", options->evict_kib,
+                   "write this many KiB of other memory before each solve (cold caches), 0: none")
+      ->check(CLI::Range(0, 1 << 20));
   bench->add_option("--solutions", options->solutions, "write status, iterations and x of each QP here");
   bench->callback([options]() { run_bench(*options); });
 }

@@ -78,8 +78,9 @@ struct KernelTask {
   const RowAnalysis* rows = nullptr;  // the rows' analysis, when done already (a block's rows)
 };
 
-// The last final active set (indices of the whole problem, for the next warm start), and the copy
-// a solve reads it from while the kernels write the new one.
+// The last final active set S (indices of the whole problem, for the next warm start), and the
+// copy a solve reads it from while the kernels write the new one. That copy is also the set S'
+// before S at the next solve (copied_size entries), which tells whether the sets settle.
 struct WarmStartMemory {
   std::vector<int> final_constraint;
   std::vector<std::int8_t> final_side;  // +1: lower side (n = +a), -1: upper side (n = -a)
@@ -89,8 +90,13 @@ struct WarmStartMemory {
   int fill = 0;  // entries the kernels of the running solve have written
   std::vector<int> start_constraint;
   std::vector<std::int8_t> start_side;
-  int start_size = 0;
-  void size(int max_n);
+  int start_size = 0;    // entries of the copy the running solve starts from (0: cold)
+  int copied_size = -1;  // entries of S copied into start_* by the running (or last) solve; -1: none
+  // Per constraint index, the stamp of the last settle test that found it in S' (with its side in
+  // the lowest bit): the test marks S' and counts S's entries carrying this test's marks.
+  std::vector<std::uint64_t> mark;
+  std::uint64_t stamp = 0;
+  void size(int max_n, int max_m);
 };
 
 struct RuntimeWorkspace;  // workspace.hpp

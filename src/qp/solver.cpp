@@ -46,7 +46,7 @@ Solver::State::State(int max_n, int max_m) {
   factors.linv.assign(n * n, 0.0);
   factors.bound_norm2.assign(n, 0.0);
   heap.size(max_n, max_m);
-  warm.size(max_n);
+  warm.size(max_n, max_m);
   split.size(max_n, max_m);
   identity.resize(std::max(n, static_cast<std::size_t>(max_m)) + 1);
   for (std::size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<int>(i);
@@ -146,33 +146,44 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
     result_.primal_feasible = false;
     result_.active_set_size = 0;
     result_.blocks = 1;
-    result_.warm_start_declined = false;
+    result_.warm_start = WarmStartOutcome::cold;
     result_.warm_start_met = 0;
     s.warm.final_size = -1;
     return Status::invalid_problem;
   }
-  // The previous final active set, copied: the kernels write the new one as they go.
   detail::WarmStartMemory& warm = s.warm;
-  warm.start_size = 0;
-  if (start == Start::warm && warm.final_size >= 0 && warm.final_n == n && warm.final_m == m) {
+  const bool previous_fits = warm.final_size >= 0 && warm.final_n == n && warm.final_m == m;
+  const bool warm_asked = start == Start::warm && previous_fits && warm.final_size > 0;
+  const bool factorise = hessian == Hessian::changed || s.factors.n != n;
+  // A warm start that reuses the factors is taken only if S settled (S against S', still in
+  // start_*, read before the copy overwrites S'): such a solve is never split, so a poor start
+  // costs it more than a cold solve. With H refactorised a warm solve is split as a cold one is.
+  const bool settled = !warm_asked || factorise || detail::active_set_settled(warm);
+  // The previous final active set, copied: the kernels write the new one as they go.
+  warm.copied_size = previous_fits ? warm.final_size : -1;
+  if (previous_fits) {
     std::copy_n(warm.final_constraint.begin(), warm.final_size, warm.start_constraint.begin());
     std::copy_n(warm.final_side.begin(), warm.final_size, warm.start_side.begin());
-    warm.start_size = warm.final_size;
   }
-  detail::KernelContext ctx{settings_, result_, warm, s.row_cache, s.heap};
-  const bool factorise = hessian == Hessian::changed || s.factors.n != n;
-  result_.warm_start_declined = false;
+  warm.start_size = warm_asked && settled ? warm.final_size : 0;
+  result_.warm_start = !warm_asked ? WarmStartOutcome::cold
+                       : settled   ? WarmStartOutcome::kept
+                                   : WarmStartOutcome::unsettled;
   result_.warm_start_met = 0;
+  detail::KernelContext ctx{settings_, result_, warm, s.row_cache, s.heap};
   if (warm.start_size > 0 && !factorise) {
     const detail::WarmStartJudgement judgement = s.judge_warm_start(problem);
-    result_.warm_start_declined = judgement.verdict == detail::WarmStartVerdict::poor;
+    result_.warm_start = judgement.verdict == detail::WarmStartVerdict::keep ? WarmStartOutcome::kept
+                         : judgement.verdict == detail::WarmStartVerdict::nothing_to_add
+                             ? WarmStartOutcome::unconstrained
+                             : WarmStartOutcome::poor_start;
     result_.warm_start_met = judgement.met;
   }
   // Split only when H is factorised anyway, or when a declined warm start makes this a cold
   // solve: that is where the split pays (three 3 x 3 factorisations instead of one 9 x 9, and
   // active-set steps of length 3). A warm solve that reuses the factorisation has little
   // active-set work left, and the fixed cost of each block's solve would outweigh it.
-  if (settings_.decompose && (factorise || result_.warm_start_declined)) {
+  if (settings_.decompose && (factorise || declined_warm_start(result_.warm_start))) {
     const int blocks = s.split.find_blocks(problem);
     if (blocks > 1 && s.split.split_pays(n, m, blocks)) {
       Status status = s.split.solve(problem, blocks, iteration_cap(settings_, n, m), ctx, s.factors);

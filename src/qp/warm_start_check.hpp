@@ -1,5 +1,8 @@
 #pragma once
-// The poor-start test of a warm start that reuses the kept factorisation (Hessian::unchanged).
+// The two tests a warm start that reuses the kept factorisation (Hessian::unchanged) passes before
+// it is taken (docs/qp-solver.md, "Warm start"): the sets settle, and the new unconstrained
+// minimiser does not meet half of the set. Such a solve is never split into blocks, so a poor
+// start costs it more than a cold (split) solve; with H refactorised, a warm solve is split too.
 //
 // A warm start re-adds the previous final active set S and then drops the constraints of S whose
 // multipliers at the new QP are negative, one at a time; each addition and drop is O(q n) work.
@@ -21,6 +24,16 @@
 #include "solve_types.hpp"
 
 namespace afmpc::qp::detail {
+
+// Whether the final active sets settle: |S delta S'| <= max(kSettledChanges, |S| / 2) for the
+// last final set S (warm.final_*) and the one before it S' (warm.start_*, copied_size entries;
+// true when S' is not known). A set that changed by more than half at the last QP is taken to
+// change as much at the next: re-adding it and dropping the wrong half costs more than finding
+// the new set cold. A change of one or two constraints (a closed loop's transient releasing its
+// bounds one by one) keeps the warm start: there the old set is still the better start.
+// This is the first test of a warm start that reuses the factors: O(|S| + |S'|) with warm.mark.
+inline constexpr int kSettledChanges = 2;
+bool active_set_settled(WarmStartMemory& warm) noexcept;
 
 // x0 = -L^-T (L^-1 f) from the whole H's kept factors (n = 9 unrolled).
 void unconstrained_minimiser(const FactorView& factors, int n, const Scalar* f, Scalar* x0) noexcept;

@@ -36,8 +36,9 @@ void RuntimeWorkspace::size(int max_n, int max_m) {
   position.assign(nc, -1);
 }
 
-void WarmStartMemory::size(int max_n) {
+void WarmStartMemory::size(int max_n, int max_m) {
   const auto n = static_cast<std::size_t>(max_n);
+  mark.assign(n + static_cast<std::size_t>(max_m), 0);
   final_constraint.assign(n + 1, 0);
   final_side.assign(n + 1, 0);
   start_constraint.assign(n + 1, 0);

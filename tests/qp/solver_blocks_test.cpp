@@ -34,9 +34,9 @@ Settings with_decompose(bool decompose, int max_iterations = 0) {
 /// Blocks of a solve (Settings::decompose): one that factorises H is split into its components;
 /// one that reuses a kept factorisation (Hessian::unchanged after a good solve) is solved whole.
 // A solve that factorises H splits; one that reuses the factors does not, unless it declined a
-// poor warm start and so is a cold solve.
+// warm start and so is a cold solve.
 int expected_blocks(Hessian h, int components, const Result& r) {
-  return h == Hessian::changed || r.warm_start_declined ? components : 1;
+  return h == Hessian::changed || declined_warm_start(r.warm_start) ? components : 1;
 }
 
 double inf_norm(const Eigen::VectorXd& v) { return v.size() > 0 ? v.cwiseAbs().maxCoeff() : 0.0; }
@@ -382,7 +382,9 @@ TEST(QpSolverBlocks, RandomBlockDiagonalQpsMatchTheUndecomposedSolve) {
     iterations_whole += rw.iterations;
     // Re-solving the same QP warm (H refactorised, so split again) starts from its own optimal
     // active set: every constraint of it with a clearly non-zero multiplier is kept, and only a
-    // degenerate one (zero multiplier, dropped or not by rounding) may cost an iteration.
+    // degenerate one (zero multiplier, dropped or not by rounding) may cost an iteration. The QP
+    // is solved cold once more first, so that the last two final sets agree (a set that replaced
+    // the previous trial's is declined as unsettled: QpWarmStart).
     const Result cold_decomposed = rd;
     const Result cold_whole = rw;
     for (Solver* t : {&decomposed, &whole}) {
@@ -395,8 +397,12 @@ TEST(QpSolverBlocks, RandomBlockDiagonalQpsMatchTheUndecomposedSolve) {
         clear +=
             std::abs(c < n ? before.multipliers_variable[c] : before.multipliers_constraint[c - n]) > 1e-9;
       }
+      ASSERT_EQ(t->solve(p), Status::optimal) << "trial " << trial;
       ASSERT_EQ(t->solve(p, Start::warm, Hessian::changed), Status::optimal) << "trial " << trial;
       const Result& again = t->result();
+      EXPECT_EQ(again.warm_start,
+                before.active_set_size > 0 ? WarmStartOutcome::kept : WarmStartOutcome::cold)
+          << "trial " << trial << which;
       EXPECT_LE(again.iterations, before.active_set_size - clear) << "trial " << trial << which;
       EXPECT_GE(again.warm_start_constraints, clear) << "trial " << trial << which;
       EXPECT_LE(again.warm_start_constraints, before.active_set_size) << "trial " << trial << which;
@@ -967,9 +973,11 @@ TEST(QpSolverBlocks, WarmStartAcrossDecomposedSolvesMatchesColdInFewerIterations
       static_cast<double>(dropped) / solves);
   EXPECT_LT(warm_iterations, cold_iterations);
   EXPECT_LT(warm_kept_iterations, cold_iterations);
-  // The poor-start test (Hessian::unchanged) keeps these coupled sets: no more than a quarter
-  // more iterations than the warm start that factorises.
-  EXPECT_LT(4 * warm_kept_iterations, 5 * warm_iterations);
+  // The tests of a warm start that reuses the factors (Hessian::unchanged) decline the starts
+  // after a set changed by more than half (then the QP is split and solved cold), and keep the
+  // coupled sets otherwise: the iterations stay below a quarter of the cold solves'.
+  EXPECT_LT(4 * warm_kept_iterations, cold_iterations);
+  EXPECT_LT(split_kept, solves / 10);
   EXPECT_GT(kept, 0);
 }
 

@@ -1,4 +1,4 @@
-// The poor-start test of a warm start (Result::warm_start_declined): when it declines, and that a
+// The tests of a warm start (Result::warm_start): when they decline, and that a
 // warm solve, declined or not, reaches the cold solve's KKT point.
 #include <gtest/gtest.h>
 
@@ -36,12 +36,12 @@ TEST(QpWarmStart, KeepsASetTheNewMinimiserViolatesAndDeclinesOneItMeets) {
   ASSERT_EQ(s.solve(one_variable(-2.0, -1.0)), Status::optimal);
   // WHEN x0 = 3 violates the bound again THEN the set is kept.
   ASSERT_EQ(s.solve(one_variable(-3.0, -1.0), Start::warm, Hessian::unchanged), Status::optimal);
-  EXPECT_FALSE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start, WarmStartOutcome::kept);
   EXPECT_EQ(s.result().warm_start_constraints, 1);
   EXPECT_DOUBLE_EQ(s.result().x[0], 1.0);
   // WHEN x0 = -3 meets the upper bound and violates the lower THEN the solve starts cold.
   ASSERT_EQ(s.solve(one_variable(3.0, -1.0), Start::warm, Hessian::unchanged), Status::optimal);
-  EXPECT_TRUE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start, WarmStartOutcome::poor_start);
   EXPECT_EQ(s.result().warm_start_constraints, 0);
   EXPECT_DOUBLE_EQ(s.result().x[0], -1.0);
 }
@@ -63,7 +63,7 @@ TEST(QpWarmStart, KeepsASetOfWhichTheNewMinimiserMeetsFewerThanHalf) {
   // WHEN x0 = (3, 3, -0.5) meets one of the three bounds THEN the set is kept, and the met bound
   // is dropped by the dual iteration.
   ASSERT_EQ(s.solve(three_variables(-3.0, -3.0, 0.5), Start::warm, Hessian::unchanged), Status::optimal);
-  EXPECT_FALSE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start, WarmStartOutcome::kept);
   EXPECT_EQ(s.result().warm_start_met, 1);
   EXPECT_GT(s.result().warm_start_constraints, 0);
   EXPECT_DOUBLE_EQ(s.result().x[0], 1.0);
@@ -73,7 +73,7 @@ TEST(QpWarmStart, KeepsASetOfWhichTheNewMinimiserMeetsFewerThanHalf) {
   // declined and the QP solved cold.
   ASSERT_EQ(s.solve(three_variables(-3.0, -3.0, -2.0), Start::warm, Hessian::unchanged), Status::optimal);
   ASSERT_EQ(s.solve(three_variables(-3.0, 0.5, 0.5), Start::warm, Hessian::unchanged), Status::optimal);
-  EXPECT_TRUE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start, WarmStartOutcome::poor_start);
   EXPECT_EQ(s.result().warm_start_met, 2);
   EXPECT_EQ(s.result().warm_start_constraints, 0);
   EXPECT_DOUBLE_EQ(s.result().x[0], 1.0);
@@ -86,10 +86,49 @@ TEST(QpWarmStart, AFeasibleMinimiserIsTheAnswerWithoutADecline) {
   ASSERT_EQ(s.solve(one_variable(-2.0, -10.0)), Status::optimal);
   // x0 = -3 meets the kept upper bound and every other side: nothing to add, no cold solve.
   ASSERT_EQ(s.solve(one_variable(3.0, -10.0), Start::warm, Hessian::unchanged), Status::optimal);
-  EXPECT_FALSE(s.result().warm_start_declined);
+  EXPECT_EQ(s.result().warm_start, WarmStartOutcome::unconstrained);
   EXPECT_EQ(s.result().warm_start_constraints, 0);
   EXPECT_EQ(s.result().iterations, 0);
   EXPECT_DOUBLE_EQ(s.result().x[0], -3.0);
+}
+
+// GIVEN a final set {x1, x2 on their upper bounds} that replaced {x0 on its upper bound}
+// (|S delta S'| = 3 > max(2, |S| / 2)) THEN the next warm start that reuses the factors is
+// declined as unsettled and the QP solved cold to the same answer; one that refactorises H (and so
+// is split as a cold solve is) keeps the set.
+TEST(QpWarmStart, DeclinesTheSetOfASequenceWhoseSetsDoNotSettle) {
+  for (const Hessian hessian : {Hessian::unchanged, Hessian::changed}) {
+    const bool reuses = hessian == Hessian::unchanged;
+    Solver s(3, 0);
+    ASSERT_EQ(s.solve(three_variables(-2.0, 0.0, 0.0)), Status::optimal);
+    ASSERT_EQ(s.result().active_set_size, 1);
+    ASSERT_EQ(s.solve(three_variables(0.0, -2.0, -2.0)), Status::optimal);
+    ASSERT_EQ(s.result().active_set_size, 2);
+    ASSERT_EQ(s.solve(three_variables(0.0, -3.0, -3.0), Start::warm, hessian), Status::optimal);
+    EXPECT_EQ(s.result().warm_start, reuses ? WarmStartOutcome::unsettled : WarmStartOutcome::kept);
+    EXPECT_EQ(s.result().warm_start_constraints, reuses ? 0 : 2);
+    EXPECT_EQ(s.result().warm_start_met, 0);
+    EXPECT_EQ(s.result().iterations, reuses ? 2 : 0);
+    EXPECT_DOUBLE_EQ(s.result().x[0], 0.0);
+    EXPECT_DOUBLE_EQ(s.result().x[1], 1.0);
+    EXPECT_DOUBLE_EQ(s.result().x[2], 1.0);
+    // The same set again settled (S = S'): the next warm start keeps it.
+    ASSERT_EQ(s.solve(three_variables(0.0, -4.0, -4.0), Start::warm, hessian), Status::optimal);
+    EXPECT_EQ(s.result().warm_start, WarmStartOutcome::kept);
+    EXPECT_EQ(s.result().warm_start_constraints, 2);
+    EXPECT_EQ(s.result().iterations, 0);
+  }
+}
+
+// A change of two constraints ({x0} to {x1}) is small enough to keep the set: a closed loop's
+// transient releases its bounds one or two at a time.
+TEST(QpWarmStart, KeepsTheSetAfterAChangeOfTwoConstraints) {
+  Solver s(3, 0);
+  ASSERT_EQ(s.solve(three_variables(-2.0, 0.0, 0.0)), Status::optimal);
+  ASSERT_EQ(s.solve(three_variables(0.0, -2.0, 0.0)), Status::optimal);
+  ASSERT_EQ(s.solve(three_variables(0.0, -3.0, 0.0), Start::warm, Hessian::unchanged), Status::optimal);
+  EXPECT_EQ(s.result().warm_start, WarmStartOutcome::kept);
+  EXPECT_EQ(s.result().warm_start_constraints, 1);
 }
 
 // GIVEN each instance file solved in order, cold and warm (Hessian::unchanged where H repeats, as
@@ -118,7 +157,7 @@ TEST(QpWarmStart, WarmAgreesWithColdOnEveryInstanceFileAndDeclinesOnlyPoorStarts
       const bool same_h = k > 0 && p.hessian == problems[k - 1].hessian;
       ASSERT_EQ(warm.solve(p, Start::warm, same_h ? Hessian::unchanged : Hessian::changed), Status::optimal)
           << where;
-      declined += warm.result().warm_start_declined;
+      declined += static_cast<int>(declined_warm_start(warm.result().warm_start));
       dropped += warm.result().warm_start_met;
       cold_work += cold.result().iterations;
       warm_work += warm.result().iterations + warm.result().warm_start_constraints;

@@ -72,18 +72,30 @@ struct Settings {
 /// Per-constraint activity in the final active set.
 enum class Activity : std::int8_t { lower = -1, inactive = 0, upper = 1, equality = 2 };
 
+/// What became of a warm start (docs/qp-solver.md, "Warm start"). S is the previous QP's final
+/// active set, S' the one before it. The two declines are tested only with Hessian::unchanged.
+enum class WarmStartOutcome : std::uint8_t {
+  cold,           ///< a cold solve, or nothing kept (first solve, reset, other sizes, S empty)
+  kept,           ///< started from S
+  unsettled,      ///< declined, solved cold: |S delta S'| > max(2, |S| / 2), the sets do not settle
+  poor_start,     ///< declined, solved cold: -H^-1 f meets >= half of S's inequalities, infeasible
+  unconstrained,  ///< -H^-1 f meets >= half of them and is feasible: started from an empty set
+};
+
+/// A warm start that was declined and solved cold instead.
+[[nodiscard]] constexpr bool declined_warm_start(WarmStartOutcome outcome) noexcept {
+  return outcome == WarmStartOutcome::unsettled || outcome == WarmStartOutcome::poor_start;
+}
+
 /// Filled by every solve. All storage is fixed-capacity: no heap allocation ever.
 struct Result {
   Status status = Status::optimal;
   /// Dual iterations (constraint additions and deletions of the GI loop). The warm-start
   /// prefix (re-adding the previous active set) is counted in warm_start_constraints instead.
   int iterations = 0;
-  int warm_start_constraints = 0;  ///< constraints kept from the previous active set
-  /// A warm start that reuses the factorisation (Start::warm, Hessian::unchanged) was found a
-  /// poor start and the QP was solved cold: the new unconstrained minimiser -H^-1 f meets at least
-  /// half the inequalities of the previous final active set (docs/qp-solver.md, "Warm start").
-  bool warm_start_declined = false;
-  int warm_start_met = 0;  ///< inequalities of that set met by -H^-1 f (0 unless tested)
+  int warm_start_constraints = 0;                        ///< constraints kept from the previous active set
+  WarmStartOutcome warm_start = WarmStartOutcome::cold;  ///< what became of a Start::warm request
+  int warm_start_met = 0;  ///< inequalities of the kept set met by -H^-1 f (0 unless tested)
   /// Independent blocks the QP was solved as (Settings::decompose); 1 when not split.
   int blocks = 1;
   VariableVector x;                         ///< primal solution (or last iterate), n
