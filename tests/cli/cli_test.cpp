@@ -109,6 +109,7 @@ TEST_F(Cli, BadFlagsExitWithCodeTwo) {
       {"run good.yaml --out", "--out: 1 required TEXT missing"},
       {"qp bench --reps 0 x.qp", "--reps: Value 0 not in range 1 to 1000000"},
       {"qp bench --cold --warm x.qp", "--cold excludes --warm"},
+      {"qp bench --evict -1 x.qp", "--evict: Value -1 not in range 0 to 1048576"},
       {"reproduce --scenarios /nonexistent/afmpc",
        "--scenarios: Directory does not exist: /nonexistent/afmpc"},
   };

@@ -36,8 +36,9 @@
 ///    inequalities with a wrong-sign multiplier are dropped one at a time until the pair is
 ///    dual feasible. This is a valid starting S-pair for GI, so the method converges to the
 ///    optimum of the new QP whatever the previous set was. With Hessian::unchanged the set is
-///    first tested: if the new unconstrained minimiser -H^-1 f meets at least half of its
-///    inequalities, the set is a poor start and the QP is solved cold (Result::warm_start_declined).
+///    first tested, and the QP solved cold if the last two final sets differ in more than
+///    max(2, |S| / 2) constraints, or if the new unconstrained minimiser -H^-1 f meets at least
+///    half of the set's inequalities (Result::warm_start).
 ///
 ///  - Independent blocks (Settings::decompose): when H is factorised, the connected components of
 ///    the variables' coupling graph (H's lower triangle and the rows of A) are solved as separate
