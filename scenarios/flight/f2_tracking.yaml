@@ -18,7 +18,19 @@ reference:
   phi:   {sine: {amplitude: 0.3, frequency_hz: 1.0}}    # 0.3 sin(2 pi 1.0 t)
   theta: {sine: {amplitude: 0.3, frequency_hz: 0.75}}   # 0.3 sin(2 pi 0.75 t)
   psi:   {sine: {amplitude: 0.2, frequency_hz: 0.5}}    # 0.2 sin(2 pi 0.5 t)
-controllers: [pid, px4-cascade, mpc, afmpc, do-afmpc]
+controllers:
+  - pid
+  - px4-cascade
+  - mpc
+  - afmpc
+  - do-afmpc
+  # DO-AFMPC's flight preset (docs/flight-rates.md): settings in seconds, chosen on F1 at 250 Hz only.
+  - type: do-afmpc
+    label: do-afmpc-flight
+    mpc:
+      timing: {prediction_step_s: 0.04, prediction_horizon_s: 0.8, horizon_min_s: 0.4, horizon_max_s: 0.8, control_horizon_s: 0.12}
+      move_weight: [1, 1, 1]
+      observer: {time_constant_s: 0.2}
 # The shared settings of E1-E4 (docs/experiments.md "Controllers"), unchanged: nothing is tuned here.
 pid:
   closed_loop_pole: 0.6

@@ -20,7 +20,19 @@ disturbance:
   u2: [{gust: {amplitude: 0.5, time_s: 3, duration_s: 0.4}}, {constant: 0.05}]   # + a 3.3 mm CG offset x m g
   u3: {gust: {amplitude: 0.1, time_s: 5, duration_s: 0.4}}
 turbulence: {intensity_nm: [0.03, 0.03, 0.005], bandwidth_hz: 2}
-controllers: [pid, px4-cascade, mpc, afmpc, do-afmpc]
+controllers:
+  - pid
+  - px4-cascade
+  - mpc
+  - afmpc
+  - do-afmpc
+  # DO-AFMPC's flight preset (docs/flight-rates.md): settings in seconds, chosen on F1 at 250 Hz only.
+  - type: do-afmpc
+    label: do-afmpc-flight
+    mpc:
+      timing: {prediction_step_s: 0.04, prediction_horizon_s: 0.8, horizon_min_s: 0.4, horizon_max_s: 0.8, control_horizon_s: 0.12}
+      move_weight: [1, 1, 1]
+      observer: {time_constant_s: 0.2}
 # The shared settings of E1-E4 (docs/experiments.md "Controllers"), unchanged: nothing is tuned here.
 pid:
   closed_loop_pole: 0.6

@@ -17,6 +17,14 @@ void read_fuzzy(const Field& f, FuzzyModelConfig& fuzzy) {
   f.read_enum("discretisation", fuzzy.discretisation, kDiscretisationNames);
 }
 
+/// An optional number (validated when the controller is built).
+void read_optional_number(const Field& f, const char* key, std::optional<double>& target) {
+  if (!f.child(key).defined()) return;
+  double value = 0.0;
+  f.read_number(key, value);
+  target = value;
+}
+
 void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
   if (!f.defined()) return;
   f.expect_map({"rule", "initial", "minimum", "maximum", "threshold_rad", "alpha", "allocation_cap"});
@@ -35,10 +43,22 @@ void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
 
 void read_observer(const Field& f, ObserverConfig& o) {
   if (!f.defined()) return;
-  f.expect_map({"lambda", "compensation", "form"});
+  f.expect_map({"lambda", "time_constant_s", "compensation", "form"});
   if (const Field c = f.child("lambda"); c.defined()) o.lambda = read_vector3(c);
+  read_optional_number(f, "time_constant_s", o.time_constant_s);
   f.read_enum("compensation", o.compensation, kCompensationNames);
   f.read_enum("form", o.form, kObserverFormNames);
+}
+
+void read_timing(const Field& f, MpcTiming& t) {
+  if (!f.defined()) return;
+  f.expect_map(
+      {"prediction_step_s", "prediction_horizon_s", "horizon_min_s", "horizon_max_s", "control_horizon_s"});
+  read_optional_number(f, "prediction_step_s", t.prediction_step_s);
+  read_optional_number(f, "prediction_horizon_s", t.prediction_horizon_s);
+  read_optional_number(f, "horizon_min_s", t.horizon_min_s);
+  read_optional_number(f, "horizon_max_s", t.horizon_max_s);
+  read_optional_number(f, "control_horizon_s", t.control_horizon_s);
 }
 
 /// A rate map of a px4 block: `p`, `i`, `d`, `ff`, `k`, `integrator_limit`.
@@ -87,12 +107,15 @@ void read_px4(const Field& f, Px4CascadeConfig& px4) {
 }
 
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
-  f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "rate_limit_fraction",
-                "model", "fuzzy", "horizon", "observer", "max_qp_iterations", "fault_hold_s"});
+  f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "prediction_step_samples",
+                "rate_limit_fraction", "model", "fuzzy", "horizon", "observer", "max_qp_iterations",
+                "fault_hold_s", "timing"});
   if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
   if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
   if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
   f.read_int("control_horizon", m.control_horizon, 1, kMaxControlHorizon);
+  f.read_int("prediction_step_samples", m.prediction_step_samples, 1, kMaxPredictionStepSamples);
+  read_timing(f.child("timing"), m.timing);
   f.read_number("rate_limit_fraction", m.rate_limit_fraction);
   f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
   f.read_number("fault_hold_s", m.fault_hold_s);

@@ -98,12 +98,30 @@ void emit_list(YAML::Emitter& out, const char* key, const std::vector<double>& v
   out << YAML::EndSeq;
 }
 
+/// The given physical-unit settings of an mpc block (none: no timing block).
+void emit_timing(YAML::Emitter& out, const MpcTiming& t) {
+  if (!t.any()) return;
+  out << YAML::Key << "timing" << YAML::Value << YAML::BeginMap;
+  const auto emit_optional = [&out](const char* key, const std::optional<double>& v) {
+    if (!v) return;
+    out << YAML::Key << key;
+    emit_number(out, *v);
+  };
+  emit_optional("prediction_step_s", t.prediction_step_s);
+  emit_optional("prediction_horizon_s", t.prediction_horizon_s);
+  emit_optional("horizon_min_s", t.horizon_min_s);
+  emit_optional("horizon_max_s", t.horizon_max_s);
+  emit_optional("control_horizon_s", t.control_horizon_s);
+  out << YAML::EndMap;
+}
+
 void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::Key << "mpc" << YAML::Value << YAML::BeginMap;
   emit_vector3(out, "output_weight", m.output_weight);
   emit_vector3(out, "input_weight", m.input_weight);
   emit_vector3(out, "move_weight", m.move_weight);
   out << YAML::Key << "control_horizon" << YAML::Value << m.control_horizon;
+  out << YAML::Key << "prediction_step_samples" << YAML::Value << m.prediction_step_samples;
   out << YAML::Key << "rate_limit_fraction";
   emit_number(out, m.rate_limit_fraction);
   out << YAML::Key << "model" << YAML::Value << name_of(detail::kPredictionModelNames, m.model);
@@ -128,9 +146,14 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::Key << "alpha" << YAML::Value << m.horizon.alpha;
   out << YAML::Key << "allocation_cap" << YAML::Value << m.horizon.allocation_cap;
   out << YAML::EndMap;
+  emit_timing(out, m.timing);
   if (m.observer) {
     out << YAML::Key << "observer" << YAML::Value << YAML::BeginMap;
     emit_vector3(out, "lambda", m.observer->lambda);
+    if (m.observer->time_constant_s) {
+      out << YAML::Key << "time_constant_s";
+      emit_number(out, *m.observer->time_constant_s);
+    }
     out << YAML::Key << "compensation" << YAML::Value
         << name_of(detail::kCompensationNames, m.observer->compensation);
     out << YAML::Key << "form" << YAML::Value << name_of(detail::kObserverFormNames, m.observer->form);

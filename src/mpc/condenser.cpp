@@ -183,7 +183,8 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   for (int j = 1; j <= np; ++j) {
     x = (a_ * x + c).eval();
     const Output y = output_of(x);
-    const Output& r = reference.at(static_cast<std::size_t>(j));
+    const Output& r =
+        reference.at(static_cast<std::size_t>(j) * static_cast<std::size_t>(inputs.reference_stride));
     free_response_.segment<3>(3 * (j - 1)) = y;
     reference_.segment<3>(3 * (j - 1)) = r;
     error_.segment<3>(3 * (j - 1)) = y - r;
@@ -199,6 +200,7 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   }
 
   // Bounds: amplitude on every move; rate rows, the first shifted by u_prev.
+  const Input later_limit = inputs.later_rate_scale * inputs.rate_limit;
   for (int i = 0; i < nu; ++i) {
     p.variable_lower.segment<3>(3 * i) = inputs.lower;
     p.variable_upper.segment<3>(3 * i) = inputs.upper;
@@ -206,8 +208,8 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
       p.constraint_lower.segment<3>(0) = inputs.previous_input - inputs.rate_limit;
       p.constraint_upper.segment<3>(0) = inputs.previous_input + inputs.rate_limit;
     } else {
-      p.constraint_lower.segment<3>(3 * i) = -inputs.rate_limit;
-      p.constraint_upper.segment<3>(3 * i) = inputs.rate_limit;
+      p.constraint_lower.segment<3>(3 * i) = -later_limit;
+      p.constraint_upper.segment<3>(3 * i) = later_limit;
     }
   }
   return p;

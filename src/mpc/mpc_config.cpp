@@ -83,6 +83,11 @@ void MpcConfig::validate() const {
   if (!std::isfinite(fault_hold_s) || fault_hold_s < 0.0) {
     throw ParameterError("fault_hold_s", ">= 0 and finite", "got " + format_number(fault_hold_s));
   }
+  if (prediction_step_samples < 1 || prediction_step_samples > kMaxPredictionStepSamples) {
+    throw ParameterError("prediction_step_samples", "1 .. " + std::to_string(kMaxPredictionStepSamples),
+                         "got " + std::to_string(prediction_step_samples));
+  }
+  timing.validate();
   if (max_qp_iterations < 0) {
     throw ParameterError("max_qp_iterations", ">= 0 (0: automatic)",
                          "got " + std::to_string(max_qp_iterations));

@@ -13,12 +13,20 @@ FuzzyModel make_model(const QuadrotorParams& nominal, double ts, const MpcConfig
                                                 : FuzzyModel(nominal, ts, config.fuzzy);
 }
 
-const MpcConfig& validated(const MpcConfig& config, const QuadrotorParams& nominal, double ts) {
+/// The sample-count configuration of `config` at ts (resolve_timing), validated.
+MpcConfig validated(const MpcConfig& config, const QuadrotorParams& nominal, double ts) {
   config.validate();
   nominal.validate();
   if (!std::isfinite(ts) || ts <= 0.0)
     throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts));
-  return config;
+  return resolve_timing(config, ts);
+}
+
+/// The model on the prediction step Tp = m ts, when it differs from the sample-rate model.
+std::optional<FuzzyModel> make_prediction_model(const QuadrotorParams& nominal, double ts,
+                                                const MpcConfig& config) {
+  if (config.prediction_step_samples == 1) return std::nullopt;
+  return make_model(nominal, ts * config.prediction_step_samples, config);
 }
 
 SolveStatus to_solve_status(qp::Status status) {
@@ -53,18 +61,21 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
       name_(std::move(name)),
       sample_time_s_(sample_time_s),
       bounds_(input_bounds(nominal)),
-      rate_limit_(config.rate_limit_fraction * bounds_.upper),
-      model_(make_model(nominal, sample_time_s, config)),
-      horizon_(make_horizon_policy(config.horizon)),
-      condenser_(CondenserConfig::from(config)),
-      solver_(kInputDim * config.control_horizon, kInputDim * config.control_horizon,
-              qp::Settings{.max_iterations = config.max_qp_iterations}) {
+      rate_limit_(config_.rate_limit_fraction * bounds_.upper),
+      model_(make_model(nominal, sample_time_s, config_)),
+      prediction_model_(make_prediction_model(nominal, sample_time_s, config_)),
+      horizon_(make_horizon_policy(config_.horizon)),
+      condenser_(CondenserConfig::from(config_)),
+      solver_(kInputDim * config_.control_horizon, kInputDim * config_.control_horizon,
+              qp::Settings{.max_iterations = config_.max_qp_iterations}) {
   if (config_.observer) observer_.emplace(*config_.observer);
   // K_d from the steady-state condition of paper §2 with the unconstrained MPC law of the hover
-  // model as the stabilising feedback; G_z = B_z (matched), so this is -I (docs/paper-notes.md).
-  const FuzzyModel hover = FuzzyModel::hover(nominal, sample_time_s, config.fuzzy.discretisation);
+  // model (on the prediction step) as the stabilising feedback; G_z = B_z (matched), so this is
+  // -I (docs/paper-notes.md).
+  const double tp = sample_time_s * config_.prediction_step_samples;
+  const FuzzyModel hover = FuzzyModel::hover(nominal, tp, config_.fuzzy.discretisation);
   const DiscreteAffineModel& hover_model = hover.local_model(0);
-  const FeedbackGain feedback = unconstrained_feedback(condenser_, hover_model, config.horizon.initial);
+  const FeedbackGain feedback = unconstrained_feedback(condenser_, hover_model, config_.horizon.initial);
   compensation_gain_ = afmpc::compensation_gain(hover_model, hover_model.b, feedback);
   reset();
 }
@@ -136,16 +147,22 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   const int np = horizon_->update(d.tracking_error);
   if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
 
-  // 2. Blended model at the premise (phi_k, theta_k).
+  // 2. Blended model at the premise (phi_k, theta_k): on the sample step for the observer, and on
+  // the prediction step Tp for the QP (the same model when Tp = ts).
   const std::span<double> memberships(d.memberships.data(),
                                       static_cast<std::size_t>(std::min(model_.rule_count(), kMaxRules)));
   if (!model_.blend(x, blended_, memberships)) return fault_command(StepFlag::non_finite_measurement);
   d.rule_count = static_cast<int>(memberships.size());
+  const DiscreteAffineModel& sample_model = blended_;
+  if (prediction_model_ && !prediction_model_->blend(x, blended_prediction_)) {
+    return fault_command(StepFlag::non_finite_measurement);
+  }
+  const DiscreteAffineModel& predict_model = prediction_model_ ? blended_prediction_ : blended_;
 
   // 3. Disturbance estimate d̂_k (before the QP).
   Input d_hat = Input::Zero();
   if (observer_) {
-    if (const std::optional<Input> estimate = observer_->estimate(x, blended_)) {
+    if (const std::optional<Input> estimate = observer_->estimate(x, sample_model)) {
       d_hat = *estimate;
       d.disturbance_estimate_valid = true;
       d.disturbance_estimate = d_hat;
@@ -160,8 +177,10 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   inputs.lower = bounds_.lower();
   inputs.upper = bounds_.upper;
   inputs.rate_limit = rate_limit_;
-  if (integrated) inputs.offset = blended_.b * d_hat;  // G_z d̂ with G_z = B_z
-  const qp::Problem& problem = condenser_.condense(blended_, np, inputs, reference);
+  inputs.later_rate_scale = config_.prediction_step_samples;
+  inputs.reference_stride = config_.prediction_step_samples;
+  if (integrated) inputs.offset = predict_model.b * d_hat;  // G_z d̂ with G_z = B_z, over Tp
+  const qp::Problem& problem = condenser_.condense(predict_model, np, inputs, reference);
   if (qp_sink_ != nullptr) qp_sink_->on_qp(problem);
 
   // 5. Solve, warm-started while the size is unchanged; H is unchanged for the hover model at the same Np.

@@ -14,6 +14,9 @@ void ObserverConfig::validate() const {
                            "got " + format_number(lambda(i)));
     }
   }
+  if (time_constant_s && !(std::isfinite(*time_constant_s) && *time_constant_s > 0.0)) {
+    throw ParameterError("time_constant_s", "> 0 and finite [s]", "got " + format_number(*time_constant_s));
+  }
   if (compensation != Compensation::paper && compensation != Compensation::integrated) {
     throw ParameterError("compensation", "paper or integrated", "got an unknown enumerator");
   }

@@ -52,9 +52,13 @@ void validate_timing(const Scenario& s) {
   }
 }
 
-/// The reference samples a controller reads per step: r(t_k) .. r(t_k + (n - 1) ts).
-int preview_samples(const ControllerSpec& c) {
-  if (is_mpc_kind(c.kind)) return c.mpc.horizon.capacity();
+/// The reference samples a controller reads per step: r(t_k) .. r(t_k + (n - 1) ts) (an MPC reads
+/// up to Np_max prediction steps of m samples; its settings validated).
+int preview_samples(const ControllerSpec& c, double sample_time_s) {
+  if (is_mpc_kind(c.kind)) {
+    const MpcConfig resolved = resolve_timing(c.mpc, sample_time_s);
+    return resolved.horizon.capacity() * resolved.prediction_step_samples;
+  }
   if (c.kind == ControllerKind::px4_cascade && c.px4.yaw_rate_feedforward) return 2;
   return 1;
 }
@@ -66,13 +70,14 @@ const char* settings_block_name(ControllerKind kind) {
   return "mpc";
 }
 
-void validate_settings(const ControllerSpec& c) {
+void validate_settings(const ControllerSpec& c, double sample_time_s) {
   if (c.kind == ControllerKind::pid) {
     c.pid.validate();
   } else if (c.kind == ControllerKind::px4_cascade) {
     c.px4.validate();
   } else {
     c.mpc.validate();
+    (void)resolve_timing(c.mpc, sample_time_s);  // the physical-unit settings at this ts
   }
 }
 
@@ -83,7 +88,7 @@ void validate_signals(const Scenario& s) {
   static const char* const torque_names[3] = {"u1", "u2", "u3"};
   int longest_preview = 1;
   for (const ControllerSpec& c : s.controllers) {
-    longest_preview = std::max(longest_preview, preview_samples(c));
+    longest_preview = std::max(longest_preview, preview_samples(c, s.sample_time_s));
   }
   const double seen_until = s.duration_s + longest_preview * s.sample_time_s;
   for (int c = 0; c < 3; ++c) {
@@ -220,7 +225,7 @@ void Scenario::validate() const {
       throw ParameterError(prefix + ".label", "unique labels", "'" + c.label + "' appears twice");
     }
     try {
-      validate_settings(c);
+      validate_settings(c, sample_time_s);
     } catch (const ParameterError& e) {
       throw e.nested_in(prefix + "." + settings_block_name(c.kind));
     }

@@ -44,7 +44,7 @@ std::vector<ExperimentResult> paper_experiments() {
 TEST(Reproduction, RunsEveryShippedScenarioWithAllItsControllers) {
   const auto experiments = all_experiments();
   // The paper's E1-E4 and the E4 Monte Carlo, then the flight suite of scenarios/flight/.
-  ASSERT_EQ(experiments.size(), 14u);
+  ASSERT_EQ(experiments.size(), 16u);
   EXPECT_EQ(experiments[0].id, "E1");
   EXPECT_EQ(experiments[3].id, "E4");
   EXPECT_EQ(experiments[4].id, "E4MC");
@@ -67,9 +67,10 @@ TEST(Reproduction, RunsEveryShippedScenarioWithAllItsControllers) {
     }
   }
   // The flight suite, after the paper's experiments, in file-name order.
-  const char* const ids[] = {"f1_steps",          "f2_tracking", "f2_tracking_1khz",
-                             "f2_tracking_500hz", "f3_gusts",    "f3_gusts_1khz",
-                             "f3_gusts_500hz",    "f4_mismatch", "f4_mismatch_montecarlo"};
+  const char* const ids[] = {"f1_steps",         "f1_steps_1khz",         "f2_tracking",
+                             "f2_tracking_1khz", "f2_tracking_500hz",     "f3_gusts",
+                             "f3_gusts_1khz",    "f3_gusts_500hz",        "f4_mismatch",
+                             "f4_mismatch_1khz", "f4_mismatch_montecarlo"};
   for (std::size_t i = 0; i < std::size(ids); ++i) {
     const ExperimentResult& e = experiments[5 + i];
     EXPECT_EQ(e.id, ids[i]);
@@ -83,7 +84,7 @@ TEST(Reproduction, RunsEveryShippedScenarioWithAllItsControllers) {
   const ExperimentResult& mc = experiments.back();
   ASSERT_TRUE(mc.monte_carlo.has_value());
   EXPECT_EQ(mc.monte_carlo->draws, 40);
-  EXPECT_EQ(mc.monte_carlo->controllers.size(), 5u);
+  EXPECT_EQ(mc.monte_carlo->controllers.size(), 6u);  // with do-afmpc-flight
   const std::string report = reproduction_report(experiments);
   EXPECT_NE(report.find("## f3_gusts — F3-gusts"), std::string::npos);
   EXPECT_NE(report.find("| controller | RMSE [rad] | max error [rad] | settle [s] | rotors at a limit [%]"),

@@ -35,7 +35,13 @@ struct StepInputs {
   Input previous_input = Input::Zero();  ///< u_prev [N m] (rate limit of U_0, move weight of dU_0)
   Input lower = Input::Constant(-qp::kInfinity);      ///< amplitude lower bound of every move [N m]
   Input upper = Input::Constant(qp::kInfinity);       ///< amplitude upper bound of every move [N m]
-  Input rate_limit = Input::Constant(qp::kInfinity);  ///< |U_0 - u_prev|, |U_i - U_{i-1}| <= limit, >= 0
+  Input rate_limit = Input::Constant(qp::kInfinity);  ///< |U_0 - u_prev| <= limit, >= 0 (one ts)
+  /// |U_i - U_{i-1}| <= later_rate_scale * rate_limit for i >= 1: consecutive moves are this many
+  /// samples apart (the prediction step in samples, m; 1 at a single rate).
+  double later_rate_scale = 1.0;
+  /// Prediction step j compares with reference.at(j * reference_stride): r(t_k + j m ts) for a
+  /// prediction step of m samples (the preview is sampled at ts).
+  int reference_stride = 1;
 };
 
 /// The condensed MPC QP of paper §3.1.
@@ -46,14 +52,16 @@ struct StepInputs {
 /// Prediction Y = [y_{k+1} .. y_{k+Np}] = Y_free + H U, where Y_free is the response to x_k and c
 /// with U = 0 (P x_k plus the affine and disturbance terms) and H the block lower-triangular
 /// matrix of Markov parameters C A^l B (last block column: their cumulative sums, for the hold).
-/// Cost (r_j = reference.at(j) = r(t_k + j ts)):
+/// Cost (r_j = reference.at(j s) = r(t_k + j Tp), s = StepInputs::reference_stride, Tp = s ts the
+/// model's step):
 ///   J(U) = sum_{j=1}^{Np} (y_j - r_j)' Q (y_j - r_j) + sum_{i<Nu} U_i' W U_i
 ///          + sum_{i<Nu} dU_i' W_d dU_i,  dU_0 = U_0 - u_prev, dU_i = U_i - U_{i-1}
 /// (W counts each decision move once, even the held last one; held moves have dU = 0.)
 /// QP, in the scale the paper writes (J = 1/2 U'EU + F'U + const):
 ///   E = 2 (H'QH + W + D'W_d D),  F = 2 (H'Q (Y_free - Rref) - D'W_d e_1 u_prev),
 /// with lb <= U_i <= ub (variable bounds) and the 3 Nu rate rows A U, A = [I; -I I; ...]:
-///   u_prev - limit <= U_0 <= u_prev + limit,  -limit <= U_i - U_{i-1} <= limit.
+///   u_prev - limit <= U_0 <= u_prev + limit,  -m limit <= U_i - U_{i-1} <= m limit
+/// (m = StepInputs::later_rate_scale: the moves after the first are Tp apart).
 /// The QP has n = m = 3 Nu; one qp::Problem per Nu in 1..Nc is preallocated (so the solver's
 /// warm start sees a constant size while Nu is constant), its constraint matrix filled once.
 ///

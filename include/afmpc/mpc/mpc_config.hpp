@@ -5,6 +5,7 @@
 #include "afmpc/fuzzy/fuzzy_config.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/horizon_config.hpp"
+#include "afmpc/mpc/mpc_timing.hpp"
 #include "afmpc/observer/observer_config.hpp"
 
 namespace afmpc {
@@ -17,6 +18,8 @@ enum class PredictionModel {
 
 /// Largest Nc: the QP solver holds at most 48 variables (3 Nc).
 inline constexpr int kMaxControlHorizon = 16;
+/// Largest prediction step in samples (Tp = m ts).
+inline constexpr int kMaxPredictionStepSamples = 1000;
 
 /// The MPC family: MPC = hover + fixed; fuzzy MPC = fuzzy + fixed; AFMPC = fuzzy + adaptive;
 /// DO-AFMPC = AFMPC + observer. Weights are diagonals.
@@ -24,8 +27,12 @@ struct MpcConfig {
   Output output_weight = Output::Ones();      ///< Q = diag, on every predicted output (SCENARIOS: I3)
   Input input_weight = Input::Constant(0.1);  ///< W = diag, on absolute torques (paper's U'WU)
   Input move_weight = Input::Zero();          ///< optional weight on moves dU (0: off)
-  int control_horizon = 3;                    ///< Nc >= 1
-  double rate_limit_fraction = 0.5;           ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
+  int control_horizon = 3;                    ///< Nc >= 1, in prediction steps
+  /// m: the prediction (and each decision move) steps Tp = m ts; the model is discretised exactly
+  /// at Tp and the QP re-solved every ts (docs/flight-rates.md). 1: the paper's single rate.
+  int prediction_step_samples = 1;
+  MpcTiming timing;                  ///< physical-unit settings, resolved into the counts by resolve_timing()
+  double rate_limit_fraction = 0.5;  ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
   PredictionModel model = PredictionModel::fuzzy;
   FuzzyModelConfig fuzzy;  ///< used for the fuzzy model, and its discretisation for hover too
   HorizonConfig horizon;

@@ -28,7 +28,10 @@ class QpSink {
 ///
 /// step(x_k, r) does, in order:
 ///  1. e(k) = ||y_k - r(t_k)||; Np <- policy(e(k)) (the updated Np is used by this step's QP);
-///  2. blended model (A, B, R) at (phi_k, theta_k), frozen over the horizon;
+///  2. blended model (A, B, R) at (phi_k, theta_k), frozen over the horizon; with a prediction
+///     step Tp = m ts (MpcConfig::prediction_step_samples) the QP's model is discretised at Tp, Np
+///     and Nc count steps of Tp, each decision move is held for one Tp (move blocking; the first
+///     applies now and is re-solved at the next sample), and the observer keeps the model at ts;
 ///  3. observer: d̂_k from x_k and this step's model (before the QP);
 ///  4. condensed QP (paper §3.1): amplitude bounds on every move and rate limits
 ///     |U_0 - u_prev| <= l, |U_i - U_{i-1}| <= l, l = rate_limit_fraction * bound;
@@ -47,7 +50,8 @@ class QpSink {
 /// step() performs no heap allocation.
 class MpcController final : public Controller {
  public:
-  /// Throws ParameterError for invalid parameters or settings (fields of MpcConfig, "sample_time_s").
+  /// Throws ParameterError for invalid parameters or settings (fields of MpcConfig, "sample_time_s",
+  /// and those of resolve_timing(), whose sample-count configuration config() then returns).
   MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                 std::string name = "mpc");
 
@@ -57,7 +61,10 @@ class MpcController final : public Controller {
   /// command of the latest step; once per step, non-finite values ignored (docs of step()).
   void observe_applied(const Input& achieved_torque_nm) noexcept override;
   [[nodiscard]] std::string_view name() const noexcept override { return name_; }
-  [[nodiscard]] int preview_length() const noexcept override { return 1 + horizon_->capacity(); }
+  /// 1 + Np_max m samples: the prediction reads r(t_k + j m ts), j = 1 .. Np.
+  [[nodiscard]] int preview_length() const noexcept override {
+    return 1 + horizon_->capacity() * config_.prediction_step_samples;
+  }
 
   /// K_d of the compensation u = u_c + K_d d̂ (paper §2; -I for the matched disturbance).
   [[nodiscard]] const Eigen::Matrix3d& compensation_gain() const noexcept { return compensation_gain_; }
@@ -77,7 +84,8 @@ class MpcController final : public Controller {
   double sample_time_s_;
   InputBounds bounds_;
   Input rate_limit_;
-  FuzzyModel model_;
+  FuzzyModel model_;                            // on the sample step ts
+  std::optional<FuzzyModel> prediction_model_;  // on Tp = m ts when m > 1
   std::unique_ptr<HorizonPolicy> horizon_;
   Condenser condenser_;
   qp::Solver solver_;
@@ -86,7 +94,8 @@ class MpcController final : public Controller {
   QpSink* qp_sink_ = nullptr;
 
   // Per-run state.
-  DiscreteAffineModel blended_;
+  DiscreteAffineModel blended_;                    // at ts
+  DiscreteAffineModel blended_prediction_;         // at Tp (m > 1)
   Input previous_rate_reference_ = Input::Zero();  // u_prev of the rate limit (u_c or total by mode)
   Input last_command_ = Input::Zero();             // last total command returned
   bool applied_unrecorded_ = false;                // the observer has not yet recorded last_command_'s torque

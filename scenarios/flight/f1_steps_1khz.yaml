@@ -1,0 +1,48 @@
+# F1 - aggressive steps (docs/experiments.md "The flight suite F1-F4").
+name: F1-steps-1kHz
+description: 0.5 rad roll and pitch steps and a 1 rad yaw step at 1 kHz; rotors with lag, X frame, gyro noise; the rotors saturate.
+sample_time_s: 0.001
+duration_s: 4
+integration_step_s: 0.0005
+nominal:
+  omega_min: 300   # a realistic idle; the paper's 805 rad/s is its hover speed (docs/experiments.md)
+vehicle:
+  frame: x
+  airmode: false
+  motor: {spin_up_time_constant_s: 0.0125, spin_down_time_constant_s: 0.025}
+sensors:
+  gyro: {noise_density: 8.7266e-4, bias: [0.003, -0.002, 0.001], bias_random_walk: 0}
+  attitude_noise_rad: 0.001
+metrics: {settling: {channels: [phi, theta, psi], band_rad: 0.05}}
+reference:
+  phi:   {step: {time_s: 0.5, value: 0.5}}
+  theta: {step: {time_s: 1.5, value: 0.5}}
+  psi:   {step: {time_s: 2.5, value: 1.0}}
+controllers:
+  - pid
+  - px4-cascade
+  - mpc
+  - afmpc
+  - do-afmpc
+  # DO-AFMPC's flight preset (docs/flight-rates.md): settings in seconds, chosen on F1 at 250 Hz only.
+  - type: do-afmpc
+    label: do-afmpc-flight
+    mpc:
+      timing: {prediction_step_s: 0.04, prediction_horizon_s: 0.8, horizon_min_s: 0.4, horizon_max_s: 0.8, control_horizon_s: 0.12}
+      move_weight: [1, 1, 1]
+      observer: {time_constant_s: 0.2}
+# The shared settings of E1-E4 (docs/experiments.md "Controllers"), unchanged: nothing is tuned here.
+pid:
+  closed_loop_pole: 0.6
+mpc:
+  output_weight: [1, 1, 1]
+  input_weight: [0.1, 0.1, 0.1]
+  control_horizon: 3
+  rate_limit_fraction: 0.5
+  fuzzy:
+    phi_points_rad: [-0.5, 0, 0.5]
+    theta_points_rad: [-0.5, 0, 0.5]
+    sigma_rad: 0.25
+    discretisation: zoh
+  horizon: {initial: 10, minimum: 3, maximum: 20, threshold_rad: 0.01, alpha: 1}
+  observer: {lambda: [0.5, 0.5, 0.5], compensation: paper}

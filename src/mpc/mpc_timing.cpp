@@ -1,0 +1,83 @@
+#include "afmpc/mpc/mpc_timing.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "afmpc/model/format_number.hpp"
+#include "afmpc/model/parameter_error.hpp"
+#include "afmpc/mpc/mpc_config.hpp"
+
+namespace afmpc {
+namespace {
+
+constexpr double kRatioTolerance = 1e-9;  // relative, as for duration_s / ts (closed_loop.hpp)
+
+void validate_duration(const char* field, const std::optional<double>& value) {
+  if (value && !(std::isfinite(*value) && *value > 0.0)) {
+    throw ParameterError(std::string("timing.") + field, "> 0 and finite [s]",
+                         "got " + format_number(*value));
+  }
+}
+
+/// Six significant digits: for the ratio and the suggested durations of a message.
+std::string short_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+/// value / step as an integer count, or a ParameterError naming the nearest valid durations.
+int count_of(const char* field, double value, double step, const char* step_name) {
+  const double ratio = value / step;
+  const double rounded = std::round(ratio);
+  if (rounded >= 1.0 && rounded <= 1e6 && std::abs(ratio - rounded) <= kRatioTolerance * rounded) {
+    return static_cast<int>(rounded);
+  }
+  const double below = std::max(1.0, std::floor(ratio));
+  throw ParameterError(std::string("timing.") + field,
+                       std::string("an integer multiple of ") + step_name + " = " + format_number(step) +
+                           " s, e.g. " + short_text(below * step) + " or " + short_text((below + 1.0) * step),
+                       "got " + format_number(value) + " s (" + short_text(ratio) + " " + step_name + ")");
+}
+
+}  // namespace
+
+bool MpcTiming::any() const noexcept {
+  return prediction_step_s || prediction_horizon_s || horizon_min_s || horizon_max_s || control_horizon_s;
+}
+
+void MpcTiming::validate() const {
+  validate_duration("prediction_step_s", prediction_step_s);
+  validate_duration("prediction_horizon_s", prediction_horizon_s);
+  validate_duration("horizon_min_s", horizon_min_s);
+  validate_duration("horizon_max_s", horizon_max_s);
+  validate_duration("control_horizon_s", control_horizon_s);
+}
+
+MpcConfig resolve_timing(const MpcConfig& config, double sample_time_s) {
+  const bool observer_tau = config.observer && config.observer->time_constant_s;
+  if (!config.timing.any() && !observer_tau) return config;
+  const MpcTiming& t = config.timing;
+  t.validate();
+  MpcConfig out = config;
+  out.timing = MpcTiming{};
+  if (t.prediction_step_s) {
+    out.prediction_step_samples = count_of("prediction_step_s", *t.prediction_step_s, sample_time_s, "ts");
+  }
+  const double tp = sample_time_s * out.prediction_step_samples;
+  if (t.prediction_horizon_s)
+    out.horizon.initial = count_of("prediction_horizon_s", *t.prediction_horizon_s, tp, "Tp");
+  if (t.horizon_min_s) out.horizon.minimum = count_of("horizon_min_s", *t.horizon_min_s, tp, "Tp");
+  if (t.horizon_max_s) out.horizon.maximum = count_of("horizon_max_s", *t.horizon_max_s, tp, "Tp");
+  if (t.control_horizon_s)
+    out.control_horizon = count_of("control_horizon_s", *t.control_horizon_s, tp, "Tp");
+  if (observer_tau) {
+    out.observer->lambda = Input::Constant(std::exp(-sample_time_s / *out.observer->time_constant_s));
+    out.observer->time_constant_s.reset();
+  }
+  out.validate();
+  return out;
+}
+
+}  // namespace afmpc
