@@ -16,6 +16,7 @@ option(AFMPC_BUILD_APPS "Build the afmpc command-line tool" ON)
 option(AFMPC_WERROR "Treat warnings in the project's own code as errors" ON)
 option(AFMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AFMPC_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+option(AFMPC_PYTHON "Build the afmpc Python module (pybind11; docs/python.md)" OFF)
 option(AFMPC_QP_PORTABLE "QP solver: plain C++ two-lane helpers instead of GCC vector extensions (same results, bit for bit)" OFF)
 
 include(GNUInstallDirs)
@@ -90,6 +91,10 @@ if(AFMPC_BUILD_APPS)
     file(REMOVE ${build_scenarios})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scenarios ${build_scenarios} SYMBOLIC)
   endif()
+endif()
+
+if(AFMPC_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(AFMPC_BUILD_TESTS)
