@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <streambuf>
 
@@ -38,12 +39,22 @@ void input_block(SDPA& sdpa, int k, int block, const Eigen::MatrixXd& f) {
       if (f(i, j) != 0.0) sdpa.inputElement(k, block, i + 1, j + 1, f(i, j));
 }
 
-/// SDPA reports oddities (e.g. "Strange behavior : primal < dual") on std::cout; the library
-/// prints nothing, so std::cout's buffer is swapped for a null one while SDPA runs (not
-/// thread-safe with concurrent writers to std::cout).
+/// SDPA reports oddities (e.g. "Strange behavior : primal < dual") on std::cout with its own
+/// macros (sdpa_tool.h: rMessage, rError), and its API has no switch for them (setDisplay and
+/// setResultFile cover only its FILE* output), so they cannot be silenced at SDPA's level. The
+/// library prints nothing, so std::cout's buffer is swapped for a null one while SDPA runs.
+/// The swap is process-wide: every SDPA section holds sdpa_mutex(), so concurrent solves (the
+/// Python module's certify with the GIL released, several threads certifying) never interleave
+/// their swaps and restore a stale buffer. A thread of the caller's writing to std::cout during
+/// a solve still loses that output: the library itself never does.
+std::mutex& sdpa_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 class SilenceStdout {
  public:
-  SilenceStdout() : saved_(std::cout.rdbuf(&null_)) {}
+  SilenceStdout() : lock_(sdpa_mutex()), saved_(std::cout.rdbuf(&null_)) {}
   ~SilenceStdout() { std::cout.rdbuf(saved_); }
   SilenceStdout(const SilenceStdout&) = delete;
   SilenceStdout& operator=(const SilenceStdout&) = delete;
@@ -52,6 +63,7 @@ class SilenceStdout {
   struct NullBuffer : std::streambuf {
     int overflow(int c) override { return traits_type::not_eof(c); }
   } null_;
+  std::lock_guard<std::mutex> lock_;  // before saved_: taken before the swap, released after the restore
   std::streambuf* saved_;
 };
 

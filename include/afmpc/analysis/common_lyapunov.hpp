@@ -41,7 +41,8 @@ const char* to_string(CommonLyapunovResult::Status status);
 /// Lyapunov function exists iff t* > 0. Status::feasible also requires the independent check
 /// max_j lambda_max(M_j'PM_j - P) < 0 and lambda_min(P) > 0 (so a feasible answer is a proof to
 /// rounding, not the solver's word). Solved with SDPA (Yamashita, Fujisawa, Kojima 2003,
-/// doi:10.1080/1055678031000118482), all blocks dense SDP blocks, display off.
+/// doi:10.1080/1055678031000118482), all blocks dense SDP blocks, display off. Safe to call from
+/// several threads: the SDPA solves of a process run one at a time (src/analysis/common_lyapunov.cpp).
 /// Throws std::invalid_argument for an empty set, non-square, mismatched or non-finite vertices.
 CommonLyapunovResult common_lyapunov(const std::vector<Eigen::MatrixXd>& vertices,
                                      const CommonLyapunovOptions& options = {});
