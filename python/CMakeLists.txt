@@ -9,6 +9,7 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
+set(AFMPC_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "The interpreter the module is built for")
 set(AFMPC_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "The build's import folder of the afmpc package")
 file(GLOB AFMPC_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(afmpc_python MODULE NO_EXTRAS ${AFMPC_PYTHON_SOURCES})

@@ -47,3 +47,8 @@ if(TARGET afmpc_cli)
                    $<TARGET_FILE:afmpc_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scripts.paper_world_unchanged PROPERTIES LABELS scripts)
 endif()
+
+# The Python module's tests and examples (AFMPC_PYTHON; tests/python/CMakeLists.txt).
+if(TARGET afmpc_python)
+  add_subdirectory(python)
+endif()

@@ -29,8 +29,9 @@ ReferencePreview read_preview(const DoubleArray& a, std::vector<Output>& buffer)
 
 /// The controller of entry `entry` of `scenario`: a label, or a dict that is one entry of a
 /// scenario's `controllers:` list (docs/scenario-format.md), read by the library's scenario
-/// reader on the resolved scenario with `controllers` replaced by [entry].
-std::unique_ptr<PyController> build(const std::shared_ptr<Scenario>& scenario, const py::object& entry) {
+/// reader as the only entry of the scenario's file (its overrides, then `controllers=[entry]`).
+std::unique_ptr<PyController> build(const std::shared_ptr<LoadedScenario>& scenario,
+                                    const py::object& entry) {
   auto out = std::make_unique<PyController>();
   if (py::isinstance<py::str>(entry)) {
     const std::string label = entry.cast<std::string>();
@@ -39,9 +40,10 @@ std::unique_ptr<PyController> build(const std::shared_ptr<Scenario>& scenario, c
     out->spec = *spec;
     out->scenario = scenario;
   } else {
+    std::vector<io::Override> overrides = scenario->overrides;
     const std::string json = py::module_::import("json").attr("dumps")(entry).cast<std::string>();
-    out->scenario = std::make_shared<Scenario>(io::parse_scenario(
-        io::scenario_to_yaml(*scenario), scenario->name, {io::parse_override("controllers=[" + json + "]")}));
+    overrides.push_back(io::parse_override("controllers=[" + json + "]"));
+    out->scenario = std::make_shared<Scenario>(io::load_scenario(scenario->source, overrides));
     out->spec = out->scenario->controllers.front();
   }
   out->controller = make_controller(out->spec, *out->scenario);
@@ -109,7 +111,8 @@ void bind_controller(py::module_& m) {
                            "A scenario's attitude controller (designed on its nominal parameters and ts).")
       .def(py::init(&build), py::arg("scenario"), py::arg("entry"),
            "The controller `entry` of `scenario`: a label of scenario.controllers, or a dict that is one\n"
-           "entry of a scenario's `controllers:` list, e.g. {'type': 'mpc', 'label': 'm', 'mpc': {...}}.\n"
+           "entry of the scenario file's `controllers:` list (its shared blocks apply), e.g.\n"
+           "{'type': 'mpc', 'label': 'm', 'mpc': {...}}; the file is read again for it.\n"
            "Raises afmpc.ConfigError / afmpc.ParameterError with the CLI's messages.")
       .def("step", &step, py::arg("x"), py::arg("reference_preview"),
            "One sample: x = [phi, p, theta, q, psi, r] measured at t_k and the (P, 3) preview\n"
@@ -130,6 +133,9 @@ void bind_controller(py::module_& m) {
            "Median wall time [s] of `repeats` C++ step() calls on these inputs (for benchmarks).")
       .def_property_readonly(
           "name", [](const PyController& c) { return std::string(c.controller->name()); },
+          "The C++ controller's name() (the scenario's controllers carry their label).")
+      .def_property_readonly(
+          "type", [](const PyController& c) { return std::string(controller_kind_name(c.spec.kind)); },
           "'pid', 'mpc', 'fuzzy-mpc', 'afmpc', 'do-afmpc' or 'px4-cascade'.")
       .def_property_readonly(
           "label", [](const PyController& c) { return c.spec.label; }, "The entry's label.")

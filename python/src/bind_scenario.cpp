@@ -20,13 +20,13 @@ std::string override_text(const py::handle& value) {
   return py::module_::import("json").attr("dumps")(value).cast<std::string>();
 }
 
-std::shared_ptr<Scenario> load(const std::filesystem::path& path, const py::object& overrides) {
+std::shared_ptr<LoadedScenario> load(const std::filesystem::path& path, const py::object& overrides) {
   std::vector<io::Override> parsed;
   if (!overrides.is_none()) {
     for (const auto& [key, value] : overrides.cast<py::dict>())
       parsed.push_back(io::parse_override(py::str(key).cast<std::string>() + "=" + override_text(value)));
   }
-  return std::make_shared<Scenario>(io::load_scenario(path, parsed));
+  return std::make_shared<LoadedScenario>(LoadedScenario{io::load_scenario(path, parsed), path, parsed});
 }
 
 py::dict params_dict(const QuadrotorParams& p) {
@@ -63,9 +63,10 @@ std::vector<std::string> labels(const Scenario& s) {
 }
 
 void bind_scenario_class(py::module_& m) {
-  py::class_<Scenario, std::shared_ptr<Scenario>>(
-      m, "Scenario", "A validated scenario (docs/scenario-format.md); read-only.")
-      .def_readonly("name", &Scenario::name, "The scenario's name.")
+  py::class_<Scenario, std::shared_ptr<Scenario>> base(m, "_ScenarioData", "The values of a scenario.");
+  py::class_<LoadedScenario, Scenario, std::shared_ptr<LoadedScenario>>(
+      m, "Scenario", "A validated scenario (docs/scenario-format.md), from afmpc.load_scenario; read-only.");
+  base.def_readonly("name", &Scenario::name, "The scenario's name.")
       .def_readonly("description", &Scenario::description, "Its description.")
       .def_readonly("sample_time_s", &Scenario::sample_time_s, "ts [s].")
       .def_readonly("duration_s", &Scenario::duration_s, "t_N [s], a multiple of ts.")

@@ -5,11 +5,13 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "afmpc/control/controller.hpp"
+#include "afmpc/io/scenario_file.hpp"
 #include "afmpc/sim/scenario.hpp"
 
 namespace afmpc::python {
@@ -22,6 +24,13 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 /// The scenario a Python object stands for: loaded once, never changed afterwards (so threads
 /// that run it with the GIL released only read it).
 using ScenarioPtr = std::shared_ptr<const Scenario>;
+
+/// A scenario as load_scenario read it, with where it came from: a controller config dict is
+/// read as one more entry of that file's `controllers:` list (shared blocks apply to it).
+struct LoadedScenario : Scenario {
+  std::filesystem::path source;
+  std::vector<io::Override> overrides;
+};
 
 /// A controller built from a scenario entry: the controller, its resolved entry (label, type,
 /// settings) and the scenario it was designed on (kept alive for the controller's lifetime).

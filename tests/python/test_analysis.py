@@ -1,0 +1,49 @@
+"""afmpc.montecarlo and afmpc.certify against the CLI, and with threads."""
+import json
+import threading
+
+import numpy as np
+
+import afmpc
+from conftest import scenario_path
+
+MC = scenario_path("e4_uncertainty_montecarlo.yaml")
+SETS = {"duration_s": 6, "controllers": ["pid", "do-afmpc"]}
+
+
+def test_montecarlo_equals_the_cli_and_any_jobs(cli):
+    cli("montecarlo", MC, "--draws", 6, "--jobs", 1, "--out", "mc", "--no-plot",
+        "--set", "duration_s=6", "--set", "controllers=[pid, do-afmpc]")
+    theirs = json.loads((cli.folder / "mc" / "montecarlo.json").read_text())
+    scenario = afmpc.load_scenario(MC, overrides=SETS)
+    one, two = (afmpc.montecarlo(scenario, draws=6, jobs=j) for j in (1, 2))
+    per_draw = one.pop("per_draw_rmse")
+    two_per_draw = two.pop("per_draw_rmse")
+    assert one == theirs and two == theirs
+    assert list(per_draw) == ["pid", "do-afmpc"] and per_draw["pid"].shape == (6, 3)
+    assert all(np.array_equal(per_draw[k], two_per_draw[k]) for k in per_draw)
+    for c in theirs["controllers"]:
+        assert np.max(per_draw[c["label"]][:, 0]) == c["rmse_rad"]["phi"]["max"]
+
+
+def test_certify_equals_the_cli_and_is_thread_safe(cli):
+    path = scenario_path("e2_tracking.yaml")
+    cli("certify", path, "--controller", "fuzzy-mpc-Np10", "--json", "c.json")
+    theirs = json.loads((cli.folder / "c.json").read_text())["certificates"][0]
+    scenario = afmpc.load_scenario(path)
+    ours = afmpc.certify(scenario, "fuzzy-mpc-Np10")  # a T-S model: SDPA solves LMIs
+    for key in ("certified", "vacuous", "headline", "ultimate_bound", "prediction_horizons", "not_covered"):
+        assert ours[key] == theirs[key], key
+    assert [(c["claim"], c["holds"], c["detail"]) for c in ours["claims"]] == \
+           [(c["claim"], c["holds"], c["detail"]) for c in theirs["claims"]]
+    results = [None] * 4
+
+    def work(i):
+        results[i] = afmpc.certify(scenario, "fuzzy-mpc-Np10")
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(r == ours for r in results)
