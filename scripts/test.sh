@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Test suite: install what is missing, build (Release, warnings as errors), run every test,
-# then install the package and build the downstream consumer example against it.
+# Test suite: install what is missing, build (Release, warnings as errors, the Python module on),
+# run every test (the Python ones too: ctest label python), then install the package, import the
+# installed Python package and build the downstream consumer example against it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/test"
@@ -9,7 +10,7 @@ build="$root/build/test"
 # No tracked file may refer outside the repository (users get the repository alone).
 "$root/scripts/check-standalone.sh"
 
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFMPC_WERROR=ON \
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFMPC_WERROR=ON -DAFMPC_PYTHON=ON \
   -DCMAKE_INSTALL_PREFIX="$build/install" >/dev/null
 cmake --build "$build"
 
@@ -22,6 +23,10 @@ if [[ "$found" != */install/share/afmpc/scenarios || ! -f "$found/e1_horizon.yam
   echo "test.sh: the installed afmpc reproduce finds '$found', not its installed scenarios" >&2
   exit 1
 fi
+# The installed Python package imports from its install folder (docs/python.md).
+python_dir=("$build"/install/lib/python3*/dist-packages)
+PYTHONPATH="${python_dir[0]}" /usr/bin/python3 -c \
+  "import afmpc, sys; sys.exit(not afmpc.__file__.startswith('${python_dir[0]}'))"
 cmake -S "$root/examples/consumer" -B "$build/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$build/install" >/dev/null
 cmake --build "$build/consumer"
