@@ -14,6 +14,7 @@
 #include "afmpc/io/config_error.hpp"
 #include "afmpc/io/run_output.hpp"
 #include "afmpc/io/scenario_file.hpp"
+#include "afmpc/report/scenario_certificate.hpp"
 #include "afmpc/version.hpp"
 #include "exit_codes.hpp"
 
@@ -147,24 +148,12 @@ int certify_scenario(const CertifyOptions& options) {
                             ": no MPC controller to certify (certify applies to the MPC family)");
   } else {
     for (const ControllerSpec* spec : scenario.select_controllers(options.controllers)) {
-      if (!is_mpc_kind(spec->kind))
-        throw io::ConfigError("--controller: '" + spec->label + "' is a " +
-                              (spec->kind == ControllerKind::pid ? "PID" : controller_kind_name(spec->kind)) +
-                              " controller; certify applies to the MPC family");
+      require_certifiable(*spec);
       specs.push_back(spec);
     }
   }
-  CertificateOptions copt;
-  copt.q_weight = options.q_weight;
-  copt.disturbance_rate = options.disturbance_rate.value_or(
-      disturbance_rate_bound(scenario.disturbance, scenario.sample_time_s, scenario.duration_s));
-  copt.disturbance_bound =
-      disturbance_magnitude_bound(scenario.disturbance, scenario.sample_time_s, scenario.duration_s);
-  try {
-    copt.validate();
-  } catch (const std::invalid_argument& e) {
-    throw io::ConfigError(e.what());
-  }
+  const CertificateOptions copt =
+      scenario_certificate_options(scenario, options.q_weight, options.disturbance_rate);
 
   std::cout << fmt::format("stability certificate: {} ({}), ts = {} s\n\n", scenario.name, options.scenario,
                            scenario.sample_time_s);

@@ -1,12 +1,12 @@
 // afmpc.certify: the stability certificate of one MPC-family controller of a scenario
-// (analysis/certificate.hpp), with the options `afmpc certify` derives from the scenario.
+// (analysis/certificate.hpp), with the options `afmpc certify` derives from the scenario
+// (report/scenario_certificate.hpp).
 #include <pybind11/stl.h>
 
 #include <optional>
-#include <stdexcept>
 
 #include "afmpc/analysis/certificate.hpp"
-#include "afmpc/io/config_error.hpp"
+#include "afmpc/report/scenario_certificate.hpp"
 #include "bindings.hpp"
 
 namespace afmpc::python {
@@ -39,21 +39,8 @@ py::dict certificate_dict(const StabilityCertificate& c) {
 py::dict certify_controller(const Scenario& scenario, const std::string& label, double q_weight,
                             std::optional<double> disturbance_rate) {
   const ControllerSpec* spec = scenario.select_controllers({label}).front();
-  if (!is_mpc_kind(spec->kind))
-    throw io::ConfigError("--controller: '" + spec->label + "' is a " +
-                          (spec->kind == ControllerKind::pid ? "PID" : controller_kind_name(spec->kind)) +
-                          " controller; certify applies to the MPC family");
-  CertificateOptions options;
-  options.q_weight = q_weight;
-  options.disturbance_rate = disturbance_rate.value_or(
-      disturbance_rate_bound(scenario.disturbance, scenario.sample_time_s, scenario.duration_s));
-  options.disturbance_bound =
-      disturbance_magnitude_bound(scenario.disturbance, scenario.sample_time_s, scenario.duration_s);
-  try {
-    options.validate();
-  } catch (const std::invalid_argument& e) {
-    throw io::ConfigError(e.what());
-  }
+  require_certifiable(*spec);
+  const CertificateOptions options = scenario_certificate_options(scenario, q_weight, disturbance_rate);
   const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
                                    spec->mpc};
   StabilityCertificate c;

@@ -64,7 +64,8 @@ std::vector<std::string> labels(const Scenario& s) {
 
 void bind_scenario_class(py::module_& m) {
   py::class_<Scenario, std::shared_ptr<Scenario>> base(m, "_ScenarioData", "The values of a scenario.");
-  py::class_<LoadedScenario, Scenario, std::shared_ptr<LoadedScenario>>(
+  // The Python type Scenario; its attributes are the base's (inherited).
+  const py::class_<LoadedScenario, Scenario, std::shared_ptr<LoadedScenario>> loaded(
       m, "Scenario", "A validated scenario (docs/scenario-format.md), from afmpc.load_scenario; read-only.");
   base.def_readonly("name", &Scenario::name, "The scenario's name.")
       .def_readonly("description", &Scenario::description, "Its description.")

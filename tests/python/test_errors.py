@@ -74,3 +74,15 @@ def test_bad_shapes_are_value_errors():
         controller.step(np.zeros(6), np.zeros((2, 2)))
     u, diagnostics = controller.step(np.full(6, np.nan), np.zeros(3))  # NaN: the fallback, flagged
     assert np.all(np.isfinite(u)) and diagnostics.flags & 1
+
+
+def test_certify_refuses_a_pid_and_bad_options(cli):
+    expected = cli_message(cli, "certify", E2, "--controller", "pid")
+    scenario = afmpc.load_scenario(E2)
+    with pytest.raises(afmpc.ConfigError) as error:
+        afmpc.certify(scenario, "pid")
+    assert str(error.value) == expected
+    expected = cli_message(cli, "certify", E2, "--controller", "mpc", "--q-weight", "-1")
+    with pytest.raises(afmpc.ConfigError) as error:
+        afmpc.certify(scenario, "mpc", q_weight=-1.0)
+    assert str(error.value) == expected

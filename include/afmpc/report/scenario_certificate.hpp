@@ -1,0 +1,21 @@
+#pragma once
+/// What `afmpc certify` and the Python module's certify derive from a scenario before
+/// analysis/certificate.hpp's certify(): the controller check and the options.
+#include <optional>
+
+#include "afmpc/analysis/certificate.hpp"
+#include "afmpc/sim/scenario.hpp"
+
+namespace afmpc {
+
+/// Throws io::ConfigError "--controller: '<label>' is a PID controller; certify applies to the
+/// MPC family" (or "is a px4-cascade controller") unless `spec` is of the MPC family.
+void require_certifiable(const ControllerSpec& spec);
+
+/// Q = q_weight I; d̄ = disturbance_rate, or when not given disturbance_rate_bound of the
+/// scenario's disturbance; the disturbance bound its disturbance_magnitude_bound. Throws
+/// io::ConfigError with CertificateOptions::validate's message when an option is invalid.
+CertificateOptions scenario_certificate_options(const Scenario& scenario, double q_weight,
+                                                std::optional<double> disturbance_rate);
+
+}  // namespace afmpc
