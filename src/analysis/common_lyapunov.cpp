@@ -43,10 +43,12 @@ void input_block(SDPA& sdpa, int k, int block, const Eigen::MatrixXd& f) {
 /// macros (sdpa_tool.h: rMessage, rError), and its API has no switch for them (setDisplay and
 /// setResultFile cover only its FILE* output), so they cannot be silenced at SDPA's level. The
 /// library prints nothing, so std::cout's buffer is swapped for a null one while SDPA runs.
-/// The swap is process-wide: every SDPA section holds sdpa_mutex(), so concurrent solves (the
-/// Python module's certify with the GIL released, several threads certifying) never interleave
-/// their swaps and restore a stale buffer. A thread of the caller's writing to std::cout during
-/// a solve still loses that output: the library itself never does.
+/// The swap is process-wide, and SDPA itself is not re-entrant (concurrent solves corrupt each
+/// other and can end the process through rError, which calls exit(0)): every SDPA section holds
+/// sdpa_mutex(), so concurrent solves (the Python module's certify with the GIL released,
+/// several threads certifying) run one at a time and never interleave their swaps. A thread of
+/// the caller's writing to std::cout during a solve still loses that output: the library itself
+/// never does.
 std::mutex& sdpa_mutex() {
   static std::mutex m;
   return m;
