@@ -57,6 +57,17 @@ py::tuple step(PyController& c, const DoubleArray& x, const DoubleArray& preview
   return py::make_tuple(to_array(command.torque), py::cast(command.diagnostics));
 }
 
+/// step() that also returns the wall time [s] of the C++ step() inside the call, so that
+/// bench/python/step_overhead.py can subtract exactly the time spent in C++ from the call's.
+py::tuple step_timed(PyController& c, const DoubleArray& x, const DoubleArray& preview) {
+  const State state = fixed_vector<State>(x, "x");
+  const ReferencePreview r = read_preview(preview, c.preview_buffer);
+  const auto start = std::chrono::steady_clock::now();
+  const Command command = c.controller->step(state, r);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return py::make_tuple(to_array(command.torque), py::cast(command.diagnostics), seconds);
+}
+
 /// Median wall time [s] of `repeats` C++ step() calls on these inputs, without Python in the loop
 /// (bench/python/step_overhead.py subtracts it from the Python call's time).
 double time_step(PyController& c, const DoubleArray& x, const DoubleArray& preview, int repeats) {
@@ -66,9 +77,8 @@ double time_step(PyController& c, const DoubleArray& x, const DoubleArray& previ
   std::vector<double> times(static_cast<std::size_t>(repeats));
   for (double& t : times) {
     const auto start = std::chrono::steady_clock::now();
-    const Command command = c.controller->step(state, r);
+    [[maybe_unused]] const Command command = c.controller->step(state, r);
     t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    py::detail::silence_unused_warnings(command);
   }
   std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
   return times[static_cast<std::size_t>(repeats / 2)];
@@ -129,6 +139,8 @@ void bind_controller(py::module_& m) {
       .def(
           "reset", [](PyController& c) { c.controller->reset(); },
           "Back to the state after construction (integrators, observer, warm start, horizon).")
+      .def("step_timed", &step_timed, py::arg("x"), py::arg("reference_preview"),
+           "step() plus the wall time [s] of the C++ step inside the call: (torque, diagnostics, seconds).")
       .def("time_step", &time_step, py::arg("x"), py::arg("reference_preview"), py::arg("repeats"),
            "Median wall time [s] of `repeats` C++ step() calls on these inputs (for benchmarks).")
       .def_property_readonly(
