@@ -25,8 +25,11 @@ if [[ "$found" != */install/share/afmpc/scenarios || ! -f "$found/e1_horizon.yam
 fi
 # The installed Python package imports from its install folder (docs/python.md).
 python_dir=("$build"/install/lib/python3*/dist-packages)
-PYTHONPATH="${python_dir[0]}" /usr/bin/python3 -c \
-  "import afmpc, sys; sys.exit(not afmpc.__file__.startswith('${python_dir[0]}'))"
+if ! PYTHONPATH="${python_dir[0]}" /usr/bin/python3 -c \
+  "import afmpc, sys; sys.exit(not afmpc.__file__.startswith('${python_dir[0]}'))"; then
+  echo "test.sh: the installed afmpc Python package does not import from ${python_dir[0]}" >&2
+  exit 1
+fi
 cmake -S "$root/examples/consumer" -B "$build/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$build/install" >/dev/null
 cmake --build "$build/consumer"
