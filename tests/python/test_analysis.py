@@ -1,6 +1,7 @@
 """afmpc.montecarlo and afmpc.certify against the CLI, and with threads."""
 import json
 import threading
+import time
 
 import numpy as np
 
@@ -47,3 +48,30 @@ def test_certify_equals_the_cli_and_is_thread_safe(cli):
     for t in threads:
         t.join()
     assert all(r == ours for r in results)
+
+
+def spins_during(call):
+    """How often this thread ran Python while another thread was inside call()."""
+    inside = []
+
+    def work():
+        start = time.perf_counter()
+        call()
+        inside.extend([start, time.perf_counter()])
+
+    t = threading.Thread(target=work)
+    stamps = []
+    t.start()
+    while t.is_alive():
+        stamps.append(time.perf_counter())
+    t.join()
+    return int(np.searchsorted(stamps, inside[1]) - np.searchsorted(stamps, inside[0]))
+
+
+def test_long_calls_release_the_gil():
+    # Were the GIL held for the whole call, this thread could not run while the other is inside it.
+    scenario = afmpc.load_scenario(MC, overrides=SETS)
+    e2 = afmpc.load_scenario(scenario_path("e2_tracking.yaml"))
+    assert spins_during(lambda: afmpc.montecarlo(scenario, draws=10, jobs=1)) > 100
+    assert spins_during(lambda: afmpc.run(scenario)) > 100
+    assert spins_during(lambda: afmpc.certify(e2, "fuzzy-mpc-Np10")) > 100
