@@ -44,10 +44,12 @@ SolveStatus to_solve_status(qp::Status status) {
   return SolveStatus::not_positive_definite;
 }
 
-bool finite_preview(const ReferencePreview& reference, int needed) {
+/// Whether the samples the step reads are finite: r(t_k) and every stride-th sample up to `needed`
+/// (the prediction reads r(t_k + j m ts), j = 1 .. Np; O(Np), not O(Np m)).
+bool finite_preview(const ReferencePreview& reference, int needed, int stride) {
   if (reference.empty()) return false;
   const std::size_t n = std::min<std::size_t>(reference.size(), static_cast<std::size_t>(needed));
-  for (std::size_t j = 0; j < n; ++j) {
+  for (std::size_t j = 0; j < n; j += static_cast<std::size_t>(stride)) {
     if (!reference.at(j).allFinite()) return false;
   }
   return true;
@@ -130,7 +132,7 @@ void MpcController::observe_applied(const Input& achieved_torque_nm) noexcept {
 
 Command MpcController::step(const State& x, const ReferencePreview& reference) noexcept {
   observe_applied(last_command_);  // no feedback arrived for the previous step: its own command
-  if (!x.allFinite() || !finite_preview(reference, preview_length())) {
+  if (!x.allFinite() || !finite_preview(reference, preview_length(), config_.prediction_step_samples)) {
     return fault_command(StepFlag::non_finite_measurement);
   }
   StepFlag flags = StepFlag::none;
