@@ -139,18 +139,23 @@ int certify_scenario(const CertifyOptions& options) {
   std::vector<io::Override> overrides;
   for (const std::string& s : options.sets) overrides.push_back(io::parse_override(s));
   const Scenario scenario = io::load_scenario(options.scenario, overrides);
-  std::vector<const ControllerSpec*> specs;
+  std::vector<std::pair<const ControllerSpec*, MpcConfig>> specs;
+  std::vector<std::string> skipped;  // multi-rate MPCs of an implicit selection
   if (options.controllers.empty()) {
-    for (const ControllerSpec& s : scenario.controllers)
-      if (is_mpc_kind(s.kind)) specs.push_back(&s);
+    for (const ControllerSpec& s : scenario.controllers) {
+      if (!is_mpc_kind(s.kind)) continue;
+      try {
+        specs.emplace_back(&s, certifiable_mpc(s, scenario.sample_time_s));
+      } catch (const io::ConfigError& e) {
+        skipped.push_back(e.what());
+      }
+    }
     if (specs.empty())
       throw io::ConfigError(options.scenario +
                             ": no MPC controller to certify (certify applies to the MPC family)");
   } else {
-    for (const ControllerSpec* spec : scenario.select_controllers(options.controllers)) {
-      require_certifiable(*spec);
-      specs.push_back(spec);
-    }
+    for (const ControllerSpec* spec : scenario.select_controllers(options.controllers))
+      specs.emplace_back(spec, certifiable_mpc(*spec, scenario.sample_time_s));
   }
   const CertificateOptions copt =
       scenario_certificate_options(scenario, options.q_weight, options.disturbance_rate);
@@ -164,9 +169,10 @@ int certify_scenario(const CertifyOptions& options) {
   out["certificates"] = nlohmann::json::array();
   bool all = true;
   std::vector<std::string> vacuous;
-  for (const ControllerSpec* spec : specs) {
+  for (const std::string& note : skipped) std::cout << "skipped " << note.substr(note.find('\'')) << "\n\n";
+  for (const auto& [spec, mpc] : specs) {
     const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
-                                     spec->mpc};
+                                     mpc};
     const StabilityCertificate c = certify(problem, copt);
     print_certificate(c);
     std::cout << "\n";

@@ -39,10 +39,10 @@ py::dict certificate_dict(const StabilityCertificate& c) {
 py::dict certify_controller(const Scenario& scenario, const std::string& label, double q_weight,
                             std::optional<double> disturbance_rate) {
   const ControllerSpec* spec = scenario.select_controllers({label}).front();
-  require_certifiable(*spec);
+  const MpcConfig mpc = certifiable_mpc(*spec, scenario.sample_time_s);
   const CertificateOptions options = scenario_certificate_options(scenario, q_weight, disturbance_rate);
   const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
-                                   spec->mpc};
+                                   mpc};
   StabilityCertificate c;
   {
     // SDPA's solves are serialised by common_lyapunov (src/analysis/common_lyapunov.cpp).

@@ -98,6 +98,18 @@ TEST_F(CertifyCli, BadInputExitsTwoWithAPlainMessage) {
   Result r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller pid");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("certify applies to the MPC family"), std::string::npos) << r.output;
+  // A multi-rate prediction is refused when named, and skipped with a note when not.
+  r = run_cli("certify " + scenario("e2_tracking.yaml") +
+              " --controller do-afmpc --set mpc.prediction_step_samples=2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(
+      r.output.find("afmpc: --controller: 'do-afmpc' predicts on Tp = 2 ts (a prediction step of 2 samples); "
+                    "certify covers single-rate MPC (Tp = ts) only"),
+      std::string::npos)
+      << r.output;
+  r = run_cli("certify " + scenario("e2_tracking.yaml") + " --set mpc.prediction_step_samples=2");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("no MPC controller to certify"), std::string::npos) << r.output;
   r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller nope");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("pid, mpc, afmpc, do-afmpc"), std::string::npos) << r.output;
