@@ -11,6 +11,7 @@
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/mpc/condenser.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace afmpc {
 namespace {
@@ -140,6 +141,31 @@ TEST(MultiRate, TheControllersQpIsTheCondensedProblemOfThePredictionStepModel) {
   EXPECT_EQ(sink.last.gradient, expected.gradient);
   EXPECT_EQ(sink.last.constraint_lower, expected.constraint_lower);
   EXPECT_EQ(sink.last.constraint_upper, expected.constraint_upper);
+}
+
+// GIVEN the flight preset's shape (Tp = 10 ts, adaptive Np in [10, 20], observer) THEN a hundred
+// steps along a moving reference allocate nothing and every QP is solved.
+TEST(MultiRate, AMultiRateStepAllocatesNothing) {
+  MpcConfig config;
+  config.prediction_step_samples = kSteps;
+  config.horizon.initial = 20;
+  config.horizon.minimum = 10;
+  config.horizon.maximum = 20;
+  config.move_weight = Input::Ones();
+  config.observer = ObserverConfig{};
+  MpcController controller(QuadrotorParams::paper(), kTs, config);
+  std::vector<Output> reference(static_cast<std::size_t>(controller.preview_length()));
+  State x = tilted_state();
+  const test::AllocationCounter counter;
+  for (int k = 0; k < 100; ++k) {
+    for (std::size_t j = 0; j < reference.size(); ++j) {
+      reference[j] = Output(0.3 * std::sin(0.05 * static_cast<double>(k + static_cast<int>(j))), 0.1, -0.1);
+    }
+    const Command c = controller.step(x, ReferencePreview(reference));
+    ASSERT_EQ(c.diagnostics.solve_status, SolveStatus::optimal) << k;
+    x(state_index::kPhi) += 0.001;
+  }
+  EXPECT_EQ(counter.allocations(), 0u);
 }
 
 }  // namespace
