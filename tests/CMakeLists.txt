@@ -23,7 +23,17 @@ foreach(dir ${AFMPC_TEST_DIRS})
       if(rapidcheck_FOUND)
         target_link_libraries(afmpc_test_${module} PRIVATE rapidcheck)
       endif()
-      gtest_discover_tests(afmpc_test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+      if(module STREQUAL "report")
+        # The tests on the paper-only reproduction share one run of it (a static in the test
+        # program): one ctest entry runs them in one process instead of three reproductions.
+        set(shared_reproduction "Reproduction.ReportPuts*:Reproduction.TheReadingOf*:Reproduction.WritesReport*")
+        gtest_discover_tests(afmpc_test_${module} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${shared_reproduction}"
+                             PROPERTIES LABELS ${module})
+        add_test(NAME Reproduction.PaperReportTests COMMAND afmpc_test_${module} --gtest_filter=${shared_reproduction})
+        set_tests_properties(Reproduction.PaperReportTests PROPERTIES LABELS ${module})
+      else()
+        gtest_discover_tests(afmpc_test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+      endif()
     endif()
   endif()
 endforeach()

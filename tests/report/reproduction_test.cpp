@@ -24,7 +24,8 @@ std::vector<ExperimentResult> all_experiments() {
 }
 
 /// The paper's experiments alone: a folder linking the shipped scenarios/*.yaml without their
-/// flight suite (each test is its own process, and the flight suite would triple its time).
+/// flight suite (the flight suite would triple its time). The tests that use it run in one process
+/// (tests/CMakeLists.txt: Reproduction.PaperReportTests), so it runs once.
 std::vector<ExperimentResult> paper_experiments() {
   static const std::vector<ExperimentResult> experiments = [] {
     // One folder per test process: ctest runs these tests in parallel processes.
