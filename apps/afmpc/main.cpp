@@ -17,6 +17,7 @@
 #include "qp_command.hpp"
 #include "reproduce_command.hpp"
 #include "run_command.hpp"
+#include "sweep_command.hpp"
 
 namespace {
 
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   add_reproduce_command(app);
   add_qp_commands(app);
   add_montecarlo_commands(app);
+  add_sweep_command(app);
   add_certify_command(app);
   try {
     app.parse(argc, argv);

@@ -1,81 +1,32 @@
 #include "montecarlo_command.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
-#include <tuple>
 
 #include "afmpc/io/config_error.hpp"
 #include "afmpc/io/run_output.hpp"
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/report/monte_carlo_run.hpp"
 #include "afmpc/report/plot_distribution.hpp"
+#include "afmpc/report/sweep_run.hpp"
+#include "campaign_options.hpp"
 #include "exit_codes.hpp"
 #include "output_folder.hpp"
 #include "plot_option.hpp"
+#include "sweep_command.hpp"
 
 namespace afmpc::cli {
 namespace {
-
-struct MonteCarloCliOptions {
-  std::string scenario;
-  long draws = 0;
-  std::string seed;
-  int jobs = 0;
-  std::string shard;
-  std::vector<std::string> controllers;
-  std::string out;
-  std::vector<std::string> sets;
-  bool plot = true;
-  bool force = false;
-};
 
 struct MergeCliOptions {
   std::vector<std::string> partials;
   std::string out;
   bool plot = true;
 };
-
-/// "I/K" -> (I, K); ConfigError otherwise.
-std::pair<int, int> parse_shard(const std::string& text) {
-  int index = 0;
-  int count = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) != 2 || count < 1 || index < 0 ||
-      index >= count) {
-    throw io::ConfigError("--shard " + text + ": expected I/K with 0 <= I < K, e.g. --shard 3/16");
-  }
-  return {index, count};
-}
-
-std::uint64_t parse_seed(const std::string& text) {
-  std::size_t used = 0;
-  std::uint64_t value = 0;
-  try {
-    value = std::stoull(text, &used, 0);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || text.front() == '-') {
-    throw io::ConfigError("--seed " + text + ": expected an unsigned 64-bit integer");
-  }
-  return value;
-}
-
-/// Draws done / total on stderr, rewriting one line, only when stderr is a terminal.
-std::function<void(long, long)> terminal_progress() {
-  if (isatty(STDERR_FILENO) == 0) return {};
-  return [](long done, long total) {
-    std::cerr << fmt::format("\rdraws {}/{}", done, total) << (done == total ? "\n" : "") << std::flush;
-  };
-}
 
 void print_summary(const MonteCarloSummary& s) {
   std::cout << fmt::format("{}: {} draws, seed {}\n", s.scenario_name, s.draws, s.seed);
@@ -116,26 +67,15 @@ void write_summary(const std::filesystem::path& out, const MonteCarloSummary& su
   std::cout << "results in " << out.string() << "\n";
 }
 
-int run_montecarlo(const MonteCarloCliOptions& o) {
-  std::vector<io::Override> overrides;
-  for (const std::string& s : o.sets) overrides.push_back(io::parse_override(s));
-  const Scenario scenario = io::load_scenario(o.scenario, overrides);
+int run_montecarlo(const CampaignCliOptions& o) {
+  const Scenario scenario = io::load_scenario(o.scenario, campaign_overrides(o));
   if (const std::string why = nothing_to_draw(scenario.monte_carlo); !why.empty()) {
     throw io::ConfigError(
         o.scenario + ": monte_carlo: nothing to draw: " + why +
         ", so every draw would be the same run; add a range, e.g. monte_carlo: {mass_scale: "
         "{min: 0.9, max: 1.1}} (docs/scenario-format.md), or use afmpc run");
   }
-  MonteCarloOptions options;
-  options.draws = o.draws;
-  if (!o.seed.empty()) {
-    options.seed_given = true;
-    options.seed = parse_seed(o.seed);
-  }
-  options.jobs = o.jobs;
-  if (!o.shard.empty()) std::tie(options.shard_index, options.shard_count) = parse_shard(o.shard);
-  options.controllers = o.controllers;
-  options.progress = terminal_progress();
+  const MonteCarloOptions options = campaign_options(o);
   (void)plan_monte_carlo(scenario, options);  // bad options fail before any output folder is made
   const std::filesystem::path out = o.out.empty()
                                         ? std::filesystem::path("results") / (scenario.name + "-montecarlo")
@@ -160,14 +100,12 @@ int run_montecarlo(const MonteCarloCliOptions& o) {
 }
 
 int run_merge(const MergeCliOptions& o) {
+  std::vector<std::string> texts;
+  for (const std::string& file : o.partials) texts.push_back(read_whole_file(file));
+  if (!texts.empty() && is_sweep_partial(texts.front())) return merge_sweep(o.partials, texts, o.out, o.plot);
   std::vector<MonteCarloPartial> partials;
-  for (const std::string& file : o.partials) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw io::ConfigError(file + ": cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    partials.push_back(parse_partial_json(text.str(), file));
-  }
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    partials.push_back(parse_partial_json(texts[i], o.partials[i]));
   const MonteCarloSummary summary = summarise(merge_partials(partials));
   write_summary(o.out.empty() ? std::filesystem::path("results") / (summary.scenario_name + "-montecarlo")
                               : std::filesystem::path(o.out),
@@ -178,31 +116,18 @@ int run_merge(const MergeCliOptions& o) {
 }  // namespace
 
 void add_montecarlo_commands(CLI::App& app) {
-  auto mc = std::make_shared<MonteCarloCliOptions>();
+  auto mc = std::make_shared<CampaignCliOptions>();
   CLI::App* cmd =
       app.add_subcommand("montecarlo", "Run a scenario's Monte Carlo campaign (its monte_carlo block)");
-  cmd->add_option("scenario", mc->scenario, "Scenario file (YAML, docs/scenario-format.md)")->required();
-  cmd->add_option("--draws", mc->draws, "Number of draws (default: the file's monte_carlo.draws)")
-      ->check(CLI::Range(1L, MonteCarloConfig::kMaxDraws));
-  cmd->add_option("--seed", mc->seed, "Base seed (default: the file's seed)");
-  cmd->add_option("--jobs", mc->jobs, "Worker threads (default 0: every core)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--shard", mc->shard,
-                  "Run only the draws with index % K == I and write partial-I-of-K.json");
-  cmd->add_option("--controller", mc->controllers, "Controller label to run (repeatable; default: all)");
-  cmd->add_option("--out", mc->out, "Output folder (default: results/<scenario name>-montecarlo)");
-  cmd->add_flag(
-      "--force", mc->force,
-      std::string(kForceHelp) + ". With --shard, only the shard's partial-I-of-K.json is (over)written");
-  cmd->add_option("--set", mc->sets,
-                  "Override a scenario value: KEY=VALUE with a dotted key path (repeatable)");
-  add_plot_option(*cmd, mc->plot);
+  add_campaign_options(*cmd, *mc, "Number of draws (default: the file's monte_carlo.draws)");
   cmd->callback([mc]() { throw CLI::RuntimeError(run_montecarlo(*mc)); });
 
   auto merge = std::make_shared<MergeCliOptions>();
   CLI::App* m =
       app.add_subcommand("merge", "Combine the partial-I-of-K.json files of every shard into one summary");
-  m->add_option("partials", merge->partials, "The partial result files of shards 0 .. K-1")->required();
+  m->add_option("partials", merge->partials,
+                "The partial result files of shards 0 .. K-1 (of `montecarlo --shard` or `sweep --shard`)")
+      ->required();
   m->add_option("--out", merge->out, "Output folder (default: results/<scenario name>-montecarlo)");
   add_plot_option(*m, merge->plot);
   m->callback([merge]() { throw CLI::RuntimeError(run_merge(*merge)); });

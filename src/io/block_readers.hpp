@@ -34,6 +34,7 @@ void read_signals(const Field& root, ScenarioDraft& draft);       // reference, 
 void read_flight(const Field& root, ScenarioDraft& draft);  // vehicle, sensors, turbulence (read_flight.cpp)
 void read_monte_carlo(const Field& root, ScenarioDraft& draft);  // monte_carlo (read_monte_carlo.cpp)
 void read_metrics(const Field& root, ScenarioDraft& draft);      // metrics (read_metrics.cpp)
+void read_sweep(const Field& root, ScenarioDraft& draft);        // sweep (read_sweep.cpp)
 void read_px4_block(const Field& root, ScenarioDraft& draft);    // px4 (read_controllers.cpp)
 void read_controllers(const Field& root,
                       ScenarioDraft& draft);  // controllers, pid, mpc (read_controllers.cpp)

@@ -56,6 +56,7 @@ const TopLevelBlock kTopLevelBlocks[] = {
     {{"controllers", "pid", "mpc"}, detail::read_controllers, true},
     {{"px4"}, detail::read_px4_block},  // the shared px4-cascade settings, layered under the entries'
     {{"monte_carlo"}, detail::read_monte_carlo},
+    {{"sweep"}, detail::read_sweep},
     {{"metrics"}, detail::read_metrics},
     {{"paper_experiment"}, detail::read_paper_experiment},
 };

@@ -243,6 +243,38 @@ void emit_monte_carlo(YAML::Emitter& out, const MonteCarloConfig& mc) {
   out << YAML::EndMap;
 }
 
+/// The sweep block as read; each grid value is YAML text, loaded back as the node it spells.
+void emit_sweep(YAML::Emitter& out, const SweepConfig& sweep) {
+  if (sweep.empty()) return;
+  out << YAML::Key << "sweep" << YAML::Value << YAML::BeginMap;
+  if (!sweep.grid.empty()) {
+    out << YAML::Key << "grid" << YAML::Value << YAML::BeginSeq;
+    for (const SweepAxis& axis : sweep.grid) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "key" << YAML::Value << axis.key;
+      out << YAML::Key << "values" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const std::string& value : axis.values) out << YAML::Load(value);
+      out << YAML::EndSeq << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (sweep.random_count > 0) {
+    out << YAML::Key << "random" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "count" << YAML::Value << sweep.random_count;
+    if (sweep.random_seed) out << YAML::Key << "seed" << YAML::Value << *sweep.random_seed;
+    out << YAML::Key << "ranges" << YAML::Value << YAML::BeginSeq;
+    for (const SweepRange& r : sweep.random) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "key" << YAML::Value << r.key << YAML::Key << "min";
+      emit_number(out, r.min);
+      out << YAML::Key << "max";
+      emit_number(out, r.max);
+      out << YAML::Key << "log" << YAML::Value << r.log << YAML::Key << "integer" << YAML::Value << r.integer;
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
 void emit_metrics(YAML::Emitter& out, const MetricsConfig& m) {
   out << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "settling" << YAML::Value << YAML::Flow << YAML::BeginMap;
@@ -284,6 +316,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   emit_vector_signal(out, "disturbance", s.disturbance, torque_channels);
   emit_flight(out, s.flight);
   emit_monte_carlo(out, s.monte_carlo);
+  emit_sweep(out, s.sweep);
   emit_metrics(out, s.metrics);
   out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
   for (const ControllerSpec& c : s.controllers) {

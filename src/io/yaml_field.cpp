@@ -244,6 +244,14 @@ bool Field::as_bool() const {
 
 std::string Field::as_string() const { return scalar_text(); }
 
+std::string Field::as_yaml_text() const {
+  const Layer* w = winning();
+  if (w == nullptr || w->node.IsNull()) fail("missing required key");
+  YAML::Emitter out;
+  out << YAML::Flow << w->node;
+  return out.c_str();
+}
+
 std::string Field::as_choice(std::initializer_list<const char*> choices) const {
   return as_choice(std::vector<std::string>(choices.begin(), choices.end()));
 }

@@ -66,6 +66,8 @@ class Field {
   [[nodiscard]] std::uint64_t as_uint64() const;
   [[nodiscard]] bool as_bool() const;
   [[nodiscard]] std::string as_string() const;
+  /// The value as flow-style YAML text ("12", "zoh", "[1, 1, 1]"), whatever its kind.
+  [[nodiscard]] std::string as_yaml_text() const;
   /// One of `choices` (exact match), else an error listing them.
   [[nodiscard]] std::string as_choice(std::initializer_list<const char*> choices) const;
   [[nodiscard]] std::string as_choice(const std::vector<std::string>& choices) const;

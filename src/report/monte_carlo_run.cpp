@@ -27,17 +27,6 @@ using Json = nlohmann::ordered_json;
 constexpr const char* kPartialFormat = "afmpc-montecarlo-partial-v1";
 constexpr const char* kChannelNames[3] = {"phi", "theta", "psi"};
 
-std::string hex64(std::uint64_t value) {
-  char buffer[24];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
-  return buffer;
-}
-
-/// Number of draws i in [0, draws) with i % count == index.
-long shard_size(long draws, int index, int count) {
-  return draws > index ? (draws - index + count - 1) / count : 0;
-}
-
 Json vector_json(const auto& v) {
   Json out = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
@@ -45,6 +34,16 @@ Json vector_json(const auto& v) {
 }
 
 }  // namespace
+
+std::string hex64(std::uint64_t value) {
+  char buffer[24];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+  return buffer;
+}
+
+long shard_size(long items, int index, int count) {
+  return items > index ? (items - index + count - 1) / count : 0;
+}
 
 std::uint64_t fnv1a64(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ull;

@@ -209,6 +209,11 @@ void Scenario::validate() const {
   } catch (const ParameterError& e) {
     throw e.nested_in("monte_carlo");
   }
+  try {
+    sweep.validate();
+  } catch (const ParameterError& e) {
+    throw e.nested_in("sweep");
+  }
   if (controllers.empty())
     throw ParameterError("controllers", "at least one controller", "the list is empty");
   std::set<std::string> labels;

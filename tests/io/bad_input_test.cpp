@@ -61,7 +61,8 @@ const std::vector<BadInput>& table() {
        "bad.yaml:4:1: duraton_s: unknown key 'duraton_s' (allowed: name, description, sample_time_s, "
        "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, "
        "vehicle, "
-       "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you "
+       "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, sweep, metrics, paper_experiment); did "
+       "you "
        "mean "
        "'duration_s'?"},
       {"misspelled parameter", kHead + "nominal: {mass: 1}\n",

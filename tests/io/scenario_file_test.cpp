@@ -92,7 +92,8 @@ TEST(ScenarioFile, UnknownKeyNamesLineAndSuggestion) {
       error_of("name: t\nduration_s: 1\ncontrollers: [pid]\nsample_tme_s: 0.1\n"),
       "test.yaml:4:1: sample_tme_s: unknown key 'sample_tme_s' (allowed: name, description, sample_time_s, "
       "duration_s, integration_step_s, seed, nominal, plant, initial_state, reference, disturbance, vehicle, "
-      "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, metrics, paper_experiment); did you "
+      "sensors, turbulence, controllers, pid, mpc, px4, monte_carlo, sweep, metrics, paper_experiment); did "
+      "you "
       "mean "
       "'sample_time_s'?");
 }

@@ -120,5 +120,9 @@ std::string draws_csv(const MonteCarloSummary& summary);
 
 /// FNV-1a 64 of `text`.
 std::uint64_t fnv1a64(const std::string& text);
+/// `value` as 16 lower-case hex digits (how the partial files write a hash).
+std::string hex64(std::uint64_t value);
+/// The number of items i in [0, items) with i % count == index: the size of shard index/count.
+long shard_size(long items, int index, int count);
 
 }  // namespace afmpc

@@ -13,6 +13,7 @@
 #include "afmpc/sim/flight_setup.hpp"
 #include "afmpc/sim/monte_carlo.hpp"
 #include "afmpc/sim/signal.hpp"
+#include "afmpc/sim/sweep.hpp"
 
 namespace afmpc {
 
@@ -62,6 +63,7 @@ struct Scenario {
   /// vehicle's `believed` parameters from `nominal` and the noise seed from `seed`.
   FlightSetup flight;
   MonteCarloConfig monte_carlo;  ///< what a `afmpc montecarlo` campaign varies (empty: nothing set)
+  SweepConfig sweep;             ///< what a `afmpc sweep` campaign varies (empty: nothing set)
   MetricsConfig metrics;         ///< what settling and the after-transient RMSE measure
   /// "E1" .. "E4" when the scenario is one of the paper's experiments (the report judges it against
   /// that experiment's table and claims); empty for any other scenario (a neutral report).
