@@ -4,7 +4,8 @@
 #   main  what building the CLI and running `afmpc reproduce` needs: build tools, the libraries
 #         the library and CLI link, gnuplot for the plots (scripts/reproduce.sh);
 #   test  main plus what the test suite needs: GoogleTest, Google Benchmark, rapidcheck, clang
-#         with its sanitizer runtime, clang-format and clang-tidy (scripts/test.sh). Default.
+#         with its sanitizer runtime, clang-format and clang-tidy, Slurm and munge (scripts/test.sh).
+#         Default.
 # Idempotent; prints nothing when everything is already installed.
 set -euo pipefail
 
@@ -18,6 +19,7 @@ main_packages=(
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   clang-14 libclang-rt-14-dev clang-format clang-tidy
+  slurm-wlm munge  # tests/scripts/slurm_test.sh: a single-node Slurm cluster for scripts/slurm/
 )
 case "$profile" in
   main) packages=("${main_packages[@]}") ;;

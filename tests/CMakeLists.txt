@@ -46,4 +46,10 @@ if(TARGET afmpc_cli)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_world_digest_test.sh
                    $<TARGET_FILE:afmpc_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scripts.paper_world_unchanged PROPERTIES LABELS scripts)
+  # scripts/slurm/ on a throwaway single-node Slurm cluster; skipped without slurm-wlm and munge.
+  add_test(NAME scripts.slurm_campaign
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_test.sh $<TARGET_FILE:afmpc_cli>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.slurm_campaign PROPERTIES LABELS "scripts;slurm" SKIP_RETURN_CODE 77
+                                                         TIMEOUT 180 RUN_SERIAL TRUE)
 endif()
