@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "afmpc/io/config_error.hpp"
+#include "afmpc/io/run_output.hpp"
 #include "output_folder.hpp"
 #include "plot_option.hpp"
 
@@ -85,6 +86,15 @@ std::vector<io::Override> campaign_overrides(const CampaignCliOptions& o) {
   std::vector<io::Override> overrides;
   for (const std::string& s : o.sets) overrides.push_back(io::parse_override(s));
   return overrides;
+}
+
+void write_shard_partial(const std::filesystem::path& out, const MonteCarloOptions& shard,
+                         const std::string& json, const std::string& what) {
+  std::filesystem::create_directories(out);
+  const auto file = out / partial_file_name(shard.shard_index, shard.shard_count);
+  io::write_file_atomically(file, json);
+  std::cout << fmt::format("shard {}/{}: {} written to {}\n", shard.shard_index, shard.shard_count, what,
+                           file.string());
 }
 
 std::string read_whole_file(const std::string& file) {

@@ -2,6 +2,7 @@
 // The options `afmpc montecarlo` and `afmpc sweep` share (draws, seed, jobs, shard, controllers,
 // output folder, overrides, plots), and reading them into the library's MonteCarloOptions.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ MonteCarloOptions campaign_options(const CampaignCliOptions& o);
 
 /// The --set overrides, parsed.
 std::vector<io::Override> campaign_overrides(const CampaignCliOptions& o);
+
+/// A shard's result: `json` written to OUT/partial-I-of-K.json (the folder is shared with the other
+/// shards: no folder check), and "shard I/K: <what> written to FILE" on stdout.
+void write_shard_partial(const std::filesystem::path& out, const MonteCarloOptions& shard,
+                         const std::string& json, const std::string& what);
 
 /// The whole file as text; io::ConfigError "<file>: cannot be read" otherwise.
 std::string read_whole_file(const std::string& file);

@@ -86,11 +86,8 @@ int run_montecarlo(const CampaignCliOptions& o) {
   if (o.shard.empty()) folder.emplace(out, o.force || o.out.empty());
   const MonteCarloPartial partial = run_monte_carlo_shard(scenario, options);
   if (!folder) {
-    std::filesystem::create_directories(out);
-    const auto file = out / partial_file_name(partial.shard_index, partial.shard_count);
-    io::write_file_atomically(file, partial_json(partial));
-    std::cout << fmt::format("shard {}/{}: {} of {} draws written to {}\n", partial.shard_index,
-                             partial.shard_count, partial.results.size(), partial.draws, file.string());
+    write_shard_partial(out, options, partial_json(partial),
+                        fmt::format("{} of {} draws", partial.results.size(), partial.draws));
     return kOk;
   }
   folder->prepare();

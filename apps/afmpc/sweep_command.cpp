@@ -48,13 +48,9 @@ int run_sweep(const CampaignCliOptions& o) {
   if (o.shard.empty()) folder.emplace(out, o.force || o.out.empty());
   const SweepPartial partial = run_sweep_shard(plan, options);
   if (!folder) {
-    std::filesystem::create_directories(out);
-    const auto file = out / partial_file_name(partial.shard_index, partial.shard_count);
-    io::write_file_atomically(file, sweep_partial_json(partial));
-    std::cout << fmt::format("shard {}/{}: {} of {} runs written to {}\n", partial.shard_index,
-                             partial.shard_count, partial.rows.size(),
-                             partial.settings.size() * static_cast<std::size_t>(partial.draws),
-                             file.string());
+    write_shard_partial(out, options, sweep_partial_json(partial),
+                        fmt::format("{} of {} runs", partial.rows.size(),
+                                    partial.settings.size() * static_cast<std::size_t>(partial.draws)));
     return kOk;
   }
   folder->prepare();

@@ -74,6 +74,23 @@ ChannelStats channel_stats(const std::vector<double>& values) {
   return s;
 }
 
+void run_shard_items(long count, const MonteCarloOptions& options, const std::function<void(long)>& run) {
+  std::atomic<long> done{0};
+  std::mutex progress_mutex;
+  const auto body = [&](const oneapi::tbb::blocked_range<long>& range) {
+    for (long j = range.begin(); j != range.end(); ++j) {
+      run(j);
+      const long finished = ++done;
+      if (options.progress) {
+        const std::lock_guard lock(progress_mutex);
+        options.progress(finished, count);
+      }
+    }
+  };
+  oneapi::tbb::task_arena arena(options.jobs > 0 ? options.jobs : oneapi::tbb::task_arena::automatic);
+  arena.execute([&] { oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<long>(0, count, 1), body); });
+}
+
 MonteCarloPlan plan_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options) {
   MonteCarloPlan plan;
   plan.draws = options.draws > 0 ? options.draws : scenario.monte_carlo.draws;
@@ -118,24 +135,13 @@ MonteCarloPartial run_monte_carlo_shard(const Scenario& scenario, const MonteCar
 
   const long count = shard_size(plan.draws, options.shard_index, options.shard_count);
   partial.results.resize(static_cast<std::size_t>(count));
-  std::atomic<long> done{0};
-  std::mutex progress_mutex;
-  const auto body = [&](const oneapi::tbb::blocked_range<long>& range) {
-    for (long j = range.begin(); j != range.end(); ++j) {
-      const long index = options.shard_index + j * options.shard_count;
-      DrawResult& result = partial.results[static_cast<std::size_t>(j)];
-      result.draw = make_draw(scenario, plan.seed, index);
-      const Scenario drawn = apply_draw(scenario, result.draw);
-      for (const io::RunRecord& run : run_scenario(drawn, labels)) result.rmse.push_back(run.metrics.rmse);
-      const long finished = ++done;
-      if (options.progress) {
-        const std::lock_guard lock(progress_mutex);
-        options.progress(finished, count);
-      }
-    }
-  };
-  oneapi::tbb::task_arena arena(options.jobs > 0 ? options.jobs : oneapi::tbb::task_arena::automatic);
-  arena.execute([&] { oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<long>(0, count, 1), body); });
+  run_shard_items(count, options, [&](long j) {
+    const long index = options.shard_index + j * options.shard_count;
+    DrawResult& result = partial.results[static_cast<std::size_t>(j)];
+    result.draw = make_draw(scenario, plan.seed, index);
+    const Scenario drawn = apply_draw(scenario, result.draw);
+    for (const io::RunRecord& run : run_scenario(drawn, labels)) result.rmse.push_back(run.metrics.rmse);
+  });
   return partial;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string_view>
 
 #include "afmpc/report/plot_style.hpp"
 #include "afmpc/report/sweep_run.hpp"
@@ -18,6 +19,16 @@ ChannelStats norm_stats(const SweepPartial& p, std::size_t s, std::size_t c) {
     values.push_back(p.rows[s * static_cast<std::size_t>(p.draws) + static_cast<std::size_t>(d)]
                          .metrics[c][kRmseNormMetric]);
   return channel_stats(values);
+}
+
+/// `text` shown as written in an enhanced-text label (a key's _ is not a subscript).
+std::string literal_label(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (std::string_view("_^{}@&~").find(c) != std::string_view::npos) out.push_back('\\');
+    out.push_back(c);
+  }
+  return out;
 }
 
 /// The value as a number when the whole text is one.
@@ -46,8 +57,8 @@ PlotScript line_plot(const SweepPartial& p) {
   }
   std::size_t longest = 0;
   for (const std::string& label : p.controllers) longest = std::max(longest, label.size());
-  FigureLayout layout{1, longest};
-  layout.xlabel = p.keys[0];
+  FigureLayout layout{1, std::max<std::size_t>(longest, 10)};
+  layout.xlabel = literal_label(p.keys[0]);
   std::string s = layout.preamble(svg, fmt::format("{}: attitude RMSE against {} ({} draws per setting)",
                                                    p.scenario_name, p.keys[0], p.draws));
   for (std::size_t c = 0; c < p.controllers.size(); ++c) {
@@ -62,7 +73,7 @@ PlotScript line_plot(const SweepPartial& p) {
     s += "EOD\n";
   }
   if (!numeric) s += value_tics("x", values);
-  s += layout.panel(0, "mean (solid) and p95 (dotted) over the draws", "‖r − y‖ RMSE [rad]", true);
+  s += layout.panel(0, "mean (points) and p95 (thin dotted) over the draws", "‖r − y‖ RMSE [rad]", true);
   s += "plot ";
   const std::vector<CurveStyle> styles = controller_styles(p.controllers);
   for (std::size_t c = 0; c < p.controllers.size(); ++c) {
@@ -88,7 +99,7 @@ PlotScript heat_map(const SweepPartial& p) {
       second.push_back(setting[1].value);
   }
   FigureLayout layout{static_cast<int>(p.controllers.size()), 12};
-  layout.xlabel = p.keys[0];
+  layout.xlabel = literal_label(p.keys[0]);
   std::string s = layout.preamble(
       svg, fmt::format("{}: mean attitude RMSE over {} draws per setting [rad]", p.scenario_name, p.draws));
   s += "set palette defined (0 '#FFFFCC', 0.5 '#FD8D3C', 1 '#800026')\n";
@@ -101,8 +112,8 @@ PlotScript heat_map(const SweepPartial& p) {
       if (i % second.size() + 1 == second.size()) s += "\n";
     }
     s += "EOD\n";
-    s += layout.panel(static_cast<int>(c), p.controllers[c], p.keys[1], false);
-    s += fmt::format("plot $h{} using 1:2:3 with image notitle\n", c);
+    s += layout.panel(static_cast<int>(c), literal_label(p.controllers[c]), literal_label(p.keys[1]), false);
+    s += fmt::format("plot $h{} using 1:2:(0.5):(0.5):3 with boxxyerror fillstyle solid 1 noborder lc palette notitle\n", c);
   }
   return {{svg, p.scenario_name + ": mean attitude-error RMSE per (" + p.keys[0] + ", " + p.keys[1] + ")."},
           s + "unset multiplot\n"};

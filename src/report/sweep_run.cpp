@@ -1,13 +1,7 @@
 // Planning, running and merging sweep campaigns (sweep_run.hpp); the files are sweep_files.cpp.
 #include "afmpc/report/sweep_run.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
-#include <atomic>
 #include <cmath>
-#include <mutex>
 #include <set>
 
 #include "afmpc/io/config_error.hpp"
@@ -32,6 +26,17 @@ Scenario read_setting(const SweepSource& source, const SweepSetting& setting) {
   return io::parse_scenario(source.yaml_text, source.file, overrides);
 }
 
+/// The reader's message without its "--set KEY: " place when KEY is one of the setting's: the
+/// caller names the place (the value in the sweep block, or the setting).
+std::string problem_of(const io::ConfigError& e, const SweepSetting& setting) {
+  std::string problem = e.what();
+  for (const SweepAssignment& a : setting) {
+    const std::string set = "--set " + a.key + ": ";
+    if (problem.rfind(set, 0) == 0) return problem.erase(0, set.size());
+  }
+  return problem;
+}
+
 /// Reads `key = value` alone, the message led by `where` (the value's place in the file); returns
 /// the resolved scenario's text.
 std::string check_value(const SweepSource& source, const std::string& where, const std::string& key,
@@ -39,11 +44,7 @@ std::string check_value(const SweepSource& source, const std::string& where, con
   try {
     return io::scenario_to_yaml(read_setting(source, {{key, value}}));
   } catch (const io::ConfigError& e) {
-    // The reader locates the value at "--set KEY"; here its place is the sweep's value.
-    std::string problem = e.what();
-    if (const std::string set = "--set " + key + ": "; problem.rfind(set, 0) == 0)
-      problem.erase(0, set.size());
-    throw io::ConfigError(where + ": with " + key + " = " + value + ": " + problem);
+    throw io::ConfigError(where + ": with " + key + " = " + value + ": " + problem_of(e, {{key, value}}));
   }
 }
 
@@ -82,7 +83,7 @@ void read_settings(const SweepSource& source, const MonteCarloOptions& options, 
     try {
       plan.scenarios.push_back(read_setting(source, plan.settings.back()));
     } catch (const io::ConfigError& e) {
-      throw io::ConfigError(where + ": " + e.what());
+      throw io::ConfigError(where + ": " + problem_of(e, plan.settings.back()));
     }
     if (labels_of(plan.scenarios.back(), options.controllers) != plan.controllers) {
       throw io::ConfigError(where +
@@ -153,28 +154,17 @@ SweepPartial run_sweep_shard(const SweepPlan& plan, const MonteCarloOptions& opt
   const long items = static_cast<long>(plan.settings.size()) * plan.draws;
   const long count = shard_size(items, options.shard_index, options.shard_count);
   partial.rows.resize(static_cast<std::size_t>(count));
-  std::atomic<long> done{0};
-  std::mutex progress_mutex;
-  const auto body = [&](const oneapi::tbb::blocked_range<long>& range) {
-    for (long j = range.begin(); j != range.end(); ++j) {
-      const long item = options.shard_index + j * options.shard_count;
-      SweepRow& row = partial.rows[static_cast<std::size_t>(j)];
-      row.setting = item / plan.draws;
-      row.draw = item % plan.draws;
-      const Scenario& scenario = plan.scenarios[static_cast<std::size_t>(row.setting)];
-      const MonteCarloDraw draw = make_draw(scenario, plan.seed, row.draw);
-      row.draw_seed = draw.seed;
-      for (const io::RunRecord& run : run_scenario(apply_draw(scenario, draw), plan.controllers))
-        row.metrics.push_back(metrics_of(run.metrics));
-      const long finished = ++done;
-      if (options.progress) {
-        const std::lock_guard lock(progress_mutex);
-        options.progress(finished, count);
-      }
-    }
-  };
-  oneapi::tbb::task_arena arena(options.jobs > 0 ? options.jobs : oneapi::tbb::task_arena::automatic);
-  arena.execute([&] { oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<long>(0, count, 1), body); });
+  run_shard_items(count, options, [&](long j) {
+    const long item = options.shard_index + j * options.shard_count;
+    SweepRow& row = partial.rows[static_cast<std::size_t>(j)];
+    row.setting = item / plan.draws;
+    row.draw = item % plan.draws;
+    const Scenario& scenario = plan.scenarios[static_cast<std::size_t>(row.setting)];
+    const MonteCarloDraw draw = make_draw(scenario, plan.seed, row.draw);
+    row.draw_seed = draw.seed;
+    for (const io::RunRecord& run : run_scenario(apply_draw(scenario, draw), plan.controllers))
+      row.metrics.push_back(metrics_of(run.metrics));
+  });
   return partial;
 }
 

@@ -74,7 +74,8 @@ void SweepConfig::validate() const {
 }
 
 std::string sweep_value(const SweepRange& range, double u) {
-  double x = range.log ? std::exp(std::log(range.min) + u * (std::log(range.max) - std::log(range.min)))
+  // min x exp(u ln(max / min)): exactly min at u = 0.
+  double x = range.log ? range.min * std::exp(u * std::log(range.max / range.min))
                        : range.min + u * (range.max - range.min);
   x = std::clamp(x, range.min, range.max);  // exp(ln x) may land one ulp outside
   if (!range.integer) return format_number(x);

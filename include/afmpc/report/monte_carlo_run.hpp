@@ -90,6 +90,11 @@ struct MonteCarloPlan {
 };
 MonteCarloPlan plan_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options);
 
+/// Calls run(j) for j = 0 .. count-1 on options.jobs threads (TBB, 0: every core; one j per task,
+/// any order), then options.progress(done, count) after each, never concurrently. Each run(j)
+/// must write only its own slot j, so the results do not depend on the threads.
+void run_shard_items(long count, const MonteCarloOptions& options, const std::function<void(long)>& run);
+
 /// Runs the draws of one shard (TBB, options.jobs threads).
 MonteCarloPartial run_monte_carlo_shard(const Scenario& scenario, const MonteCarloOptions& options);
 

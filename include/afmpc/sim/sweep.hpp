@@ -12,7 +12,7 @@
 /// one uniform u = unit_uniform(gen()) per range, in the block's order (monte_carlo.hpp), so a
 /// setting depends only on (seed, s): not on the shard, the thread or the number of settings. The
 /// salt keeps setting s's values apart from Monte Carlo draw s's (same base seed). A value is
-/// min + u (max - min), or exp(ln min + u (ln max - ln min)) with `log`, then rounded to the nearest
+/// min + u (max - min), or min exp(u ln(max / min)) with `log`, then rounded to the nearest
 /// integer with `integer`.
 #include <cstdint>
 #include <optional>
