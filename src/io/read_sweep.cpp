@@ -10,7 +10,7 @@ namespace {
 
 /// A dotted key path of the scenario, as `--set` takes it; not one inside the sweep block itself.
 std::string read_key(const Field& f) {
-  const std::string key = f.as_string();
+  std::string key = f.as_string();
   try {
     (void)normalise_key(key);
   } catch (const ConfigError&) {

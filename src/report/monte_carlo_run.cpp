@@ -145,6 +145,15 @@ MonteCarloPartial run_monte_carlo_shard(const Scenario& scenario, const MonteCar
   return partial;
 }
 
+void require_every_shard(const std::set<int>& present, int count) {
+  if (static_cast<int>(present.size()) == count) return;
+  std::string missing;
+  for (int k = 0; k < count; ++k) {
+    if (!present.contains(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+  }
+  throw io::ConfigError("merge: shards missing of " + std::to_string(count) + ": " + missing);
+}
+
 MonteCarloPartial merge_partials(const std::vector<MonteCarloPartial>& partials) {
   if (partials.empty()) throw io::ConfigError("merge: no partial results given");
   const MonteCarloPartial& first = partials.front();
@@ -188,13 +197,7 @@ MonteCarloPartial merge_partials(const std::vector<MonteCarloPartial>& partials)
                             " draws (index % K == I, ascending) with one result per controller");
     }
   }
-  if (static_cast<int>(shards.size()) != first.shard_count) {
-    std::string missing;
-    for (int k = 0; k < first.shard_count; ++k) {
-      if (!shards.contains(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    }
-    throw io::ConfigError("merge: shards missing of " + std::to_string(first.shard_count) + ": " + missing);
-  }
+  require_every_shard(shards, first.shard_count);
   MonteCarloPartial merged = first;
   merged.shard_index = 0;
   merged.shard_count = 1;

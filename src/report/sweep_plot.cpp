@@ -113,7 +113,9 @@ PlotScript heat_map(const SweepPartial& p) {
     }
     s += "EOD\n";
     s += layout.panel(static_cast<int>(c), literal_label(p.controllers[c]), literal_label(p.keys[1]), false);
-    s += fmt::format("plot $h{} using 1:2:(0.5):(0.5):3 with boxxyerror fillstyle solid 1 noborder lc palette notitle\n", c);
+    s += fmt::format(
+        "plot $h{} using 1:2:(0.5):(0.5):3 with boxxyerror fillstyle solid 1 noborder lc palette notitle\n",
+        c);
   }
   return {{svg, p.scenario_name + ": mean attitude-error RMSE per (" + p.keys[0] + ", " + p.keys[1] + ")."},
           s + "unset multiplot\n"};

@@ -95,9 +95,9 @@ void read_settings(const SweepSource& source, const MonteCarloOptions& options, 
 
 SweepMetrics metrics_of(const RunMetrics& m) {
   SweepMetrics out{};
-  for (int c = 0; c < 3; ++c) {
-    out[static_cast<std::size_t>(c)] = m.rmse(c);
-    out[static_cast<std::size_t>(3 + c)] = m.rmse_after_transient(c);
+  for (std::size_t c = 0; c < 3; ++c) {
+    out[c] = m.rmse(static_cast<Eigen::Index>(c));
+    out[3 + c] = m.rmse_after_transient(static_cast<Eigen::Index>(c));
   }
   out[kRmseNormMetric] = m.rmse.norm();
   out[7] = m.control_effort;
@@ -229,13 +229,7 @@ SweepPartial merge_sweep_partials(const std::vector<SweepPartial>& partials) {
       throw io::ConfigError("merge: shard " + shard_name(p) + " is given twice");
     check_items(p);
   }
-  if (static_cast<int>(shards.size()) != first.shard_count) {
-    std::string missing;
-    for (int k = 0; k < first.shard_count; ++k) {
-      if (!shards.contains(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    }
-    throw io::ConfigError("merge: shards missing of " + std::to_string(first.shard_count) + ": " + missing);
-  }
+  require_every_shard(shards, first.shard_count);
   SweepPartial merged = first;
   merged.shard_index = 0;
   merged.shard_count = 1;

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,10 @@ void run_shard_items(long count, const MonteCarloOptions& options, const std::fu
 
 /// Runs the draws of one shard (TBB, options.jobs threads).
 MonteCarloPartial run_monte_carlo_shard(const Scenario& scenario, const MonteCarloOptions& options);
+
+/// Throws io::ConfigError "merge: shards missing of K: 1, 3" unless `present` (the shard indices
+/// given, each in 0 .. count-1) holds every one of 0 .. count-1.
+void require_every_shard(const std::set<int>& present, int count);
 
 /// Combines the partials of shards 0 .. K-1 of one campaign (in any order) into one with
 /// shard_count 1. Throws io::ConfigError when they disagree (scenario hash, seed, draw count,

@@ -112,10 +112,10 @@ bool is_sweep_partial(const std::string& text);
 
 /// DIR/sweep.csv: one row per (setting, draw, controller): setting, draw, draw_seed, the swept
 /// keys' values, controller, the metrics. Needs a complete campaign (shard_count 1).
-std::string sweep_rows_csv(const SweepPartial& complete);
+std::string sweep_rows_csv(const SweepPartial& p);
 /// DIR/sweep_summary.csv: one row per (setting, controller): setting, the keys' values,
 /// controller, draws, then <metric>_mean and <metric>_p95 (channel_stats over the draws).
-std::string sweep_summary_csv(const SweepPartial& complete);
+std::string sweep_summary_csv(const SweepPartial& p);
 
 /// The figure of a sweep of one key (rmse_norm mean and p95 against its value, per controller:
 /// sweep_rmse_norm.svg) or of a grid of two keys and no random block (a heat map of the mean
