@@ -5,7 +5,7 @@
 # merge job; the merged files must be byte-identical to the same campaign run locally in one go.
 #   slurm_test.sh AFMPC_BINARY REPOSITORY_ROOT
 # Exits 77 (skipped) only when the Slurm or munge programs are not installed
-# (scripts/install-deps.sh test installs them).
+# (scripts/install-deps.sh test installs them), or when not run as root (slurmd needs it).
 set -euo pipefail
 afmpc=$(realpath "$1")
 root=$(realpath "$2")
@@ -16,6 +16,11 @@ for program in munged mungekey slurmctld slurmd sbatch scontrol sinfo; do
     exit 77
   fi
 done
+
+if [[ $(id -u) -ne 0 ]]; then
+  echo "slurm_test: SKIPPED: slurmd launches jobs as root; run the test suite as root (CI does)"
+  exit 77
+fi
 
 work=$(mktemp -d /tmp/afmpc-slurm.XXXXXX)
 chmod 700 "$work"
