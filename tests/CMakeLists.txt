@@ -46,7 +46,10 @@ if(TARGET afmpc_cli)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_world_digest_test.sh
                    $<TARGET_FILE:afmpc_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scripts.paper_world_unchanged PROPERTIES LABELS scripts)
-  # scripts/slurm/ on a throwaway single-node Slurm cluster; skipped without slurm-wlm and munge.
+endif()
+# scripts/slurm/ on a throwaway single-node Slurm cluster; skipped without slurm-wlm and munge. Not
+# in the sanitizer tree (scripts/ci-extra.sh): it tests the job scripts, which the Release tree does.
+if(TARGET afmpc_cli AND NOT AFMPC_SANITIZE)
   add_test(NAME scripts.slurm_campaign
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_test.sh $<TARGET_FILE:afmpc_cli>
                    ${PROJECT_SOURCE_DIR})
