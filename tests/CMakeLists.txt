@@ -62,3 +62,13 @@ endif()
 if(TARGET afmpc_python)
   add_subdirectory(python)
 endif()
+
+# scripts/slurm/ on a throwaway single-node Slurm cluster; skipped without slurm-wlm and munge. Not
+# in the sanitizer tree (scripts/ci-extra.sh): it tests the job scripts, which the Release tree does.
+if(TARGET afmpc_cli AND NOT AFMPC_SANITIZE)
+  add_test(NAME scripts.slurm_campaign
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_test.sh $<TARGET_FILE:afmpc_cli>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.slurm_campaign PROPERTIES LABELS "scripts;slurm" SKIP_RETURN_CODE 77
+                                                         TIMEOUT 180 RUN_SERIAL TRUE)
+endif()

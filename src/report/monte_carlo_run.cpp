@@ -27,17 +27,6 @@ using Json = nlohmann::ordered_json;
 constexpr const char* kPartialFormat = "afmpc-montecarlo-partial-v1";
 constexpr const char* kChannelNames[3] = {"phi", "theta", "psi"};
 
-std::string hex64(std::uint64_t value) {
-  char buffer[24];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
-  return buffer;
-}
-
-/// Number of draws i in [0, draws) with i % count == index.
-long shard_size(long draws, int index, int count) {
-  return draws > index ? (draws - index + count - 1) / count : 0;
-}
-
 Json vector_json(const auto& v) {
   Json out = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
@@ -45,6 +34,16 @@ Json vector_json(const auto& v) {
 }
 
 }  // namespace
+
+std::string hex64(std::uint64_t value) {
+  char buffer[24];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+  return buffer;
+}
+
+long shard_size(long items, int index, int count) {
+  return items > index ? (items - index + count - 1) / count : 0;
+}
 
 std::uint64_t fnv1a64(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -73,6 +72,23 @@ ChannelStats channel_stats(const std::vector<double>& values) {
   const std::size_t rank = std::max<std::size_t>(1, (95 * n + 99) / 100);
   s.p95 = sorted[rank - 1];
   return s;
+}
+
+void run_shard_items(long count, const MonteCarloOptions& options, const std::function<void(long)>& run) {
+  std::atomic<long> done{0};
+  std::mutex progress_mutex;
+  const auto body = [&](const oneapi::tbb::blocked_range<long>& range) {
+    for (long j = range.begin(); j != range.end(); ++j) {
+      run(j);
+      const long finished = ++done;
+      if (options.progress) {
+        const std::lock_guard lock(progress_mutex);
+        options.progress(finished, count);
+      }
+    }
+  };
+  oneapi::tbb::task_arena arena(options.jobs > 0 ? options.jobs : oneapi::tbb::task_arena::automatic);
+  arena.execute([&] { oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<long>(0, count, 1), body); });
 }
 
 MonteCarloPlan plan_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options) {
@@ -119,25 +135,23 @@ MonteCarloPartial run_monte_carlo_shard(const Scenario& scenario, const MonteCar
 
   const long count = shard_size(plan.draws, options.shard_index, options.shard_count);
   partial.results.resize(static_cast<std::size_t>(count));
-  std::atomic<long> done{0};
-  std::mutex progress_mutex;
-  const auto body = [&](const oneapi::tbb::blocked_range<long>& range) {
-    for (long j = range.begin(); j != range.end(); ++j) {
-      const long index = options.shard_index + j * options.shard_count;
-      DrawResult& result = partial.results[static_cast<std::size_t>(j)];
-      result.draw = make_draw(scenario, plan.seed, index);
-      const Scenario drawn = apply_draw(scenario, result.draw);
-      for (const io::RunRecord& run : run_scenario(drawn, labels)) result.rmse.push_back(run.metrics.rmse);
-      const long finished = ++done;
-      if (options.progress) {
-        const std::lock_guard lock(progress_mutex);
-        options.progress(finished, count);
-      }
-    }
-  };
-  oneapi::tbb::task_arena arena(options.jobs > 0 ? options.jobs : oneapi::tbb::task_arena::automatic);
-  arena.execute([&] { oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<long>(0, count, 1), body); });
+  run_shard_items(count, options, [&](long j) {
+    const long index = options.shard_index + j * options.shard_count;
+    DrawResult& result = partial.results[static_cast<std::size_t>(j)];
+    result.draw = make_draw(scenario, plan.seed, index);
+    const Scenario drawn = apply_draw(scenario, result.draw);
+    for (const io::RunRecord& run : run_scenario(drawn, labels)) result.rmse.push_back(run.metrics.rmse);
+  });
   return partial;
+}
+
+void require_every_shard(const std::set<int>& present, int count) {
+  if (static_cast<int>(present.size()) == count) return;
+  std::string missing;
+  for (int k = 0; k < count; ++k) {
+    if (!present.contains(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+  }
+  throw io::ConfigError("merge: shards missing of " + std::to_string(count) + ": " + missing);
 }
 
 MonteCarloPartial merge_partials(const std::vector<MonteCarloPartial>& partials) {
@@ -183,13 +197,7 @@ MonteCarloPartial merge_partials(const std::vector<MonteCarloPartial>& partials)
                             " draws (index % K == I, ascending) with one result per controller");
     }
   }
-  if (static_cast<int>(shards.size()) != first.shard_count) {
-    std::string missing;
-    for (int k = 0; k < first.shard_count; ++k) {
-      if (!shards.contains(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    }
-    throw io::ConfigError("merge: shards missing of " + std::to_string(first.shard_count) + ": " + missing);
-  }
+  require_every_shard(shards, first.shard_count);
   MonteCarloPartial merged = first;
   merged.shard_index = 0;
   merged.shard_count = 1;

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,8 +91,17 @@ struct MonteCarloPlan {
 };
 MonteCarloPlan plan_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options);
 
+/// Calls run(j) for j = 0 .. count-1 on options.jobs threads (TBB, 0: every core; one j per task,
+/// any order), then options.progress(done, count) after each, never concurrently. Each run(j)
+/// must write only its own slot j, so the results do not depend on the threads.
+void run_shard_items(long count, const MonteCarloOptions& options, const std::function<void(long)>& run);
+
 /// Runs the draws of one shard (TBB, options.jobs threads).
 MonteCarloPartial run_monte_carlo_shard(const Scenario& scenario, const MonteCarloOptions& options);
+
+/// Throws io::ConfigError "merge: shards missing of K: 1, 3" unless `present` (the shard indices
+/// given, each in 0 .. count-1) holds every one of 0 .. count-1.
+void require_every_shard(const std::set<int>& present, int count);
 
 /// Combines the partials of shards 0 .. K-1 of one campaign (in any order) into one with
 /// shard_count 1. Throws io::ConfigError when they disagree (scenario hash, seed, draw count,
@@ -120,5 +130,9 @@ std::string draws_csv(const MonteCarloSummary& summary);
 
 /// FNV-1a 64 of `text`.
 std::uint64_t fnv1a64(const std::string& text);
+/// `value` as 16 lower-case hex digits (how the partial files write a hash).
+std::string hex64(std::uint64_t value);
+/// The number of items i in [0, items) with i % count == index: the size of shard index/count.
+long shard_size(long items, int index, int count);
 
 }  // namespace afmpc
