@@ -31,6 +31,7 @@
 #include "afmpc/qp/solver.hpp"
 #include "afmpc/sim/closed_loop.hpp"
 #include "afmpc/sim/scenario.hpp"
+#include "per_call_counters.hpp"
 
 namespace {
 
@@ -113,16 +114,7 @@ void timed(benchmark::State& state, std::size_t period, Body&& body, Between&& b
     ++k;
   }
   us.resize(i);
-  if (us.empty()) return;
-  const auto quantile = [&](double q) {
-    const std::size_t idx =
-        std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size() - 1)));
-    std::nth_element(us.begin(), us.begin() + static_cast<std::ptrdiff_t>(idx), us.end());
-    return us[idx];
-  };
-  state.counters["median_us"] = quantile(0.5);
-  state.counters["p99_us"] = quantile(0.99);
-  state.counters["max_us"] = *std::max_element(us.begin(), us.end());
+  bench::set_per_call_counters(state, us);
 }
 
 void bench_step(benchmark::State& state, Kind kind, int np) {

@@ -20,6 +20,7 @@
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/sim/closed_loop.hpp"
 #include "afmpc/sim/controller_factory.hpp"
+#include "per_call_counters.hpp"
 
 namespace {
 
@@ -81,16 +82,7 @@ void bench_replay(benchmark::State& state, const Scenario& scenario, const Contr
     ++k;
   }
   us.resize(i);
-  if (us.empty()) return;
-  const auto quantile = [&](double q) {
-    const auto idx =
-        std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size() - 1)));
-    std::nth_element(us.begin(), us.begin() + static_cast<std::ptrdiff_t>(idx), us.end());
-    return us[idx];
-  };
-  state.counters["median_us"] = quantile(0.5);
-  state.counters["p99_us"] = quantile(0.99);
-  state.counters["max_us"] = *std::max_element(us.begin(), us.end());
+  bench::set_per_call_counters(state, us);
 }
 
 }  // namespace

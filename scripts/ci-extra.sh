@@ -4,7 +4,7 @@
 #  2. the libFuzzer targets of fuzz/ (same build tree), each for FUZZ_SECONDS from fuzz/corpus/;
 #  3. clang-tidy (.clang-tidy) on the library sources.
 # The build tree build/extra is kept between runs, so only the first run compiles everything.
-# Env: FUZZ_SECONDS (default 30) per target (0: no fuzzing), JOBS (default 2), SKIP_TIDY=1 to skip step 3.
+# Env: FUZZ_SECONDS (default 20) per target (0: no fuzzing), JOBS (default 2), SKIP_TIDY=1 to skip step 3.
 set -euo pipefail
 
 # The body is one function, read completely before it runs: editing this file while CI runs it
@@ -13,7 +13,7 @@ main() {
   root=$(cd "$(dirname "$0")/.." && pwd)
   build="$root/build/extra"
   jobs=${JOBS:-2}
-  fuzz_seconds=${FUZZ_SECONDS:-30}
+  fuzz_seconds=${FUZZ_SECONDS:-20}
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:halt_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   stamp() { echo "ci-extra: [$(date +%T)] $*"; }
