@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reliability checks beyond the Release test suite (docs/reliability.md):
-#  1. the whole test suite built with ASan + UBSan (clang-14, -O1 -g, assertions on) and run;
+#  1. the whole test suite built with ASan + UBSan (clang-14, -O1 -gline-tables-only, assertions on) and run;
 #  2. the libFuzzer targets of fuzz/ (same build tree), each for FUZZ_SECONDS from fuzz/corpus/;
 #  3. clang-tidy (.clang-tidy) on the library sources.
 # The build tree build/extra is kept between runs, so only the first run compiles everything.
@@ -21,7 +21,7 @@ main() {
   # ---- 1. sanitizer build of everything, and the test suite under it
   stamp "ASan+UBSan build (clang-14) in $build"
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DAFMPC_SANITIZE=ON -DAFMPC_FUZZ=ON \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DAFMPC_SANITIZE=ON -DAFMPC_FUZZ=ON \
     -DAFMPC_BUILD_BENCHMARKS=OFF -DAFMPC_WERROR=ON >/dev/null
   cmake --build "$build" -j"$jobs"
   stamp "test suite under ASan+UBSan"
