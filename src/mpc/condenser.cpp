@@ -184,7 +184,7 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
     x = (a_ * x + c).eval();
     const Output y = output_of(x);
     const Output& r =
-        reference.at(static_cast<std::size_t>(j) * static_cast<std::size_t>(inputs.reference_stride));
+        reference.at(static_cast<std::size_t>(j) * static_cast<std::size_t>(inputs.step_samples));
     free_response_.segment<3>(3 * (j - 1)) = y;
     reference_.segment<3>(3 * (j - 1)) = r;
     error_.segment<3>(3 * (j - 1)) = y - r;
@@ -200,7 +200,7 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   }
 
   // Bounds: amplitude on every move; rate rows, the first shifted by u_prev.
-  const Input later_limit = inputs.later_rate_scale * inputs.rate_limit;
+  const Input later_limit = static_cast<double>(inputs.step_samples) * inputs.rate_limit;
   for (int i = 0; i < nu; ++i) {
     p.variable_lower.segment<3>(3 * i) = inputs.lower;
     p.variable_upper.segment<3>(3 * i) = inputs.upper;

@@ -179,8 +179,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   inputs.lower = bounds_.lower();
   inputs.upper = bounds_.upper;
   inputs.rate_limit = rate_limit_;
-  inputs.later_rate_scale = config_.prediction_step_samples;
-  inputs.reference_stride = config_.prediction_step_samples;
+  inputs.step_samples = config_.prediction_step_samples;
   if (integrated) inputs.offset = predict_model.b * d_hat;  // G_z d̂ with G_z = B_z, over Tp
   const qp::Problem& problem = condenser_.condense(predict_model, np, inputs, reference);
   if (qp_sink_ != nullptr) qp_sink_->on_qp(problem);

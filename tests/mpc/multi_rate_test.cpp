@@ -80,12 +80,10 @@ TEST(MultiRate, TheCondenserReadsEveryMthSampleAndWidensTheLaterRateRows) {
   inputs.previous_input = Input(0.1, -0.2, 0.01);
 
   Condenser strided(config);
-  inputs.reference_stride = kSteps;
-  inputs.later_rate_scale = kSteps;
+  inputs.step_samples = kSteps;
   const qp::Problem a = strided.condense(model, np, inputs, ReferencePreview(fine_reference));
   Condenser plain(config);
-  inputs.reference_stride = 1;
-  inputs.later_rate_scale = 1.0;
+  inputs.step_samples = 1;
   const qp::Problem b = plain.condense(model, np, inputs, ReferencePreview(decimated));
 
   EXPECT_EQ(a.hessian, b.hessian);
@@ -134,8 +132,7 @@ TEST(MultiRate, TheControllersQpIsTheCondensedProblemOfThePredictionStepModel) {
   inputs.lower = controller.bounds().lower();
   inputs.upper = controller.bounds().upper;
   inputs.rate_limit = controller.rate_limit();
-  inputs.reference_stride = kSteps;
-  inputs.later_rate_scale = kSteps;
+  inputs.step_samples = kSteps;
   const qp::Problem& expected = condenser.condense(model, 20, inputs, ReferencePreview(reference));
   EXPECT_EQ(sink.last.hessian, expected.hessian);
   EXPECT_EQ(sink.last.gradient, expected.gradient);

@@ -36,12 +36,10 @@ struct StepInputs {
   Input lower = Input::Constant(-qp::kInfinity);      ///< amplitude lower bound of every move [N m]
   Input upper = Input::Constant(qp::kInfinity);       ///< amplitude upper bound of every move [N m]
   Input rate_limit = Input::Constant(qp::kInfinity);  ///< |U_0 - u_prev| <= limit, >= 0 (one ts)
-  /// |U_i - U_{i-1}| <= later_rate_scale * rate_limit for i >= 1: consecutive moves are this many
-  /// samples apart (the prediction step in samples, m; 1 at a single rate).
-  double later_rate_scale = 1.0;
-  /// Prediction step j compares with reference.at(j * reference_stride): r(t_k + j m ts) for a
-  /// prediction step of m samples (the preview is sampled at ts).
-  int reference_stride = 1;
+  /// m, the model's step in samples (Tp = m ts; 1 at a single rate): prediction step j compares
+  /// with reference.at(j m) = r(t_k + j Tp), and |U_i - U_{i-1}| <= m rate_limit for i >= 1
+  /// (consecutive moves are Tp apart).
+  int step_samples = 1;
 };
 
 /// The condensed MPC QP of paper §3.1.
@@ -52,7 +50,7 @@ struct StepInputs {
 /// Prediction Y = [y_{k+1} .. y_{k+Np}] = Y_free + H U, where Y_free is the response to x_k and c
 /// with U = 0 (P x_k plus the affine and disturbance terms) and H the block lower-triangular
 /// matrix of Markov parameters C A^l B (last block column: their cumulative sums, for the hold).
-/// Cost (r_j = reference.at(j s) = r(t_k + j Tp), s = StepInputs::reference_stride, Tp = s ts the
+/// Cost (r_j = reference.at(j m) = r(t_k + j Tp), m = StepInputs::step_samples, Tp = m ts the
 /// model's step):
 ///   J(U) = sum_{j=1}^{Np} (y_j - r_j)' Q (y_j - r_j) + sum_{i<Nu} U_i' W U_i
 ///          + sum_{i<Nu} dU_i' W_d dU_i,  dU_0 = U_0 - u_prev, dU_i = U_i - U_{i-1}
@@ -61,7 +59,7 @@ struct StepInputs {
 ///   E = 2 (H'QH + W + D'W_d D),  F = 2 (H'Q (Y_free - Rref) - D'W_d e_1 u_prev),
 /// with lb <= U_i <= ub (variable bounds) and the 3 Nu rate rows A U, A = [I; -I I; ...]:
 ///   u_prev - limit <= U_0 <= u_prev + limit,  -m limit <= U_i - U_{i-1} <= m limit
-/// (m = StepInputs::later_rate_scale: the moves after the first are Tp apart).
+/// (the moves after the first are Tp apart).
 /// The QP has n = m = 3 Nu; one qp::Problem per Nu in 1..Nc is preallocated (so the solver's
 /// warm start sees a constant size while Nu is constant), its constraint matrix filled once.
 ///
