@@ -29,6 +29,7 @@ find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(SDPA REQUIRED)  # LMI solves of the stability certificate (analysis module)
+include(PrecompiledHeaders)
 
 # Warning flags for the project's own targets only.
 add_library(afmpc_warnings INTERFACE)
@@ -50,6 +51,7 @@ target_link_libraries(afmpc PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json:
                       $<BUILD_INTERFACE:afmpc_warnings>)
 target_compile_features(afmpc PUBLIC cxx_std_20)
 set_target_properties(afmpc PROPERTIES POSITION_INDEPENDENT_CODE ON)
+afmpc_precompile_headers(afmpc)
 if(AFMPC_QP_PORTABLE)
   target_compile_definitions(afmpc PRIVATE AFMPC_QP_PORTABLE)  # src/qp/lanes.hpp
 endif()
@@ -68,6 +70,7 @@ if(AFMPC_BUILD_APPS)
   add_executable(afmpc_cli ${AFMPC_APP_SOURCES})
   set_target_properties(afmpc_cli PROPERTIES OUTPUT_NAME afmpc RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   target_link_libraries(afmpc_cli PRIVATE afmpc CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json afmpc_warnings)
+  afmpc_precompile_headers(afmpc_cli EXTRA <CLI/CLI.hpp> <fmt/format.h>)
   install(TARGETS afmpc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
   # `afmpc reproduce` finds the experiment scenarios beside its executable, at the same place

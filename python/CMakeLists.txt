@@ -15,6 +15,7 @@ file(GLOB AFMPC_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 pybind11_add_module(afmpc_python MODULE NO_EXTRAS ${AFMPC_PYTHON_SOURCES})
 set_target_properties(afmpc_python PROPERTIES OUTPUT_NAME _afmpc LIBRARY_OUTPUT_DIRECTORY ${AFMPC_PYTHON_DIR}/afmpc)
 target_link_libraries(afmpc_python PRIVATE afmpc afmpc_warnings)
+afmpc_precompile_headers(afmpc_python EXTRA <pybind11/pybind11.h> <pybind11/stl.h>)
 
 # The pure-Python part and the type stubs, copied beside the module (again whenever they change).
 file(GLOB AFMPC_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/afmpc/*)

@@ -23,14 +23,26 @@ foreach(dir ${AFMPC_TEST_DIRS})
       if(rapidcheck_FOUND)
         target_link_libraries(afmpc_test_${module} PRIVATE rapidcheck)
       endif()
+      # One PCH for all test programs (same flags and definitions): the first one builds it.
+      if(NOT afmpc_test_pch_owner)
+        set(afmpc_test_pch_owner afmpc_test_${module})
+        afmpc_precompile_headers(${afmpc_test_pch_owner} EXTRA <gtest/gtest.h> <filesystem> <random> <sstream>)
+      else()
+        afmpc_reuse_precompiled_headers(afmpc_test_${module} ${afmpc_test_pch_owner})
+      endif()
       if(module STREQUAL "report")
         # The tests on the paper-only reproduction share one run of it (a static in the test
         # program): one ctest entry runs them in one process instead of three reproductions.
+        # The whole reproduction is the longest test: with the paper one it gets a COST, so that
+        # ctest starts both first (a fresh tree has no timing data) instead of leaving them last.
         set(shared_reproduction "Reproduction.ReportPuts*:Reproduction.TheReadingOf*:Reproduction.WritesReport*")
-        gtest_discover_tests(afmpc_test_${module} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${shared_reproduction}"
-                             PROPERTIES LABELS ${module})
+        set(whole_reproduction "Reproduction.RunsEveryShippedScenarioWithAllItsControllers")
+        gtest_discover_tests(afmpc_test_${module} DISCOVERY_TIMEOUT 60
+                             TEST_FILTER "-${shared_reproduction}:${whole_reproduction}" PROPERTIES LABELS ${module})
         add_test(NAME Reproduction.PaperReportTests COMMAND afmpc_test_${module} --gtest_filter=${shared_reproduction})
-        set_tests_properties(Reproduction.PaperReportTests PROPERTIES LABELS ${module})
+        add_test(NAME ${whole_reproduction} COMMAND afmpc_test_${module} --gtest_filter=${whole_reproduction})
+        set_tests_properties(Reproduction.PaperReportTests PROPERTIES LABELS ${module} COST 100)
+        set_tests_properties(${whole_reproduction} PROPERTIES LABELS ${module} COST 1000)
       else()
         gtest_discover_tests(afmpc_test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
       endif()

@@ -250,8 +250,7 @@ TEST(MonteCarloScenarioFile, BlockIsReadAsWrittenAndRoundTrips) {
 }
 
 TEST(MonteCarloScenarioFile, E4MonteCarloFileMatchesScenariosMd) {
-  const Scenario s =
-      io::load_scenario(std::string(AFMPC_SOURCE_DIR) + "/scenarios/e4_uncertainty_montecarlo.yaml");
+  const Scenario s = io::load_scenario(AFMPC_SOURCE_DIR "/scenarios/e4_uncertainty_montecarlo.yaml");
   EXPECT_EQ(s.monte_carlo.draws, 200);
   EXPECT_EQ(s.monte_carlo.inertia_scale, (UniformRange{0.9, 1.1}));
   EXPECT_FALSE(s.monte_carlo.mass_scale || s.monte_carlo.disturbance_amplitude_scale ||
@@ -259,7 +258,7 @@ TEST(MonteCarloScenarioFile, E4MonteCarloFileMatchesScenariosMd) {
   EXPECT_EQ(s.plant.inertia_xx, s.nominal.inertia_xx);  // the draws scale the nominal plant
   ASSERT_EQ(s.controllers.size(), 4u);
   // The shared settings and references are E2's.
-  const Scenario e2 = io::load_scenario(std::string(AFMPC_SOURCE_DIR) + "/scenarios/e2_tracking.yaml");
+  const Scenario e2 = io::load_scenario(AFMPC_SOURCE_DIR "/scenarios/e2_tracking.yaml");
   EXPECT_EQ(s.duration_s, e2.duration_s);
   for (std::size_t i = 0; i < 4; ++i) {
     Scenario a = s, b = e2;
