@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "afmpc/mpc/latency_predictor.hpp"
 #include "setting_names.hpp"
 #include "value_readers.hpp"
 
@@ -52,13 +53,14 @@ void read_observer(const Field& f, ObserverConfig& o) {
 
 void read_timing(const Field& f, MpcTiming& t) {
   if (!f.defined()) return;
-  f.expect_map(
-      {"prediction_step_s", "prediction_horizon_s", "horizon_min_s", "horizon_max_s", "control_horizon_s"});
+  f.expect_map({"prediction_step_s", "prediction_horizon_s", "horizon_min_s", "horizon_max_s",
+                "control_horizon_s", "measurement_latency_s"});
   read_optional_number(f, "prediction_step_s", t.prediction_step_s);
   read_optional_number(f, "prediction_horizon_s", t.prediction_horizon_s);
   read_optional_number(f, "horizon_min_s", t.horizon_min_s);
   read_optional_number(f, "horizon_max_s", t.horizon_max_s);
   read_optional_number(f, "control_horizon_s", t.control_horizon_s);
+  read_optional_number(f, "measurement_latency_s", t.measurement_latency_s);
 }
 
 /// A rate map of a px4 block: `p`, `i`, `d`, `ff`, `k`, `integrator_limit`.
@@ -108,13 +110,14 @@ void read_px4(const Field& f, Px4CascadeConfig& px4) {
 
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
   f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "prediction_step_samples",
-                "rate_limit_fraction", "model", "fuzzy", "horizon", "observer", "max_qp_iterations",
-                "fault_hold_s", "timing"});
+                "measurement_latency_samples", "rate_limit_fraction", "model", "fuzzy", "horizon", "observer",
+                "max_qp_iterations", "fault_hold_s", "timing"});
   if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
   if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
   if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
   f.read_int("control_horizon", m.control_horizon, 1, kMaxControlHorizon);
   f.read_int("prediction_step_samples", m.prediction_step_samples, 1, kMaxPredictionStepSamples);
+  f.read_int("measurement_latency_samples", m.measurement_latency_samples, 0, kMaxLatencySamples);
   read_timing(f.child("timing"), m.timing);
   f.read_number("rate_limit_fraction", m.rate_limit_fraction);
   f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);

@@ -112,6 +112,7 @@ void emit_timing(YAML::Emitter& out, const MpcTiming& t) {
   emit_optional("horizon_min_s", t.horizon_min_s);
   emit_optional("horizon_max_s", t.horizon_max_s);
   emit_optional("control_horizon_s", t.control_horizon_s);
+  emit_optional("measurement_latency_s", t.measurement_latency_s);
   out << YAML::EndMap;
 }
 
@@ -122,6 +123,7 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   emit_vector3(out, "move_weight", m.move_weight);
   out << YAML::Key << "control_horizon" << YAML::Value << m.control_horizon;
   out << YAML::Key << "prediction_step_samples" << YAML::Value << m.prediction_step_samples;
+  out << YAML::Key << "measurement_latency_samples" << YAML::Value << m.measurement_latency_samples;
   out << YAML::Key << "rate_limit_fraction";
   emit_number(out, m.rate_limit_fraction);
   out << YAML::Key << "model" << YAML::Value << name_of(detail::kPredictionModelNames, m.model);

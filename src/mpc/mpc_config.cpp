@@ -6,6 +6,7 @@
 
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/condenser.hpp"
+#include "afmpc/mpc/latency_predictor.hpp"
 
 namespace afmpc {
 namespace {
@@ -87,6 +88,7 @@ void MpcConfig::validate() const {
     throw ParameterError("prediction_step_samples", "1 .. " + std::to_string(kMaxPredictionStepSamples),
                          "got " + std::to_string(prediction_step_samples));
   }
+  LatencyPredictor::validate_latency(measurement_latency_samples);
   timing.validate();
   if (max_qp_iterations < 0) {
     throw ParameterError("max_qp_iterations", ">= 0 (0: automatic)",

@@ -67,6 +67,7 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
       model_(make_model(nominal, sample_time_s, config_)),
       prediction_model_(make_prediction_model(nominal, sample_time_s, config_)),
       horizon_(make_horizon_policy(config_.horizon)),
+      latency_(config_.measurement_latency_samples),
       condenser_(CondenserConfig::from(config_)),
       solver_(kInputDim * config_.control_horizon, kInputDim * config_.control_horizon,
               qp::Settings{.max_iterations = config_.max_qp_iterations}) {
@@ -85,6 +86,7 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
 void MpcController::reset() noexcept {
   horizon_->reset();
   if (observer_) observer_->reset();
+  latency_.reset();
   solver_.reset_warm_start();
   previous_rate_reference_.setZero();
   last_command_.setZero();
@@ -126,8 +128,20 @@ Input MpcController::fallback_first_move(const Input& lower, const Input& upper)
 
 void MpcController::observe_applied(const Input& achieved_torque_nm) noexcept {
   if (!applied_unrecorded_ || !achieved_torque_nm.allFinite()) return;
-  observer_->record_applied_input(achieved_torque_nm);
+  // With a latency of L samples the observer follows the measurements' time: its transition
+  // x_{k-L} -> x_{k+1-L} was driven by u_{k-L} (LatencyPredictor::record_applied).
+  const Input& at_measurement = latency_.record_applied(achieved_torque_nm);
+  if (observer_) observer_->record_applied_input(at_measurement);
   applied_unrecorded_ = false;
+}
+
+Input MpcController::estimate_disturbance(const State& x, StepDiagnostics& d) noexcept {
+  if (!observer_) return Input::Zero();
+  const std::optional<Input> estimate = observer_->estimate(x, blended_);
+  if (!estimate) return Input::Zero();
+  d.disturbance_estimate_valid = true;
+  d.disturbance_estimate = *estimate;
+  return *estimate;
 }
 
 Command MpcController::step(const State& x, const ReferencePreview& reference) noexcept {
@@ -143,38 +157,37 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   Command command;
   StepDiagnostics& d = command.diagnostics;
 
-  // 1. Horizon from the tracking error of this sample.
-  const Output y = output_of(x);
-  d.tracking_error = (y - reference.current()).norm();
-  const int np = horizon_->update(d.tracking_error);
-  if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
-
-  // 2. Blended model at the premise (phi_k, theta_k): on the sample step for the observer, and on
-  // the prediction step Tp for the QP (the same model when Tp = ts).
+  // 1. Blended model at the measured premise (phi, theta) on the sample step, and the disturbance
+  // estimate d̂_k from the measurement and that model (before the QP).
   const std::span<double> memberships(d.memberships.data(),
                                       static_cast<std::size_t>(std::min(model_.rule_count(), kMaxRules)));
   if (!model_.blend(x, blended_, memberships)) return fault_command(StepFlag::non_finite_measurement);
   d.rule_count = static_cast<int>(memberships.size());
-  const DiscreteAffineModel& sample_model = blended_;
-  if (prediction_model_ && !prediction_model_->blend(x, blended_prediction_)) {
+  const Input d_hat = estimate_disturbance(x, d);
+
+  // 2. The present state: the measurement predicted through the latency (x itself when L = 0),
+  // and the models at it: on the sample step, and on the prediction step Tp for the QP (the same
+  // model when Tp = ts).
+  const bool late = latency_.latency_samples() > 0;
+  const State present = late ? latency_.predict(x, blended_, d_hat) : x;
+  if (late && !(present.allFinite() && model_.blend(present, blended_, memberships))) {
+    return fault_command(StepFlag::non_finite_measurement);
+  }
+  if (prediction_model_ && !prediction_model_->blend(present, blended_prediction_)) {
     return fault_command(StepFlag::non_finite_measurement);
   }
   const DiscreteAffineModel& predict_model = prediction_model_ ? blended_prediction_ : blended_;
 
-  // 3. Disturbance estimate d̂_k (before the QP).
-  Input d_hat = Input::Zero();
-  if (observer_) {
-    if (const std::optional<Input> estimate = observer_->estimate(x, sample_model)) {
-      d_hat = *estimate;
-      d.disturbance_estimate_valid = true;
-      d.disturbance_estimate = d_hat;
-    }
-  }
+  // 3. Horizon from the tracking error of the present state.
+  d.tracking_error = (output_of(present) - reference.current()).norm();
+  const int np = horizon_->update(d.tracking_error);
+  if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
+
   const bool integrated = observer_ && config_.observer->compensation == Compensation::integrated;
 
   // 4. Condensed QP.
   StepInputs inputs;
-  inputs.state = x;
+  inputs.state = present;
   inputs.previous_input = previous_rate_reference_;
   inputs.lower = bounds_.lower();
   inputs.upper = bounds_.upper;
@@ -215,8 +228,9 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   command.torque = bounds_.saturate(total);
   if (!bounds_.contains(total)) flags |= StepFlag::command_saturated;
 
-  // 6. The observer records the torque actually applied (observe_applied or the next step).
-  applied_unrecorded_ = observer_.has_value();
+  // 6. The observer and the latency history record the torque actually applied (observe_applied or
+  // the next step).
+  applied_unrecorded_ = observer_.has_value() || late;
   previous_rate_reference_ = integrated || !observer_ ? command.torque : first_move;
   last_command_ = command.torque;
   d.flags = flags;

@@ -27,14 +27,15 @@ std::string short_text(double value) {
   return text;
 }
 
-/// value / step as an integer count, or a ParameterError naming the nearest valid durations.
-int count_of(const char* field, double value, double step, const char* step_name) {
+/// value / step as an integer count >= minimum (1 for a duration, 0 for a latency), or a
+/// ParameterError naming the nearest valid durations.
+int count_of(const char* field, double value, double step, const char* step_name, double minimum = 1.0) {
   const double ratio = value / step;
   const double rounded = std::round(ratio);
-  if (rounded >= 1.0 && rounded <= 1e6 && std::abs(ratio - rounded) <= kRatioTolerance * rounded) {
+  if (rounded >= minimum && rounded <= 1e6 && std::abs(ratio - rounded) <= kRatioTolerance * rounded) {
     return static_cast<int>(rounded);
   }
-  const double below = std::max(1.0, std::floor(ratio));
+  const double below = std::max(minimum, std::floor(ratio));
   throw ParameterError(std::string("timing.") + field,
                        std::string("an integer multiple of ") + step_name + " = " + format_number(step) +
                            " s, e.g. " + short_text(below * step) + " or " + short_text((below + 1.0) * step),
@@ -44,7 +45,8 @@ int count_of(const char* field, double value, double step, const char* step_name
 }  // namespace
 
 bool MpcTiming::any() const noexcept {
-  return prediction_step_s || prediction_horizon_s || horizon_min_s || horizon_max_s || control_horizon_s;
+  return prediction_step_s || prediction_horizon_s || horizon_min_s || horizon_max_s || control_horizon_s ||
+         measurement_latency_s;
 }
 
 void MpcTiming::validate() const {
@@ -53,6 +55,10 @@ void MpcTiming::validate() const {
   validate_duration("horizon_min_s", horizon_min_s);
   validate_duration("horizon_max_s", horizon_max_s);
   validate_duration("control_horizon_s", control_horizon_s);
+  if (measurement_latency_s && !(std::isfinite(*measurement_latency_s) && *measurement_latency_s >= 0.0)) {
+    throw ParameterError("timing.measurement_latency_s", ">= 0 and finite [s]",
+                         "got " + format_number(*measurement_latency_s));
+  }
 }
 
 MpcConfig resolve_timing(const MpcConfig& config, double sample_time_s) {
@@ -72,6 +78,10 @@ MpcConfig resolve_timing(const MpcConfig& config, double sample_time_s) {
   if (t.horizon_max_s) out.horizon.maximum = count_of("horizon_max_s", *t.horizon_max_s, tp, "Tp");
   if (t.control_horizon_s)
     out.control_horizon = count_of("control_horizon_s", *t.control_horizon_s, tp, "Tp");
+  if (t.measurement_latency_s) {
+    out.measurement_latency_samples =
+        count_of("measurement_latency_s", *t.measurement_latency_s, sample_time_s, "ts", 0.0);
+  }
   if (observer_tau) {
     out.observer->lambda = Input::Constant(std::exp(-sample_time_s / *out.observer->time_constant_s));
     out.observer->time_constant_s.reset();

@@ -31,6 +31,9 @@ struct MpcConfig {
   /// m: the prediction (and each decision move) steps Tp = m ts; the model is discretised exactly
   /// at Tp and the QP re-solved every ts (docs/flight-rates.md). 1: the paper's single rate.
   int prediction_step_samples = 1;
+  /// L: the measurement a step receives is L samples old, y_k = x_{k-L}; the step predicts it
+  /// forward to the present with the torques applied since (LatencyPredictor). 0: none (the paper).
+  int measurement_latency_samples = 0;
   MpcTiming timing;                  ///< physical-unit settings, resolved into the counts by resolve_timing()
   double rate_limit_fraction = 0.5;  ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
   PredictionModel model = PredictionModel::fuzzy;

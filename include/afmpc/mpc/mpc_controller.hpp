@@ -10,6 +10,7 @@
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/mpc/condenser.hpp"
 #include "afmpc/mpc/horizon_policy.hpp"
+#include "afmpc/mpc/latency_predictor.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/qp/solver.hpp"
@@ -26,22 +27,28 @@ class QpSink {
 /// MPC = hover model + fixed Np; fuzzy MPC = T-S model + fixed Np; AFMPC = T-S + adaptive Np;
 /// DO-AFMPC = AFMPC + disturbance observer (paper §2, §3; docs/experiments.md "Timing and conventions").
 ///
-/// step(x_k, r) does, in order:
-///  1. e(k) = ||y_k - r(t_k)||; Np <- policy(e(k)) (the updated Np is used by this step's QP);
-///  2. blended model (A, B, R) at (phi_k, theta_k), frozen over the horizon; with a prediction
-///     step Tp = m ts (MpcConfig::prediction_step_samples) the QP's model is discretised at Tp, Np
-///     and Nc count steps of Tp, each decision move is held for one Tp (move blocking; the first
-///     applies now and is re-solved at the next sample), and the observer keeps the model at ts;
-///  3. observer: d̂_k from x_k and this step's model (before the QP);
-///  4. condensed QP (paper §3.1): amplitude bounds on every move and rate limits
+/// step(y_k, r) does, in order:
+///  1. blended model (A, B, R) at the measured premise (phi, theta) on the sample step ts; the
+///     observer's d̂_k from y_k and that model (before the QP);
+///  2. the present state x̂_k: y_k itself, or, with a measurement latency of L samples
+///     (MpcConfig::measurement_latency_samples), y_k = x_{k-L} predicted forward through the torques
+///     applied since (LatencyPredictor), and the model re-blended at x̂_k; frozen over the horizon.
+///     With a prediction step Tp = m ts (MpcConfig::prediction_step_samples) the QP's model is
+///     discretised at Tp, Np and Nc count steps of Tp, each decision move is held for one Tp (move
+///     blocking; the first applies now and is re-solved at the next sample), and the observer
+///     keeps the model at ts;
+///  3. e(k) = ||y(x̂_k) - r(t_k)||; Np <- policy(e(k)) (the updated Np is used by this step's QP);
+///  4. condensed QP (paper §3.1) from x̂_k: amplitude bounds on every move and rate limits
 ///     |U_0 - u_prev| <= l, |U_i - U_{i-1}| <= l, l = rate_limit_fraction * bound;
 ///       compensation `paper`:      limits on u_c, u_prev = previous u_c, then u = sat(u_c + K_d d̂);
 ///       compensation `integrated`: B d̂ in the prediction, limits on the total u, u_prev = previous u;
 ///  5. dense dual active-set solve, warm-started from the previous active set;
-///  6. the observer records the torque actually applied: the achieved torque when the loop
-///     reports it through observe_applied() before the next step, else the saturated command
-///     (recorded at the start of the next step; the same result as recording it at once, since
-///     nothing reads the observer in between).
+///  6. the observer and the latency history record the torque actually applied: the achieved
+///     torque when the loop reports it through observe_applied() before the next step, else the
+///     saturated command (recorded at the start of the next step; the same result as recording it
+///     at once, since nothing reads them in between). With a latency the observer follows the
+///     measurements' time: it records u_{k-L}.
+/// With L = 0 step 2 is the identity and the steps are those of the paper (§2, §3).
 /// Faults (never thrown): a non-finite measurement or reference returns the last valid command
 /// for fault_hold_s, then ramps it to zero within the rate limits; internal state is untouched,
 /// and the first valid step afterwards resets the controller (flag `recovered`). A QP that is not
@@ -78,6 +85,8 @@ class MpcController final : public Controller {
  private:
   Command fault_command(StepFlag flag) noexcept;
   Input fallback_first_move(const Input& lower, const Input& upper) const noexcept;
+  /// d̂_k from the observer with the sample model blended_ (zero without an observer or estimate).
+  Input estimate_disturbance(const State& x, StepDiagnostics& d) noexcept;
 
   MpcConfig config_;
   std::string name_;
@@ -87,6 +96,7 @@ class MpcController final : public Controller {
   FuzzyModel model_;                            // on the sample step ts
   std::optional<FuzzyModel> prediction_model_;  // on Tp = m ts when m > 1
   std::unique_ptr<HorizonPolicy> horizon_;
+  LatencyPredictor latency_;  // L = 0: the identity
   Condenser condenser_;
   qp::Solver solver_;
   std::optional<DisturbanceObserver> observer_;

@@ -16,9 +16,11 @@ struct MpcTiming {
   std::optional<double> horizon_min_s;         ///< Np_min Tp -> horizon.minimum
   std::optional<double> horizon_max_s;         ///< Np_max Tp -> horizon.maximum
   std::optional<double> control_horizon_s;     ///< Nc Tp -> control_horizon
+  /// L ts, L an integer >= 0 (a multiple of ts, not of Tp) -> measurement_latency_samples
+  std::optional<double> measurement_latency_s;
 
   [[nodiscard]] bool any() const noexcept;
-  /// Throws ParameterError naming the field: every given value finite and > 0.
+  /// Throws ParameterError naming the field: every given value finite and > 0 (the latency >= 0).
   void validate() const;
 };
 
