@@ -32,3 +32,13 @@ def test_sweep_prints_one_rmse_per_value(tmp_path):
     out = example(tmp_path, "sweep.py", "--duration", "6", "--poles", "0.2", "0.8")
     values = re.findall(r"observer lambda = (\S+): RMSE phi = (\S+) rad", out)
     assert [v[0] for v in values] == ["0.20", "0.80"] and all(float(v[1]) > 0 for v in values)
+
+
+def test_observer_noise_falls_with_the_flight_time_constant(tmp_path):
+    out = example(tmp_path, "observer_noise.py", str(SOURCE_DIR / "scenarios" / "flight" / "f1_steps.yaml"))
+    rows = re.findall(r"^(\S+)\s+(u[123])\s+(\S+)\s+(\S+)%$", out, re.M)
+    noise = {(label, axis): float(value) for label, axis, value, _ in rows}
+    assert len(noise) == 6, out
+    for axis in ("u1", "u2", "u3"):
+        # lambda = 0.5 per sample passes half of each sample's noise on; exp(-ts / 0.2 s) about 2 %.
+        assert 0.0 < noise[("do-afmpc-flight", axis)] < noise[("do-afmpc", axis)] / 5, out
