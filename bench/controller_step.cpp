@@ -48,7 +48,7 @@ const char* kind_name(Kind k) { return controller_kind_name(k); }
 /// np > 0: that horizon for ever; np = 0: the docs/experiments.md preset horizon.
 MpcConfig config_of(Kind kind, int np) {
   MpcConfig c = mpc_preset(kind);
-  const bool adaptive = c.horizon.rule == HorizonRule::adaptive;
+  const bool adaptive = c.horizon.rule == "adaptive";
   if (np > 0) {
     c.horizon.initial = np;
     if (adaptive) c.horizon.minimum = c.horizon.maximum = np;

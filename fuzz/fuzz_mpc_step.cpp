@@ -16,7 +16,7 @@ afmpc::MpcController& controller() {
   static afmpc::MpcController instance = [] {
     afmpc::MpcConfig config;
     config.model = afmpc::PredictionModel::fuzzy;
-    config.horizon.rule = afmpc::HorizonRule::adaptive;
+    config.horizon.rule = "adaptive";
     config.observer = afmpc::ObserverConfig{};
     return afmpc::MpcController(afmpc::QuadrotorParams::paper(), 0.2, config, "do-afmpc");
   }();

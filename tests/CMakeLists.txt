@@ -72,3 +72,9 @@ if(TARGET afmpc_cli AND NOT AFMPC_SANITIZE)
   set_tests_properties(scripts.slurm_campaign PROPERTIES LABELS "scripts;slurm" SKIP_RETURN_CODE 77
                                                          TIMEOUT 180 RUN_SERIAL TRUE)
 endif()
+
+# examples/custom_horizon_policy.cpp: a horizon rule added in one file, built and run.
+add_executable(afmpc_example_custom_horizon_policy ${PROJECT_SOURCE_DIR}/examples/custom_horizon_policy.cpp)
+target_link_libraries(afmpc_example_custom_horizon_policy PRIVATE afmpc afmpc_warnings)
+add_test(NAME examples.custom_horizon_policy COMMAND afmpc_example_custom_horizon_policy)
+set_tests_properties(examples.custom_horizon_policy PROPERTIES LABELS examples)

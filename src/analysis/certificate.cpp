@@ -14,6 +14,7 @@
 #include "afmpc/fuzzy/discrete_affine_model.hpp"
 #include "afmpc/model/dynamics.hpp"
 #include "afmpc/mpc/condenser.hpp"
+#include "afmpc/mpc/horizon_registry.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 
 namespace afmpc {
@@ -34,19 +35,11 @@ bool same_params(const QuadrotorParams& a, const QuadrotorParams& b) {
   return tie(a) == tie(b);
 }
 
-std::vector<int> horizons_of(const HorizonConfig& h) {
+/// Every Np the configuration's policy can return: [minimum(), capacity()] (HorizonPolicy).
+std::vector<int> horizons_of(const HorizonConfig& h, double sample_time_s) {
+  const std::unique_ptr<HorizonPolicy> policy = make_horizon_policy(h, HorizonTiming{sample_time_s, 1});
   std::vector<int> out;
-  switch (h.rule) {
-    case HorizonRule::fixed:
-      out.push_back(h.initial);
-      break;
-    case HorizonRule::adaptive:
-      for (int np = h.minimum; np <= h.maximum; ++np) out.push_back(np);
-      break;
-    case HorizonRule::adaptive_unbounded:
-      for (int np = 1; np <= h.allocation_cap; ++np) out.push_back(np);
-      break;
-  }
+  for (int np = policy->minimum(); np <= policy->capacity(); ++np) out.push_back(np);
   return out;
 }
 
@@ -302,7 +295,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
   c.label = problem.label;
   c.fuzzy = problem.mpc.model == PredictionModel::fuzzy;
   c.has_observer = problem.mpc.observer.has_value();
-  c.horizons = horizons_of(problem.mpc.horizon);
+  c.horizons = horizons_of(problem.mpc.horizon, problem.sample_time_s);
   c.q_weight = options.q_weight;
   c.disturbance_rate = options.disturbance_rate;
   c.disturbance_bound = options.disturbance_bound;

@@ -1,7 +1,11 @@
 #include "read_controller_settings.hpp"
 
+#include <algorithm>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "afmpc/mpc/horizon_registry.hpp"
 #include "setting_names.hpp"
 #include "value_readers.hpp"
 
@@ -25,20 +29,32 @@ void read_optional_number(const Field& f, const char* key, std::optional<double>
   target = value;
 }
 
+/// The keys of an `mpc.horizon` block: the shared ones and every registered rule's own.
+std::vector<std::string> horizon_keys() {
+  std::vector<std::string> keys = {"rule",          "initial", "minimum",       "maximum",
+                                   "threshold_rad", "alpha",   "allocation_cap"};
+  for (std::string& key : horizon_parameter_keys()) keys.push_back(std::move(key));
+  return keys;
+}
+
 void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
   if (!f.defined()) return;
-  f.expect_map({"rule", "initial", "minimum", "maximum", "threshold_rad", "alpha", "allocation_cap"});
+  f.expect_map(horizon_keys());
   if (const Field c = f.child("rule"); c.defined()) {
     if (!rule_allowed) c.fail("the horizon rule is set by the controller type; set it in a controller entry");
-    h.rule = c.as_enum(kHorizonRuleNames);
+    h.rule = c.as_choice(horizon_rule_names());
   }
-  constexpr int kLargest = 10000;  // HorizonConfig's largest Np (storage is O(Np))
+  constexpr int kLargest = kLargestHorizon;  // storage is O(Np)
   f.read_int("initial", h.initial, 1, kLargest);
   f.read_int("minimum", h.minimum, 1, kLargest);
   f.read_int("maximum", h.maximum, 1, kLargest);
   f.read_number("threshold_rad", h.threshold_rad);
   f.read_int("alpha", h.alpha, 1, kLargest);
   f.read_int("allocation_cap", h.allocation_cap, 1, kLargest);
+  // A rule's own settings: read here, their ranges checked against the rule (make_horizon_policy).
+  for (const std::string& key : horizon_parameter_keys()) {
+    if (const Field c = f.child(key); c.defined()) h.set_parameter(key, c.as_number());
+  }
 }
 
 void read_observer(const Field& f, ObserverConfig& o) {
@@ -77,6 +93,16 @@ void read_rate_gains(const Field& f, Px4RateGains& gains) {
 bool written_in_entry(const Field& f) { return f.path().rfind("controllers", 0) == 0; }
 
 }  // namespace
+
+void keep_own_horizon_parameters(const Field& entry_mpc, HorizonConfig& h) {
+  const std::shared_ptr<const HorizonRuleDefinition> rule = find_horizon_rule(h.rule);
+  const Field entry_horizon = entry_mpc.child("horizon");
+  std::erase_if(h.parameters, [&](const HorizonParameter& p) {
+    const bool own = rule && std::any_of(rule->parameters.begin(), rule->parameters.end(),
+                                         [&](const HorizonParameterSpec& s) { return s.key == p.key; });
+    return !own && !entry_horizon.child(p.key).defined();  // shared, for other rules: not this entry's
+  });
+}
 
 void read_pid(const Field& f, PidConfig& pid) {
   if (!f.defined()) return;

@@ -19,6 +19,13 @@ void read_px4(const Field& f, Px4CascadeConfig& px4);
 /// An MPC block `f` (the shared one, or an entry's) for a controller of type `kind`: only the
 /// keys set change `m`. The horizon `rule` is accepted only in an entry (`is_entry_layered`);
 /// `observer` in an entry only for do-afmpc (the other types ignore the shared block's).
+/// `horizon` takes the shared keys and the own keys of every registered rule
+/// (horizon_parameter_keys()); their ranges are the rule's, checked when the controller is built.
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered);
+
+/// Once an entry's rule is known: drops the own settings of other rules that came from the shared
+/// block (they configure the entries whose rule has them). An entry's own block keeps them, so a
+/// setting its rule lacks is an error at its key.
+void keep_own_horizon_parameters(const Field& entry_mpc, HorizonConfig& h);
 
 }  // namespace afmpc::io::detail

@@ -93,6 +93,7 @@ ControllerSpec read_controller(const Field& entry, const Field& shared_pid, cons
     spec.mpc = mpc_preset(spec.kind);
     if (shared_mpc.defined()) read_mpc(shared_mpc, spec.mpc, spec.kind, false);
     if (blocks.mpc.defined()) read_mpc(blocks.mpc, spec.mpc, spec.kind, true);
+    keep_own_horizon_parameters(blocks.mpc, spec.mpc.horizon);
     layered_out.push_back(Field::over(blocks.mpc, shared_mpc));
   }
   return spec;

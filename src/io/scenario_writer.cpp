@@ -137,7 +137,7 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
       << name_of(detail::kDiscretisationNames, m.fuzzy.discretisation);
   out << YAML::EndMap;
   out << YAML::Key << "horizon" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "rule" << YAML::Value << name_of(detail::kHorizonRuleNames, m.horizon.rule);
+  out << YAML::Key << "rule" << YAML::Value << m.horizon.rule;
   out << YAML::Key << "initial" << YAML::Value << m.horizon.initial;
   out << YAML::Key << "minimum" << YAML::Value << m.horizon.minimum;
   out << YAML::Key << "maximum" << YAML::Value << m.horizon.maximum;
@@ -145,6 +145,10 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   emit_number(out, m.horizon.threshold_rad);
   out << YAML::Key << "alpha" << YAML::Value << m.horizon.alpha;
   out << YAML::Key << "allocation_cap" << YAML::Value << m.horizon.allocation_cap;
+  for (const HorizonParameter& p : m.horizon.parameters) {  // the rule's own settings that were given
+    out << YAML::Key << p.key;
+    emit_number(out, p.value);
+  }
   out << YAML::EndMap;
   emit_timing(out, m.timing);
   if (m.observer) {

@@ -20,10 +20,6 @@ inline constexpr NamedValue<PredictionModel> kPredictionModelNames[] = {{"hover"
                                                                         {"fuzzy", PredictionModel::fuzzy}};
 inline constexpr NamedValue<Discretisation> kDiscretisationNames[] = {{"zoh", Discretisation::zoh},
                                                                       {"euler", Discretisation::euler}};
-inline constexpr NamedValue<HorizonRule> kHorizonRuleNames[] = {
-    {"fixed", HorizonRule::fixed},
-    {"adaptive", HorizonRule::adaptive},
-    {"adaptive_unbounded", HorizonRule::adaptive_unbounded}};
 inline constexpr NamedValue<Compensation> kCompensationNames[] = {{"paper", Compensation::paper},
                                                                   {"integrated", Compensation::integrated}};
 inline constexpr NamedValue<ObserverForm> kObserverFormNames[] = {{"increment", ObserverForm::increment},

@@ -10,8 +10,6 @@
 namespace afmpc {
 namespace {
 
-constexpr int kLargestHorizon = 10000;  // storage is O(Np); beyond this a configuration is a typo
-
 void require_range(const char* field, int value, int lo, int hi, const std::string& allowed) {
   if (value < lo || value > hi) throw ParameterError(field, allowed, "got " + std::to_string(value));
 }
@@ -30,34 +28,6 @@ void validate_rule(int initial, int minimum, int maximum, double threshold_rad, 
 }
 
 }  // namespace
-
-int HorizonConfig::capacity() const {
-  switch (rule) {
-    case HorizonRule::fixed:
-      return initial;
-    case HorizonRule::adaptive:
-      return maximum;
-    case HorizonRule::adaptive_unbounded:
-      return allocation_cap;
-  }
-  return maximum;
-}
-
-void HorizonConfig::validate() const {
-  switch (rule) {
-    case HorizonRule::fixed:
-      require_range("initial", initial, 1, kLargestHorizon, "1 .. " + std::to_string(kLargestHorizon));
-      return;
-    case HorizonRule::adaptive:
-      validate_rule(initial, minimum, maximum, threshold_rad, alpha, "maximum");
-      return;
-    case HorizonRule::adaptive_unbounded:
-      // The literal rule: minimum 1, no maximum; minimum and maximum are not used.
-      validate_rule(initial, 1, allocation_cap, threshold_rad, alpha, "allocation_cap");
-      return;
-  }
-  throw ParameterError("rule", "fixed, adaptive or adaptive_unbounded", "got an unknown enumerator");
-}
 
 FixedHorizon::FixedHorizon(int horizon) : horizon_(horizon) {
   require_range("initial", horizon, 1, kLargestHorizon, "1 .. " + std::to_string(kLargestHorizon));
@@ -91,21 +61,6 @@ int AdaptiveHorizon::update(double tracking_error_rad) noexcept {
 void AdaptiveHorizon::reset() noexcept {
   current_ = initial_;
   cap_reached_ = false;
-}
-
-std::unique_ptr<HorizonPolicy> make_horizon_policy(const HorizonConfig& config) {
-  config.validate();
-  switch (config.rule) {
-    case HorizonRule::fixed:
-      return std::make_unique<FixedHorizon>(config.initial);
-    case HorizonRule::adaptive:
-      return std::make_unique<AdaptiveHorizon>(config.initial, config.minimum, config.maximum,
-                                               config.threshold_rad, config.alpha, false);
-    case HorizonRule::adaptive_unbounded:
-      return std::make_unique<AdaptiveHorizon>(config.initial, 1, config.allocation_cap, config.threshold_rad,
-                                               config.alpha, true);
-  }
-  return nullptr;  // unreachable: validate() rejects unknown rules
 }
 
 }  // namespace afmpc

@@ -29,6 +29,34 @@ std::optional<FuzzyModel> make_prediction_model(const QuadrotorParams& nominal, 
   return make_model(nominal, ts * config.prediction_step_samples, config);
 }
 
+/// The policy `config.horizon` names, on the controller's time base.
+std::unique_ptr<HorizonPolicy> named_policy(const MpcConfig& config, double ts) {
+  try {
+    return make_horizon_policy(config.horizon, HorizonTiming{ts, config.prediction_step_samples});
+  } catch (const ParameterError& e) {
+    throw e.nested_in("horizon");
+  }
+}
+
+/// A program's own policy, checked as make_horizon_policy() checks a registered rule's.
+std::unique_ptr<HorizonPolicy> checked_policy(std::unique_ptr<HorizonPolicy> policy) {  // not null
+  policy->reset();
+  const int lo = policy->minimum(), hi = policy->capacity(), now = policy->current();
+  if (!(1 <= lo && lo <= now && now <= hi && hi <= kLargestHorizon)) {
+    throw ParameterError("horizon", "a policy with 1 <= minimum() <= current() <= capacity() <= 10000",
+                         "got minimum " + std::to_string(lo) + ", current " + std::to_string(now) +
+                             ", capacity " + std::to_string(hi));
+  }
+  return policy;
+}
+
+/// The condenser of `config`, sized for the policy's largest Np.
+CondenserConfig condenser_config(const MpcConfig& config, const HorizonPolicy& policy) {
+  CondenserConfig out = CondenserConfig::from(config);
+  out.max_prediction_horizon = policy.capacity();
+  return out;
+}
+
 SolveStatus to_solve_status(qp::Status status) {
   switch (status) {
     case qp::Status::optimal:
@@ -59,6 +87,10 @@ bool finite_preview(const ReferencePreview& reference, int needed, int stride) {
 
 MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                              std::string name)
+    : MpcController(nominal, sample_time_s, config, nullptr, std::move(name)) {}
+
+MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                             std::unique_ptr<HorizonPolicy> policy, std::string name)
     : config_(validated(config, nominal, sample_time_s)),
       name_(std::move(name)),
       sample_time_s_(sample_time_s),
@@ -66,8 +98,8 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
       rate_limit_(config_.rate_limit_fraction * bounds_.upper),
       model_(make_model(nominal, sample_time_s, config_)),
       prediction_model_(make_prediction_model(nominal, sample_time_s, config_)),
-      horizon_(make_horizon_policy(config_.horizon)),
-      condenser_(CondenserConfig::from(config_)),
+      horizon_(policy ? checked_policy(std::move(policy)) : named_policy(config_, sample_time_s)),
+      condenser_(condenser_config(config_, *horizon_)),
       solver_(kInputDim * config_.control_horizon, kInputDim * config_.control_horizon,
               qp::Settings{.max_iterations = config_.max_qp_iterations}) {
   if (config_.observer) observer_.emplace(*config_.observer);
@@ -77,7 +109,7 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
   const double tp = sample_time_s * config_.prediction_step_samples;
   const FuzzyModel hover = FuzzyModel::hover(nominal, tp, config_.fuzzy.discretisation);
   const DiscreteAffineModel& hover_model = hover.local_model(0);
-  const FeedbackGain feedback = unconstrained_feedback(condenser_, hover_model, config_.horizon.initial);
+  const FeedbackGain feedback = unconstrained_feedback(condenser_, hover_model, horizon_->current());
   compensation_gain_ = afmpc::compensation_gain(hover_model, hover_model.b, feedback);
   reset();
 }

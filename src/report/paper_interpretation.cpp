@@ -84,7 +84,7 @@ std::string e1_reading(const ExperimentResult& e) {
   const MpcConfig* weights = nullptr;
   for (const io::RunRecord& r : e.runs) {
     saturation.add(r.metrics.saturation.any);
-    if (!is_mpc_kind(r.spec->kind) || r.spec->mpc.horizon.rule != HorizonRule::fixed) continue;
+    if (!is_mpc_kind(r.spec->kind) || r.spec->mpc.horizon.rule != "fixed") continue;
     if (!r.metrics.settling.settled || r.spec->mpc.fuzzy.discretisation != Discretisation::zoh) continue;
     for (const PaperSettlingRow& row : kPaperE1) {
       if (row.horizon != r.spec->mpc.horizon.initial) continue;
@@ -194,12 +194,12 @@ std::string variant_sentence(const ExperimentResult& e) {
   const MpcConfig& fm = fixed->spec->mpc;
   const MpcConfig& am = adaptive->spec->mpc;
   const bool one_change = fm.model == am.model && fm.fuzzy.discretisation == am.fuzzy.discretisation &&
-                          fm.horizon.rule == HorizonRule::fixed && am.horizon.rule == HorizonRule::adaptive &&
+                          fm.horizon.rule == "fixed" && am.horizon.rule == "adaptive" &&
                           !fm.observer && !am.observer;
   if (!one_change) return "";
   if (hover != nullptr &&
       (!is_mpc_kind(hover->spec->kind) || hover->spec->mpc.model != PredictionModel::hover ||
-       hover->spec->mpc.horizon.rule != HorizonRule::fixed ||
+       hover->spec->mpc.horizon.rule != "fixed" ||
        hover->spec->mpc.horizon.initial != fm.horizon.initial))
     hover = nullptr;
   const double f = fixed->metrics.rmse(0), a = adaptive->metrics.rmse(0);

@@ -57,7 +57,8 @@ void validate_timing(const Scenario& s) {
 int preview_samples(const ControllerSpec& c, double sample_time_s) {
   if (is_mpc_kind(c.kind)) {
     const MpcConfig resolved = resolve_timing(c.mpc, sample_time_s);
-    return resolved.horizon.capacity() * resolved.prediction_step_samples;
+    return resolved.horizon.capacity(HorizonTiming{sample_time_s, resolved.prediction_step_samples}) *
+           resolved.prediction_step_samples;
   }
   if (c.kind == ControllerKind::px4_cascade && c.px4.yaw_rate_feedforward) return 2;
   return 1;
@@ -191,7 +192,7 @@ MpcConfig mpc_preset(ControllerKind kind) {
   MpcConfig m;
   m.model = kind == ControllerKind::mpc ? PredictionModel::hover : PredictionModel::fuzzy;
   const bool adaptive = kind == ControllerKind::afmpc || kind == ControllerKind::do_afmpc;
-  m.horizon.rule = adaptive ? HorizonRule::adaptive : HorizonRule::fixed;
+  m.horizon.rule = adaptive ? "adaptive" : "fixed";
   if (kind == ControllerKind::do_afmpc) m.observer = ObserverConfig{};
   return m;
 }

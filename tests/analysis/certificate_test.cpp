@@ -16,7 +16,7 @@ CertificateProblem hover_mpc_problem() {
   CertificateProblem p;
   p.label = "mpc";
   p.mpc.model = PredictionModel::hover;
-  p.mpc.horizon.rule = HorizonRule::fixed;
+  p.mpc.horizon.rule = "fixed";
   p.mpc.horizon.initial = 10;
   return p;
 }

@@ -49,7 +49,7 @@ TEST(Override, KeyIntoAScalarControllerEntryMakesItAMapOfItsType) {
   EXPECT_EQ(s.controllers[2].label, "m");
 
   const Scenario fixed = with({"controllers[1].mpc.horizon.rule=fixed"});
-  EXPECT_EQ(fixed.controllers[1].mpc.horizon.rule, HorizonRule::fixed);
+  EXPECT_EQ(fixed.controllers[1].mpc.horizon.rule, "fixed");
   EXPECT_EQ(fixed.controllers[1].label, "afmpc");
 
   // Two overrides into one entry: the second finds the map the first made.

@@ -33,8 +33,8 @@ TEST(ScenarioFile, E2FileMatchesScenariosMd) {
   ASSERT_GE(s.controllers.size(), 4u);  // the four comparators first, then the variants
   EXPECT_EQ(s.controllers[0].kind, ControllerKind::pid);
   EXPECT_EQ(s.controllers[1].mpc.model, PredictionModel::hover);
-  EXPECT_EQ(s.controllers[1].mpc.horizon.rule, HorizonRule::fixed);
-  EXPECT_EQ(s.controllers[2].mpc.horizon.rule, HorizonRule::adaptive);
+  EXPECT_EQ(s.controllers[1].mpc.horizon.rule, "fixed");
+  EXPECT_EQ(s.controllers[2].mpc.horizon.rule, "adaptive");
   EXPECT_FALSE(s.controllers[2].mpc.observer.has_value());
   ASSERT_TRUE(s.controllers[3].mpc.observer.has_value());
   EXPECT_EQ(s.controllers[3].mpc.input_weight, Input::Constant(0.1));

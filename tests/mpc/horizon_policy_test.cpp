@@ -1,4 +1,5 @@
 #include "afmpc/mpc/horizon_policy.hpp"
+#include "afmpc/mpc/horizon_registry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -60,7 +61,7 @@ TEST(HorizonPolicy, ThresholdIsStrictForShortening) {
 
 TEST(HorizonPolicy, FixedNeverChanges) {
   HorizonConfig c;
-  c.rule = HorizonRule::fixed;
+  c.rule = "fixed";
   c.initial = 6;
   const auto policy = make_horizon_policy(c);
   EXPECT_EQ(run(*policy, {1.0, 0.0, 1.0}), (std::vector<int>{6, 6, 6}));
@@ -70,7 +71,7 @@ TEST(HorizonPolicy, FixedNeverChanges) {
 
 TEST(HorizonPolicy, UnboundedRuleGoesDownToOneAndReportsTheAllocationCap) {
   HorizonConfig c;
-  c.rule = HorizonRule::adaptive_unbounded;
+  c.rule = "adaptive_unbounded";
   c.initial = 3;
   c.minimum = 3;  // ignored by the literal rule
   c.maximum = 4;  // ignored by the literal rule
@@ -109,11 +110,11 @@ TEST(HorizonConfig, ValidateNamesTheOffendingField) {
   c.initial = 21;
   EXPECT_EQ(field_of(c), "initial");
   c = {};
-  c.rule = HorizonRule::fixed;
+  c.rule = "fixed";
   c.initial = 0;
   EXPECT_EQ(field_of(c), "initial");
   c = {};
-  c.rule = HorizonRule::adaptive_unbounded;
+  c.rule = "adaptive_unbounded";
   c.allocation_cap = 5;  // below initial 10
   EXPECT_EQ(field_of(c), "initial");
   c.allocation_cap = 0;

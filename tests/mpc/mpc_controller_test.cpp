@@ -245,7 +245,7 @@ TEST(MpcControllerHorizon, NpFollowsTheRuleWithinBoundsAndIsInTheCsvEveryStep) {
 TEST(MpcControllerHorizon, LiteralUnboundedRuleReportsTheAllocationCap) {
   const QuadrotorParams params;
   MpcConfig config = preset(Preset::afmpc);
-  config.horizon.rule = HorizonRule::adaptive_unbounded;
+  config.horizon.rule = "adaptive_unbounded";
   config.horizon.allocation_cap = 25;
   MpcController c(params, kTs, config, "afmpc-literal");
   EXPECT_EQ(c.preview_length(), 26);

@@ -110,7 +110,7 @@ class CapturingSink final : public QpSink {
 TEST(MultiRate, TheControllersQpIsTheCondensedProblemOfThePredictionStepModel) {
   MpcConfig config;
   config.prediction_step_samples = kSteps;
-  config.horizon.rule = HorizonRule::fixed;
+  config.horizon.rule = "fixed";
   config.horizon.initial = 20;
   config.observer = ObserverConfig{};
   MpcController controller(QuadrotorParams::paper(), kTs, config);

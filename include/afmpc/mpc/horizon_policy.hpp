@@ -1,15 +1,15 @@
 #pragma once
-/// Prediction-horizon policies (paper §3.2): fixed, the adaptive rule kept within bounds, and the
-/// paper's literal unbounded rule limited only by an allocation cap.
-#include <memory>
-
-#include "afmpc/mpc/horizon_config.hpp"
+/// Prediction-horizon policies (paper §3.2): the interface, the fixed horizon, the adaptive rule
+/// kept within bounds, and the paper's literal unbounded rule limited only by an allocation cap.
+/// A program adds its own rule by deriving from HorizonPolicy and, to name it in a scenario,
+/// registering it (horizon_registry.hpp; examples/custom_horizon_policy.cpp).
 
 namespace afmpc {
 
 /// Chooses the prediction horizon Np of each step from the tracking error
 /// e(k) = ||y_k - r(t_k)||_2 [rad] (paper §3.2). Timing (docs/experiments.md): update() is called first
-/// in step k and the Np it returns is the one the QP of step k uses.
+/// in step k (once per sample ts) and the Np it returns, in prediction steps Tp = m ts, is the one
+/// the QP of step k uses. update() runs in the controller's hot path: it must not allocate or throw.
 class HorizonPolicy {
  public:
   virtual ~HorizonPolicy() = default;
@@ -23,6 +23,9 @@ class HorizonPolicy {
   [[nodiscard]] virtual int current() const noexcept = 0;
   /// The largest Np this policy can return (size workspace for it).
   [[nodiscard]] virtual int capacity() const noexcept = 0;
+  /// The smallest Np this policy can return: every Np in [minimum(), capacity()] may occur, and
+  /// `afmpc certify` covers that set (1 unless the policy knows better).
+  [[nodiscard]] virtual int minimum() const noexcept { return 1; }
   /// True when the last update() wanted a larger Np than capacity() and was clipped to it
   /// (only the unbounded rule can; a configured maximum is a bound, not a cap).
   [[nodiscard]] virtual bool cap_reached() const noexcept { return false; }
@@ -36,6 +39,7 @@ class FixedHorizon final : public HorizonPolicy {
   void reset() noexcept override {}
   [[nodiscard]] int current() const noexcept override { return horizon_; }
   [[nodiscard]] int capacity() const noexcept override { return horizon_; }
+  [[nodiscard]] int minimum() const noexcept override { return horizon_; }
 
  private:
   int horizon_;
@@ -55,6 +59,7 @@ class AdaptiveHorizon final : public HorizonPolicy {
   void reset() noexcept override;
   [[nodiscard]] int current() const noexcept override { return current_; }
   [[nodiscard]] int capacity() const noexcept override { return maximum_; }
+  [[nodiscard]] int minimum() const noexcept override { return minimum_; }
   [[nodiscard]] bool cap_reached() const noexcept override { return cap_reached_; }
 
  private:
@@ -65,10 +70,7 @@ class AdaptiveHorizon final : public HorizonPolicy {
   bool cap_reached_ = false;
 };
 
-/// The policy of a configuration (validates it first; throws ParameterError):
-///   fixed              -> FixedHorizon(initial)
-///   adaptive           -> AdaptiveHorizon(initial, minimum, maximum, threshold, alpha, false)
-///   adaptive_unbounded -> AdaptiveHorizon(initial, 1, allocation_cap, threshold, alpha, true)
-std::unique_ptr<HorizonPolicy> make_horizon_policy(const HorizonConfig& config);
+/// Largest Np of any rule (storage is O(Np); beyond this a configuration is a typo).
+inline constexpr int kLargestHorizon = 10000;
 
 }  // namespace afmpc

@@ -9,7 +9,7 @@
 #include "afmpc/fuzzy/fuzzy_model.hpp"
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/mpc/condenser.hpp"
-#include "afmpc/mpc/horizon_policy.hpp"
+#include "afmpc/mpc/horizon_registry.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/qp/solver.hpp"
@@ -54,6 +54,15 @@ class MpcController final : public Controller {
   /// and those of resolve_timing(), whose sample-count configuration config() then returns).
   MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                 std::string name = "mpc");
+  /// The same with a program's own horizon policy instead of the one config.horizon names
+  /// (config.horizon is then not used; docs/horizon-policies.md). The policy's Np are prediction
+  /// steps of Tp = config.prediction_step_samples ts; its capacity() sizes the condensed QP, and
+  /// its initial current() is the Np of the compensation design. Throws ParameterError as above,
+  /// and ParameterError("horizon", ...) for a policy outside
+  /// 1 <= minimum() <= current() <= capacity() <= kLargestHorizon. A null policy: the one
+  /// config.horizon names (the constructor above).
+  MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
@@ -72,6 +81,8 @@ class MpcController final : public Controller {
   [[nodiscard]] const Input& rate_limit() const noexcept { return rate_limit_; }
   [[nodiscard]] const FuzzyModel& model() const noexcept { return model_; }
   [[nodiscard]] const MpcConfig& config() const noexcept { return config_; }
+  /// The horizon policy in use (its current() is the Np of the latest step).
+  [[nodiscard]] const HorizonPolicy& horizon_policy() const noexcept { return *horizon_; }
   /// Every solved QP goes to `sink` (nullptr: none). The sink must outlive the controller's use.
   void set_qp_sink(QpSink* sink) noexcept { qp_sink_ = sink; }
 
