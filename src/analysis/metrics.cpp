@@ -140,6 +140,7 @@ RunMetrics compute_metrics(const Trajectory& trajectory, const InputBounds& boun
   m.control_effort = control_effort(trajectory);
   m.saturation = saturation_fraction(trajectory, bounds);
   m.step_time = step_time_stats(trajectory);
+  m.horizon = horizon_stats(trajectory);
   if (!trajectory.flight.empty()) m.flight = flight_metrics(trajectory, bounds, m.step_time);
   return m;
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "afmpc/version.hpp"
 
@@ -110,6 +112,19 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& trajectory) {
 
 namespace {
 
+/// Mean, p99 (nearest rank, as TimingStats) and max of the QP iterations per solve: the
+/// deterministic measure of compute per step (wall times are in timing.json).
+nlohmann::json qp_iteration_json(std::vector<int> iterations) {
+  if (iterations.empty()) return {{"mean", 0.0}, {"p99", 0}, {"max", 0}};
+  long total = 0;
+  for (const int i : iterations) total += i;
+  std::sort(iterations.begin(), iterations.end());
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(iterations.size())));
+  return {{"mean", static_cast<double>(total) / static_cast<double>(iterations.size())},
+          {"p99", iterations[std::max<std::size_t>(rank, 1) - 1]},
+          {"max", iterations.back()}};
+}
+
 nlohmann::json run_json(const RunRecord& run) {
   const RunMetrics& m = run.metrics;
   nlohmann::json j;
@@ -135,31 +150,21 @@ nlohmann::json run_json(const RunRecord& run) {
                               {"any", m.saturation.any}};
   // Solver and horizon statistics from the diagnostics.
   std::map<std::string, int> statuses;
-  long iterations = 0;
-  int max_iterations = 0, solves = 0, min_np = 0, max_np = 0, faults = 0;
-  double np_sum = 0.0;
+  std::vector<int> iterations;
+  int faults = 0;
   for (const TrajectorySample& s : run.trajectory.samples) {
     const StepDiagnostics& d = s.diagnostics;
     statuses[solve_status_name(d.solve_status)] += 1;
-    if (d.solve_status != SolveStatus::not_run) {
-      ++solves;
-      iterations += d.qp_iterations;
-      max_iterations = std::max(max_iterations, d.qp_iterations);
-    }
-    if (d.horizon > 0) {
-      min_np = min_np == 0 ? d.horizon : std::min(min_np, d.horizon);
-      max_np = std::max(max_np, d.horizon);
-      np_sum += d.horizon;
-    }
+    if (d.solve_status != SolveStatus::not_run) iterations.push_back(d.qp_iterations);
     if (has_flag(d.flags, StepFlag::non_finite_measurement) || has_flag(d.flags, StepFlag::qp_not_optimal))
       ++faults;
   }
   j["solve_status_counts"] = statuses;
-  j["qp_iterations"] = {{"mean", solves > 0 ? static_cast<double>(iterations) / solves : 0.0},
-                        {"max", max_iterations}};
-  if (max_np > 0) {
-    j["horizon"] = {
-        {"min", min_np}, {"max", max_np}, {"mean", np_sum / static_cast<double>(run.trajectory.size())}};
+  j["qp_iterations"] = qp_iteration_json(iterations);
+  if (const std::optional<HorizonStats>& h = m.horizon) {
+    j["horizon"] = {{"min", h->minimum},         {"max", h->maximum},
+                    {"mean", h->mean},           {"changes", h->changes},
+                    {"reversals", h->reversals}, {"reversal_share", h->reversal_share}};
   }
   j["fault_steps"] = faults;
   j["samples"] = run.trajectory.size();

@@ -49,7 +49,7 @@ std::string paper_settling_table(const ExperimentResult& e) {
       e.scenario.metrics.settling.describe());
   for (const io::RunRecord& run : e.runs) {
     const bool mpc = is_mpc_kind(run.spec->kind);  // pid and px4-cascade have no horizon
-    const bool fixed = mpc && run.spec->mpc.horizon.rule == HorizonRule::fixed;
+    const bool fixed = mpc && run.spec->mpc.horizon.rule == "fixed";
     const int np = run.spec->mpc.horizon.initial;
     std::string paper = "–", ratio = "–";
     const SettlingTime& st = run.metrics.settling;
@@ -108,11 +108,21 @@ std::string neutral_run_table(const ExperimentResult& e) {
 }
 
 std::string timing_table(const ExperimentResult& e) {
-  std::string out = "| controller | median step [us] | p99 [us] | max [us] |\n|---|---|---|---|\n";
+  std::string out =
+      "RMSE over the whole run [rad]; the horizon Np per step (reversals: steps where Np turns back, % of "
+      "steps; docs/horizon-policies.md \"Report\"); the wall time of step() [us] (differs between runs).\n\n"
+      "| controller | phi RMSE | theta RMSE | psi RMSE | mean Np | Np range | Np reversals [%] | mean step "
+      "[us] | median [us] | p99 [us] | max [us] |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const io::RunRecord& r : e.runs) {
     const TimingStats& t = r.metrics.step_time;
-    out += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} |\n", r.spec->label, t.median_s * 1e6, t.p99_s * 1e6,
-                       t.max_s * 1e6);
+    const std::optional<HorizonStats>& h = r.metrics.horizon;
+    out += fmt::format("| {} | {:.4f} | {:.4f} | {:.4f} | ", r.spec->label, r.metrics.rmse(0),
+                       r.metrics.rmse(1), r.metrics.rmse(2));
+    out +=
+        h ? fmt::format("{:.2f} | {}–{} | {:.1f}", h->mean, h->minimum, h->maximum, 100.0 * h->reversal_share)
+          : std::string("– | – | –");
+    out += fmt::format(" | {:.1f} | {:.1f} | {:.1f} | {:.1f} |\n", t.mean_s * 1e6, t.median_s * 1e6,
+                       t.p99_s * 1e6, t.max_s * 1e6);
   }
   return out;
 }

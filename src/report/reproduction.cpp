@@ -74,7 +74,7 @@ std::string paper_section(const ExperimentResult& e) {
   if (e.monte_carlo) return monte_carlo_table(e) + "\n" + paper_claims(e) + "\n";
   std::string out = e.scenario.paper_experiment == "E1" ? paper_settling_table(e) : paper_rmse_table(e);
   if (const std::string tail = transient_rmse_table(e); !tail.empty()) out += "\n" + tail;
-  return out + fmt::format("\n{}\n### Step time\n\n{}\n", paper_claims(e), timing_table(e));
+  return out + fmt::format("\n{}\n### Horizon and step time\n\n{}\n", paper_claims(e), timing_table(e));
 }
 
 /// Any other scenario: its own figures, nothing of the paper.
@@ -85,7 +85,7 @@ std::string neutral_section(const ExperimentResult& e) {
       "figures only.\n\n";
   if (e.monte_carlo) return out + monte_carlo_table(e) + "\n";
   out += has_flight_runs(e) ? flight_run_table(e) : neutral_run_table(e);
-  return out + fmt::format("\n### Step time\n\n{}\n", timing_table(e));
+  return out + fmt::format("\n### Horizon and step time\n\n{}\n", timing_table(e));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "afmpc/analysis/flight_metrics.hpp"
+#include "afmpc/analysis/horizon_metrics.hpp"
 #include "afmpc/analysis/metrics_config.hpp"
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/types.hpp"
@@ -68,6 +69,7 @@ struct RunMetrics {
   double control_effort = 0.0;
   SaturationFraction saturation;
   TimingStats step_time;
+  std::optional<HorizonStats> horizon;  ///< the Np trajectory's statistics (MPC runs: some Np > 0)
   std::optional<FlightMetrics> flight;  ///< set for a flight-realistic run (trajectory.flight non-empty)
 };
 RunMetrics compute_metrics(const Trajectory& trajectory, const InputBounds& bounds,
