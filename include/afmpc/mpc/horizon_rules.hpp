@@ -1,12 +1,79 @@
 #pragma once
-/// Horizon rules beyond the paper's (docs/horizon-policies.md), registered as built-ins.
+/// Horizon rules beyond the paper's (docs/horizon-policies.md), registered as built-ins. Each is a
+/// small value class (noexcept, allocation-free update()) and a definition naming its settings.
 #include <vector>
 
 #include "afmpc/mpc/horizon_registry.hpp"
 
 namespace afmpc {
 
-/// The definitions of the improved built-in rules, in the order they are registered.
+/// `hysteresis`: the paper's rule (§3.2) with a dead band between two thresholds,
+///   e(k) >  shrink_above: Np <- max(Np - alpha, Np_min)
+///   e(k) <  grow_below:   Np <- min(Np + alpha, Np_max)
+///   otherwise:            Np unchanged,                    grow_below <= shrink_above.
+/// Why: the paper's single threshold turns Np back on every crossing, so an error that hovers
+/// about it (steady tracking of a moving reference) makes Np oscillate by alpha every sample,
+/// changing the QP's size and cold-starting the solver each time. With a band no error inside it
+/// moves Np, so Np reverses only when the error leaves the band on the other side.
+class HysteresisHorizon final : public HorizonPolicy {
+ public:
+  /// Throws ParameterError ("minimum", "maximum", "initial", "alpha", "grow_below_rad",
+  /// "shrink_above_rad") unless 1 <= minimum <= initial <= maximum <= kLargestHorizon, alpha >= 1
+  /// and 0 < grow_below <= shrink_above, both finite.
+  HysteresisHorizon(int initial, int minimum, int maximum, int alpha, double grow_below_rad,
+                    double shrink_above_rad);
+  int update(double tracking_error_rad) noexcept override;
+  void reset() noexcept override { current_ = initial_; }
+  [[nodiscard]] int current() const noexcept override { return current_; }
+  [[nodiscard]] int capacity() const noexcept override { return maximum_; }
+  [[nodiscard]] int minimum() const noexcept override { return minimum_; }
+
+ private:
+  int initial_, minimum_, maximum_, alpha_;
+  double grow_below_rad_, shrink_above_rad_;
+  int current_;
+};
+
+/// `scheduled`: Np scheduled from the error and its rate, with a rate limit on Np:
+///   s(k)   = min(1, (e(k) + tau max(0, de(k))) / e_full),  de(k) = (e(k) - e(k-1)) / ts,
+///   Np*(k) = round(calm + (transient - calm) s(k)),
+///   Np(k)  = Np(k-1) + clamp(Np*(k) - Np(k-1), -max_step, max_step),  within [Np_min, Np_max],
+/// with calm = calm_horizon (Np at zero error), transient = transient_horizon (Np at an error of
+/// e_full = full_error_rad or more), tau = rate_weight_s [s] and max_step = max_step (Np per
+/// sample). Why: the target Np is a function of the error, not of its history, so a constant
+/// error gives a constant Np (no walk, no limit cycle); a growing error (de > 0) moves Np towards
+/// the transient horizon before the error is large (tau is the look-ahead); the rate limit keeps
+/// Np from jumping, so the QP's size changes by at most max_step per sample. The direction is a
+/// setting: calm > transient is the paper's reading (short horizons in transients), calm <
+/// transient the opposite. The first update has no rate (de = 0).
+class ScheduledHorizon final : public HorizonPolicy {
+ public:
+  struct Settings {
+    int initial = 10, minimum = 3, maximum = 20;
+    int calm_horizon = 20, transient_horizon = 3;
+    double full_error_rad = 0.1;
+    double rate_weight_s = 0.0;
+    int max_step = 1;
+    double sample_time_s = 0.2;  ///< ts, for de(k)
+  };
+  /// Throws ParameterError naming the field unless the bounds hold as for HysteresisHorizon,
+  /// calm and transient lie in [minimum, maximum], full_error_rad > 0, rate_weight_s >= 0,
+  /// max_step >= 1 and sample_time_s > 0, all finite.
+  explicit ScheduledHorizon(const Settings& settings);
+  int update(double tracking_error_rad) noexcept override;
+  void reset() noexcept override;
+  [[nodiscard]] int current() const noexcept override { return current_; }
+  [[nodiscard]] int capacity() const noexcept override { return s_.maximum; }
+  [[nodiscard]] int minimum() const noexcept override { return s_.minimum; }
+
+ private:
+  Settings s_;
+  int current_;
+  double previous_error_rad_ = 0.0;
+  bool have_previous_ = false;
+};
+
+/// The definitions of the improved built-in rules (hysteresis, scheduled), in registration order.
 std::vector<HorizonRuleDefinition> improved_horizon_rules();
 
 }  // namespace afmpc
