@@ -25,6 +25,13 @@ controllers:
   - {type: fuzzy-mpc, label: fuzzy-mpc-Np10, mpc: {horizon: {initial: 10}}}
   - {type: afmpc, label: afmpc-euler, mpc: {fuzzy: {discretisation: euler}}}
   - {type: afmpc, label: afmpc-literal-horizon, mpc: {horizon: {rule: adaptive_unbounded}}}
+  # The improved preset (issue 16; docs/horizon-policies.md "do-afmpc-plus"): settings chosen on E2 only.
+  - type: do-afmpc
+    label: do-afmpc-plus
+    mpc:
+      input_weight: 0.03
+      horizon: {rule: scheduled, initial: 3, minimum: 3, maximum: 10, calm_horizon: 3, transient_horizon: 10,
+                full_error_rad: 0.03, rate_weight_s: 0, max_step: 3}
 # Shared settings of docs/experiments.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6

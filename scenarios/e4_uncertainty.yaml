@@ -20,7 +20,18 @@ reference:
   phi:   {sine: {amplitude: 0.3, frequency_hz: 0.1}}                              # 0.3 sin(0.2 pi t)
   theta: {sine: {amplitude: 0.3, frequency_hz: 0.1, phase_rad: 1.5707963267948966}}  # 0.3 cos(0.2 pi t)
   psi:   {sine: {amplitude: 0.3, frequency_hz: 0.05}}                             # 0.3 sin(0.1 pi t)
-controllers: [pid, mpc, afmpc, do-afmpc]
+controllers:
+  - pid
+  - mpc
+  - afmpc
+  - do-afmpc
+  # The improved preset (issue 16; docs/horizon-policies.md "do-afmpc-plus"): settings chosen on E2 only.
+  - type: do-afmpc
+    label: do-afmpc-plus
+    mpc:
+      input_weight: 0.03
+      horizon: {rule: scheduled, initial: 3, minimum: 3, maximum: 10, calm_horizon: 3, transient_horizon: 10,
+                full_error_rad: 0.03, rate_weight_s: 0, max_step: 3}
 # Shared settings of docs/experiments.md "Controllers (shared settings)".
 pid:
   closed_loop_pole: 0.6

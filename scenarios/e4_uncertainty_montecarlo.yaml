@@ -21,7 +21,18 @@ reference:
 monte_carlo:
   draws: 200
   inertia_scale: {min: 0.9, max: 1.1}
-controllers: [pid, mpc, afmpc, do-afmpc]
+controllers:
+  - pid
+  - mpc
+  - afmpc
+  - do-afmpc
+  # The improved preset (issue 16; docs/horizon-policies.md "do-afmpc-plus"): settings chosen on E2 only.
+  - type: do-afmpc
+    label: do-afmpc-plus
+    mpc:
+      input_weight: 0.03
+      horizon: {rule: scheduled, initial: 3, minimum: 3, maximum: 10, calm_horizon: 3, transient_horizon: 10,
+                full_error_rad: 0.03, rate_weight_s: 0, max_step: 3}
 # Shared settings of docs/experiments.md "Controllers (shared settings)" (as in e2_tracking.yaml).
 pid:
   closed_loop_pole: 0.6

@@ -97,11 +97,25 @@ bool written_in_entry(const Field& f) { return f.path().rfind("controllers", 0) 
 void keep_own_horizon_parameters(const Field& entry_mpc, HorizonConfig& h) {
   const std::shared_ptr<const HorizonRuleDefinition> rule = find_horizon_rule(h.rule);
   const Field entry_horizon = entry_mpc.child("horizon");
-  std::erase_if(h.parameters, [&](const HorizonParameter& p) {
-    const bool own = rule && std::any_of(rule->parameters.begin(), rule->parameters.end(),
-                                         [&](const HorizonParameterSpec& s) { return s.key == p.key; });
-    return !own && !entry_horizon.child(p.key).defined();  // shared, for other rules: not this entry's
-  });
+  const auto own = [&](const std::string& key) {
+    return rule && std::any_of(rule->parameters.begin(), rule->parameters.end(),
+                               [&](const HorizonParameterSpec& s) { return s.key == key; });
+  };
+  for (const HorizonParameter& p : h.parameters) {
+    const Field written = entry_horizon.child(p.key);
+    if (own(p.key) || !written.defined()) continue;
+    // The entry's own key for another rule: name the rule in force and where it comes from.
+    std::string keys;
+    for (const HorizonParameterSpec& s : rule ? rule->parameters : std::vector<HorizonParameterSpec>{})
+      keys += (keys.empty() ? "" : ", ") + s.key;
+    const Field rule_field = entry_horizon.child("rule");
+    const std::string source = rule_field.defined() ? rule_field.path() : entry_horizon.path() + ".rule";
+    written.fail("not a setting of rule '" + h.rule + "' (" + source +
+                 (rule_field.defined() ? "" : ", the type's") +
+                 "; its own: " + (keys.empty() ? "none" : keys) + ")");
+  }
+  // Settings of other rules from the shared block configure the entries whose rule has them.
+  std::erase_if(h.parameters, [&](const HorizonParameter& p) { return !own(p.key); });
 }
 
 void read_pid(const Field& f, PidConfig& pid) {

@@ -24,8 +24,8 @@ void read_px4(const Field& f, Px4CascadeConfig& px4);
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered);
 
 /// Once an entry's rule is known: drops the own settings of other rules that came from the shared
-/// block (they configure the entries whose rule has them). An entry's own block keeps them, so a
-/// setting its rule lacks is an error at its key.
+/// block (they configure the entries whose rule has them). A setting of another rule in the
+/// entry's own block is a ConfigError at its key naming the rule in force and its key path.
 void keep_own_horizon_parameters(const Field& entry_mpc, HorizonConfig& h);
 
 }  // namespace afmpc::io::detail

@@ -72,8 +72,13 @@ TEST(HorizonRuleBlock, AnOwnSettingOutOfRangeIsRefusedAtItsKey) {
 TEST(HorizonRuleBlock, AnEntrysSettingOfAnotherRuleIsRefusedAtItsKey) {
   register_band_rule();
   EXPECT_EQ(error_of(kHead + "controllers:\n  - {type: afmpc, label: a, mpc: {horizon: {band_rad: 0.2}}}\n"),
-            "test.yaml:4:55: controllers[0].mpc.horizon.band_rad: rule 'adaptive' has no setting 'band_rad' "
-            "(allowed: a setting of rule 'adaptive' (its own: none)) (controller 'a')");
+            "test.yaml:4:55: controllers[0].mpc.horizon.band_rad: not a setting of rule 'adaptive' "
+            "(controllers[0].mpc.horizon.rule, the type's; its own: none)");
+  EXPECT_EQ(
+      error_of(kHead +
+               "controllers:\n  - {type: afmpc, label: a, mpc: {horizon: {rule: fixed, band_rad: 0.2}}}\n"),
+      "test.yaml:4:68: controllers[0].mpc.horizon.band_rad: not a setting of rule 'fixed' "
+      "(controllers[0].mpc.horizon.rule; its own: none)");
 }
 
 TEST(HorizonRuleBlock, TheSharedBlockConfiguresOnlyTheEntriesWhoseRuleHasTheSetting) {

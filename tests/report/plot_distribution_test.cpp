@@ -56,7 +56,8 @@ TEST(RmseDistributionPlot, LabelsEveryPanelInUtf8) {
   std::size_t plots = 0;
   for (std::size_t at = s.find("\nplot "); at != std::string::npos; at = s.find("\nplot ", at + 1)) ++plots;
   EXPECT_EQ(plots, 3u);
-  EXPECT_NE(s.find("set xtics nomirror noenhanced ('pid' 1, 'mpc' 2, 'afmpc' 3, 'do-afmpc' 4)"),
+  EXPECT_NE(s.find("set xtics nomirror noenhanced ('pid' 1, 'mpc' 2, 'afmpc' 3, 'do-afmpc' 4, "
+                   "'do-afmpc-plus' 5)"),
             std::string::npos);
 }
 

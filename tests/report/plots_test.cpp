@@ -154,10 +154,10 @@ TEST(PlotScripts, GiveEachControllerOneDistinctStyleInEveryFigure) {
       EXPECT_EQ(it->second, style) << label << " changes style in " << p.plot.svg;
     }
   }
-  ASSERT_EQ(style_of.size(), 8u);  // the eight controllers of E3
+  ASSERT_EQ(style_of.size(), 9u);  // the nine controllers of E3 (with do-afmpc-plus)
   std::set<std::string> distinct;
   for (const auto& [label, style] : style_of) distinct.insert(style);
-  EXPECT_EQ(distinct.size(), 8u);
+  EXPECT_EQ(distinct.size(), 9u);
 }
 
 /// Relative luminance of "#rrggbb" (sRGB, WCAG).

@@ -53,7 +53,7 @@ TEST(Reproduction, RunsEveryShippedScenarioWithAllItsControllers) {
   ASSERT_TRUE(experiments[4].monte_carlo.has_value());
   EXPECT_TRUE(experiments[4].runs.empty());
   EXPECT_EQ(experiments[4].monte_carlo->draws, 200);
-  EXPECT_EQ(experiments[4].monte_carlo->controllers.size(), 4u);
+  EXPECT_EQ(experiments[4].monte_carlo->controllers.size(), 5u);  // the paper's four and do-afmpc-plus
   for (const ExperimentResult& e : experiments) {
     if (e.monte_carlo) continue;
     EXPECT_EQ(e.runs.size(), e.scenario.controllers.size()) << e.id;
