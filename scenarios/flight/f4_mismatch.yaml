@@ -38,6 +38,17 @@ controllers:
       timing: {prediction_step_s: 0.04, prediction_horizon_s: 0.8, horizon_min_s: 0.4, horizon_max_s: 0.8, control_horizon_s: 0.12}
       move_weight: [1, 1, 1]
       observer: {time_constant_s: 0.2}
+  # The improved preset (issue 16; docs/horizon-policies.md "do-afmpc-plus"), chosen on E2 only and
+  # unchanged here in physical units: Tp = 0.2 s (E2's ts), Np in prediction steps of Tp, and the
+  # observer's lambda 0.5 per 0.2 s as its time constant 0.2 s / ln 2.
+  - type: do-afmpc
+    label: do-afmpc-plus
+    mpc:
+      input_weight: 0.03
+      timing: {prediction_step_s: 0.2}
+      horizon: {rule: scheduled, initial: 3, minimum: 3, maximum: 10, calm_horizon: 3, transient_horizon: 10,
+                full_error_rad: 0.03, rate_weight_s: 0, max_step: 3}
+      observer: {time_constant_s: 0.28853900817779266}
 # The shared settings of E1-E4 (docs/experiments.md "Controllers"), unchanged: nothing is tuned here.
 pid:
   closed_loop_pole: 0.6

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "afmpc/fuzzy/fuzzy_model.hpp"
 #include "afmpc/mpc/condenser.hpp"
@@ -131,6 +132,29 @@ TEST(Certificate, DisturbanceRateOfASineIsAmplitudeTimesTheChordOfOneSample) {
   const double expected = 0.1 * 2.0 * std::sin(M_PI * 0.0318 * 0.2);
   EXPECT_NEAR(disturbance_rate_bound(d, 0.2, 40.0), expected, 1e-6);
   EXPECT_NEAR(disturbance_magnitude_bound(d, 0.2, 40.0), 0.1, 1e-4);
+}
+
+}  // namespace
+}  // namespace afmpc
+
+namespace afmpc {
+namespace {
+
+TEST(Certificate, CoversTheNpSetOfARegisteredRule) {
+  // do-afmpc-plus (scenarios/e2_tracking.yaml): the scheduled rule within [3, 10], with the observer.
+  CertificateProblem p;
+  p.label = "do-afmpc-plus";
+  p.mpc.horizon.rule = "scheduled";
+  p.mpc.horizon.initial = 3;
+  p.mpc.horizon.minimum = 3;
+  p.mpc.horizon.maximum = 10;
+  p.mpc.horizon.set_parameter("calm_horizon", 3);
+  p.mpc.horizon.set_parameter("transient_horizon", 10);
+  p.mpc.observer = ObserverConfig{};
+  const StabilityCertificate c = certify(p, CertificateOptions{});
+  EXPECT_EQ(c.horizons, (std::vector<int>{3, 4, 5, 6, 7, 8, 9, 10}));
+  EXPECT_EQ(c.nominal.vertices.size(), 8u * 9u);  // every Np of the set at each of the 9 rules
+  EXPECT_TRUE(c.certified());
 }
 
 }  // namespace
