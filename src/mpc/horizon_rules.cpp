@@ -53,7 +53,8 @@ HysteresisHorizon::HysteresisHorizon(int initial, int minimum, int maximum, int 
   }
 }
 
-int HysteresisHorizon::update(double e) noexcept {
+int HysteresisHorizon::update(double tracking_error_rad) noexcept {
+  const double e = tracking_error_rad;
   if (!std::isfinite(e)) return current_;
   if (e > shrink_above_rad_) {
     current_ = std::max(current_ - alpha_, minimum_);
@@ -79,7 +80,8 @@ void ScheduledHorizon::reset() noexcept {
   have_previous_ = false;
 }
 
-int ScheduledHorizon::update(double e) noexcept {
+int ScheduledHorizon::update(double tracking_error_rad) noexcept {
+  const double e = tracking_error_rad;
   if (!std::isfinite(e)) return current_;
   const double rate = have_previous_ ? (e - previous_error_rad_) / s_.sample_time_s : 0.0;
   previous_error_rad_ = e;

@@ -1,5 +1,4 @@
 #include "afmpc/mpc/horizon_policy.hpp"
-#include "afmpc/mpc/horizon_registry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,15 +7,11 @@
 #include <vector>
 
 #include "afmpc/model/parameter_error.hpp"
+#include "afmpc/mpc/horizon_registry.hpp"
+#include "mpc/run_policy.hpp"
 
 namespace afmpc {
 namespace {
-
-std::vector<int> run(HorizonPolicy& policy, const std::vector<double>& errors) {
-  std::vector<int> out;
-  for (const double e : errors) out.push_back(policy.update(e));
-  return out;
-}
 
 std::string field_of(const HorizonConfig& c) {
   try {

@@ -7,19 +7,15 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "afmpc/analysis/horizon_metrics.hpp"
 #include "afmpc/model/parameter_error.hpp"
+#include "mpc/run_policy.hpp"
 
 namespace afmpc {
 namespace {
-
-std::vector<int> run(HorizonPolicy& policy, const std::vector<double>& errors) {
-  std::vector<int> out;
-  for (const double e : errors) out.push_back(policy.update(e));
-  return out;
-}
 
 /// Seeded errors in [0, scale) [rad], mapped from mt19937_64 directly (STYLE.md 8).
 std::vector<double> random_errors(std::uint64_t seed, int n, double scale) {
@@ -27,6 +23,16 @@ std::vector<double> random_errors(std::uint64_t seed, int n, double scale) {
   std::vector<double> e;
   for (int k = 0; k < n; ++k) e.push_back(scale * static_cast<double>(rng() >> 11) * 0x1.0p-53);
   return e;
+}
+
+/// "<field>: <allowed>" of the ParameterError validate() throws ("accepted" when none).
+std::string refusal_of(const HorizonConfig& c) {
+  try {
+    c.validate();
+  } catch (const ParameterError& e) {
+    return e.field() + ": " + e.allowed();
+  }
+  return "accepted";
 }
 
 HorizonConfig rule(const char* name) {
@@ -148,22 +154,10 @@ TEST(ImprovedRules, AreRegisteredWithTheirSettingsAndRefuseBadOnes) {
   HorizonConfig c = rule("hysteresis");
   EXPECT_EQ(make_horizon_policy(c)->capacity(), 20);
   c.set_parameter("grow_below_rad", 0.03);  // above shrink_above_rad 0.02
-  try {
-    c.validate();
-    FAIL() << "accepted grow_below_rad > shrink_above_rad";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.field(), "shrink_above_rad");
-    EXPECT_EQ(e.allowed(), ">= grow_below_rad (0.03)");
-  }
+  EXPECT_EQ(refusal_of(c), "shrink_above_rad: >= grow_below_rad (0.03)");
   c = rule("scheduled");
   c.set_parameter("calm_horizon", 25);  // above maximum 20
-  try {
-    c.validate();
-    FAIL() << "accepted calm_horizon > maximum";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.field(), "calm_horizon");
-    EXPECT_EQ(e.allowed(), "within [3, 20]");
-  }
+  EXPECT_EQ(refusal_of(c), "calm_horizon: within [3, 20]");
   c = rule("scheduled");
   c.set_parameter("max_step", 1.5);
   EXPECT_THROW(c.validate(), ParameterError);

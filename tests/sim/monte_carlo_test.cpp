@@ -257,20 +257,31 @@ TEST(MonteCarloScenarioFile, E4MonteCarloFileMatchesScenariosMd) {
   EXPECT_FALSE(s.monte_carlo.mass_scale || s.monte_carlo.disturbance_amplitude_scale ||
                s.monte_carlo.disturbance_phase_rad || s.monte_carlo.initial_state);
   EXPECT_EQ(s.plant.inertia_xx, s.nominal.inertia_xx);  // the draws scale the nominal plant
-  ASSERT_EQ(s.controllers.size(), 4u);
+  ASSERT_EQ(s.controllers.size(), 5u);                  // the paper's four and do-afmpc-plus
   // The shared settings and references are E2's.
   const Scenario e2 = io::load_scenario(std::string(AFMPC_SOURCE_DIR) + "/scenarios/e2_tracking.yaml");
   EXPECT_EQ(s.duration_s, e2.duration_s);
-  for (std::size_t i = 0; i < 4; ++i) {
+  // The resolved settings of a controller of each file, everything else made equal.
+  const auto resolved = [&](const ControllerSpec& mc, const ControllerSpec& tracking) {
     Scenario a = s, b = e2;
-    a.controllers = {s.controllers[i]};
-    b.controllers = {e2.controllers[i]};
+    a.controllers = {mc};
+    b.controllers = {tracking};
     a.name = b.name = a.description = b.description = "";
     a.seed = b.seed;
     a.paper_experiment = b.paper_experiment;  // E4 and E2 are different experiments of the paper
     a.monte_carlo = {};
-    EXPECT_EQ(io::scenario_to_yaml(a), io::scenario_to_yaml(b)) << i;
+    return std::pair{io::scenario_to_yaml(a), io::scenario_to_yaml(b)};
+  };
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto [mc, tracking] = resolved(s.controllers[i], e2.controllers[i]);
+    EXPECT_EQ(mc, tracking) << i;
   }
+  // do-afmpc-plus is E2's row of that label, unchanged.
+  const ControllerSpec* plus = e2.find_controller("do-afmpc-plus");
+  ASSERT_NE(plus, nullptr);
+  EXPECT_EQ(s.controllers[4].label, "do-afmpc-plus");
+  const auto [mc, tracking] = resolved(s.controllers[4], *plus);
+  EXPECT_EQ(mc, tracking);
 }
 
 }  // namespace
