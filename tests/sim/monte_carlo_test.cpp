@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "afmpc/io/scenario_file.hpp"
 #include "afmpc/model/parameter_error.hpp"
