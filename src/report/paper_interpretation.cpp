@@ -194,13 +194,12 @@ std::string variant_sentence(const ExperimentResult& e) {
   const MpcConfig& fm = fixed->spec->mpc;
   const MpcConfig& am = adaptive->spec->mpc;
   const bool one_change = fm.model == am.model && fm.fuzzy.discretisation == am.fuzzy.discretisation &&
-                          fm.horizon.rule == "fixed" && am.horizon.rule == "adaptive" &&
-                          !fm.observer && !am.observer;
+                          fm.horizon.rule == "fixed" && am.horizon.rule == "adaptive" && !fm.observer &&
+                          !am.observer;
   if (!one_change) return "";
   if (hover != nullptr &&
       (!is_mpc_kind(hover->spec->kind) || hover->spec->mpc.model != PredictionModel::hover ||
-       hover->spec->mpc.horizon.rule != "fixed" ||
-       hover->spec->mpc.horizon.initial != fm.horizon.initial))
+       hover->spec->mpc.horizon.rule != "fixed" || hover->spec->mpc.horizon.initial != fm.horizon.initial))
     hover = nullptr;
   const double f = fixed->metrics.rmse(0), a = adaptive->metrics.rmse(0);
   std::string out = fmt::format(
