@@ -85,7 +85,7 @@ TEST(LatencyPredictor, RefusesLatenciesOutsideItsRange) {
 MpcConfig hover_mpc(int latency, bool observer) {
   MpcConfig c;
   c.model = PredictionModel::hover;
-  c.horizon.rule = HorizonRule::fixed;
+  c.horizon.rule = "fixed";
   c.horizon.initial = 12;
   c.prediction_step_samples = 5;  // Np Tp = 0.24 s
   c.move_weight = Input::Ones();
