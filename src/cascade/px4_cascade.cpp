@@ -5,34 +5,36 @@
 #include <string>
 
 #include "afmpc/control/attitude_quaternion.hpp"
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
 namespace {
 
 /// Unallocated torque, as a fraction of the authority, above which an axis counts as saturated.
-constexpr double kUnallocatedFraction = 1e-6;
+constexpr Real kUnallocatedFraction = 1e-6;
 
 AttitudeGains attitude_gains(const Px4CascadeConfig& c) {
   AttitudeGains g;
-  g.p_per_s = Eigen::Vector3d(c.roll_p, c.pitch_p, c.yaw_p);
+  g.p_per_s = Eigen::Vector3<Real>(c.roll_p, c.pitch_p, c.yaw_p);
   g.yaw_weight = c.yaw_weight;
-  g.rate_max_rad_s = Eigen::Vector3d(c.roll_rate_max_rad_s, c.pitch_rate_max_rad_s, c.yaw_rate_max_rad_s);
+  g.rate_max_rad_s =
+      Eigen::Vector3<Real>(c.roll_rate_max_rad_s, c.pitch_rate_max_rad_s, c.yaw_rate_max_rad_s);
   return g;
 }
 
 /// Validates in construction order, so the members below are built from checked values.
 const Px4CascadeConfig& checked(const Px4CascadeConfig& config, const QuadrotorParams& nominal,
-                                double sample_time_s, const Input& authority) {
+                                Real sample_time_s, const Input& authority) {
   config.validate();
   nominal.validate();
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
-    throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s));
+    AFMPC_RAISE(ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s)));
   }
   for (int i = 0; i < 3; ++i) {
     if (!(std::isfinite(authority(i)) && authority(i) > 0.0)) {
-      throw ParameterError("torque_authority_nm[" + std::to_string(i) + "]", "> 0 and finite",
-                           "got " + format_number(authority(i)));
+      AFMPC_RAISE(ParameterError("torque_authority_nm[" + std::to_string(i) + "]", "> 0 and finite",
+                                 "got " + format_number(authority(i))));
     }
   }
   return config;
@@ -41,7 +43,7 @@ const Px4CascadeConfig& checked(const Px4CascadeConfig& config, const QuadrotorP
 }  // namespace
 
 Px4CascadeController::Px4CascadeController(const Px4CascadeConfig& config, const QuadrotorParams& nominal,
-                                           double sample_time_s, const Input& torque_authority_nm)
+                                           Real sample_time_s, const Input& torque_authority_nm)
     : config_(checked(config, nominal, sample_time_s, torque_authority_nm)),
       sample_time_s_(sample_time_s),
       bounds_{torque_authority_nm},
@@ -49,7 +51,7 @@ Px4CascadeController::Px4CascadeController(const Px4CascadeConfig& config, const
       rate_(config, sample_time_s) {}
 
 Px4CascadeController::Px4CascadeController(const Px4CascadeConfig& config, const QuadrotorParams& nominal,
-                                           double sample_time_s)
+                                           Real sample_time_s)
     : Px4CascadeController(config, nominal, sample_time_s,
                            (nominal.validate(), input_bounds(nominal).upper)) {}
 
@@ -65,7 +67,7 @@ void Px4CascadeController::observe_applied(const Input& achieved_torque_nm) noex
   if (!achieved_torque_nm.allFinite()) return;
   for (int i = 0; i < 3; ++i) {
     const auto axis = static_cast<std::size_t>(i);
-    const double unallocated = (last_command_(i) - achieved_torque_nm(i)) / bounds_.upper(i);
+    const Real unallocated = (last_command_(i) - achieved_torque_nm(i)) / bounds_.upper(i);
     reported_.positive[axis] = unallocated > kUnallocatedFraction;
     reported_.negative[axis] = unallocated < -kUnallocatedFraction;
   }
@@ -93,11 +95,11 @@ Command Px4CascadeController::step(const State& x, const ReferencePreview& refer
   }
   const Output y = output_of(x);
   const Output& r = reference.at(0);
-  const double yaw_rate_ff = feedforward ? (reference.at(1)(2) - r(2)) / sample_time_s_ : 0.0;
+  const Real yaw_rate_ff = feedforward ? (reference.at(1)(2) - r(2)) / sample_time_s_ : 0.0;
   rate_setpoint_ = attitude_.rate_setpoint(quaternion_from_euler(y), quaternion_from_euler(r), yaw_rate_ff);
 
-  const Eigen::Vector3d rates(x(state_index::kP), x(state_index::kQ), x(state_index::kR));
-  const Eigen::Vector3d raw = rate_.torque(rates, rate_setpoint_);
+  const Eigen::Vector3<Real> rates(x(state_index::kP), x(state_index::kQ), x(state_index::kR));
+  const Eigen::Vector3<Real> raw = rate_.torque(rates, rate_setpoint_);
   AxisSaturation saturation = reported_;
   Command command;
   bool clamped = false;
@@ -108,7 +110,7 @@ Command Px4CascadeController::step(const State& x, const ReferencePreview& refer
     saturation.positive[axis] = saturation.positive[axis] || high;
     saturation.negative[axis] = saturation.negative[axis] || low;
     // NaN only from inf - inf on absurd finite states: command 0 then.
-    const double normalised = std::isnan(raw(i)) ? 0.0 : std::clamp(raw(i), -1.0, 1.0);
+    const Real normalised = std::isnan(raw(i)) ? 0.0 : std::clamp(raw(i), -1.0, 1.0);
     command.torque(i) = bounds_.upper(i) * normalised;
   }
   rate_.integrate(saturation);

@@ -7,23 +7,24 @@
 #include <span>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr Real kTwoPi = 2.0 * std::numbers::pi_v<Real>;
 
 /// A quaternion the conversions can use: finite and of non-zero norm.
-bool usable(const Eigen::Quaterniond& q) {
-  const double n = q.norm();
+bool usable(const Eigen::Quaternion<Real>& q) {
+  const Real n = q.norm();
   return std::isfinite(n) && n > 0.0;
 }
 
 /// psi moved by a multiple of 2 pi to lie within pi of `near` (unchanged when it already does).
-double nearest_branch(double psi, double near) {
-  const double gap = psi - near;
-  return std::abs(gap) <= std::numbers::pi ? psi : near + std::remainder(gap, kTwoPi);
+Real nearest_branch(Real psi, Real near) {
+  const Real gap = psi - near;
+  return std::abs(gap) <= std::numbers::pi_v<Real> ? psi : near + std::remainder(gap, kTwoPi);
 }
 
 }  // namespace
@@ -36,12 +37,12 @@ FlightStackAdapter::FlightStackAdapter(Controller& controller, const Input& torq
       max_pitch_rad_(std::acos(options.singularity_cos_threshold)) {
   for (int i = 0; i < 3; ++i) {
     if (!(std::isfinite(authority_(i)) && authority_(i) > 0.0)) {
-      throw ParameterError("torque_authority_nm[" + std::to_string(i) + "]", "> 0 and finite",
-                           "got " + format_number(authority_(i)));
+      AFMPC_RAISE(ParameterError("torque_authority_nm[" + std::to_string(i) + "]", "> 0 and finite",
+                                 "got " + format_number(authority_(i))));
     }
   }
   if (!(threshold_ > 0.0 && threshold_ < 1.0)) {
-    throw ParameterError("singularity_cos_threshold", "(0, 1)", "got " + format_number(threshold_));
+    AFMPC_RAISE(ParameterError("singularity_cos_threshold", "(0, 1)", "got " + format_number(threshold_)));
   }
   preview_.assign(static_cast<std::size_t>(std::max(1, controller.preview_length())), Output::Zero());
 }
@@ -55,7 +56,7 @@ void FlightStackAdapter::reset() noexcept {
 
 State FlightStackAdapter::euler_state(const AttitudeMeasurement& m, AdapterEvents& events) noexcept {
   if (!usable(m.attitude) || !m.body_rate_rad_s.allFinite()) {
-    return State::Constant(std::numeric_limits<double>::quiet_NaN());
+    return State::Constant(std::numeric_limits<Real>::quiet_NaN());
   }
   Output angles = euler_from_quaternion(m.attitude);
   if (near_euler_singularity(m.attitude, threshold_)) {
@@ -75,11 +76,11 @@ State FlightStackAdapter::euler_state(const AttitudeMeasurement& m, AdapterEvent
   return x;
 }
 
-Output FlightStackAdapter::euler_reference(const AttitudeSetpoint& s, double measured_psi,
+Output FlightStackAdapter::euler_reference(const AttitudeSetpoint& s, Real measured_psi,
                                            AdapterEvents& events) const noexcept {
   Output r = s.euler_rad;
   if (s.form == AttitudeSetpoint::Form::quaternion) {
-    if (!usable(s.attitude)) return Output::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (!usable(s.attitude)) return Output::Constant(std::numeric_limits<Real>::quiet_NaN());
     r = euler_from_quaternion(s.attitude);
     if (near_euler_singularity(s.attitude, threshold_)) {
       events.setpoint_euler_singularity = true;

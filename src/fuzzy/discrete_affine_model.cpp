@@ -4,13 +4,14 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
 
-DiscreteAffineModel discretise(const AffineModel& continuous, double ts_s, Discretisation method) {
+DiscreteAffineModel discretise(const AffineModel& continuous, Real ts_s, Discretisation method) {
   if (!std::isfinite(ts_s) || ts_s <= 0.0) {
-    throw ParameterError("ts", "> 0 and finite [s]", "got " + format_number(ts_s));
+    AFMPC_RAISE(ParameterError("ts", "> 0 and finite [s]", "got " + format_number(ts_s)));
   }
   DiscreteAffineModel out;
   if (method == Discretisation::euler) {
@@ -21,7 +22,7 @@ DiscreteAffineModel discretise(const AffineModel& continuous, double ts_s, Discr
   }
   // Augmented system d/dt [x; u; 1] = M [x; u; 1] with u and the constant 1 held over the sample.
   constexpr int n = kStateDim + kInputDim + 1;
-  using Augmented = Eigen::Matrix<double, n, n>;
+  using Augmented = Eigen::Matrix<Real, n, n>;
   Augmented m = Augmented::Zero();
   m.topLeftCorner<kStateDim, kStateDim>() = continuous.a;
   m.block<kStateDim, kInputDim>(0, kStateDim) = continuous.b;

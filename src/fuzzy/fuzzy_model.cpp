@@ -9,7 +9,7 @@
 
 namespace afmpc {
 
-FuzzyModel::FuzzyModel(const QuadrotorParams& nominal, double ts_s, const FuzzyModelConfig& config) {
+FuzzyModel::FuzzyModel(const QuadrotorParams& nominal, Real ts_s, const FuzzyModelConfig& config) {
   nominal.validate();
   config.validate();
   ts_s_ = ts_s;
@@ -17,8 +17,8 @@ FuzzyModel::FuzzyModel(const QuadrotorParams& nominal, double ts_s, const FuzzyM
   method_ = config.discretisation;
   points_.reserve(config.phi_points_rad.size() * config.theta_points_rad.size());
   models_.reserve(points_.capacity());
-  for (const double phi : config.phi_points_rad) {
-    for (const double theta : config.theta_points_rad) {
+  for (const Real phi : config.phi_points_rad) {
+    for (const Real theta : config.theta_points_rad) {
       State x0 = State::Zero();
       x0(state_index::kPhi) = phi;
       x0(state_index::kTheta) = theta;
@@ -28,7 +28,7 @@ FuzzyModel::FuzzyModel(const QuadrotorParams& nominal, double ts_s, const FuzzyM
   }
 }
 
-FuzzyModel FuzzyModel::hover(const QuadrotorParams& nominal, double ts_s, Discretisation method) {
+FuzzyModel FuzzyModel::hover(const QuadrotorParams& nominal, Real ts_s, Discretisation method) {
   FuzzyModelConfig config;
   config.phi_points_rad = {0.0};
   config.theta_points_rad = {0.0};
@@ -36,25 +36,25 @@ FuzzyModel FuzzyModel::hover(const QuadrotorParams& nominal, double ts_s, Discre
   return FuzzyModel(nominal, ts_s, config);
 }
 
-bool FuzzyModel::memberships(double phi_rad, double theta_rad, std::span<double> out) const noexcept {
+bool FuzzyModel::memberships(Real phi_rad, Real theta_rad, std::span<Real> out) const noexcept {
   const int rules = rule_count();
   const std::size_t written = std::min(out.size(), static_cast<std::size_t>(rules));
-  std::array<double, kMaxFuzzyRules> exponent{};
-  double largest = -std::numeric_limits<double>::infinity();
-  const double scale = 1.0 / (2.0 * sigma_rad_ * sigma_rad_);
+  std::array<Real, kMaxFuzzyRules> exponent{};
+  Real largest = -std::numeric_limits<Real>::infinity();
+  const Real scale = 1.0 / (2.0 * sigma_rad_ * sigma_rad_);
   for (int i = 0; i < rules; ++i) {
-    const double dp = phi_rad - points_[i].phi_rad;
-    const double dt = theta_rad - points_[i].theta_rad;
+    const Real dp = phi_rad - points_[i].phi_rad;
+    const Real dt = theta_rad - points_[i].theta_rad;
     exponent[i] = -(dp * dp + dt * dt) * scale;
     largest = std::max(largest, exponent[i]);
   }
   // NaN premises make every comparison false (largest stays -inf); overflowing ones give -inf.
   if (!std::isfinite(largest) || !std::isfinite(phi_rad) || !std::isfinite(theta_rad)) {
-    std::fill_n(out.begin(), written, std::numeric_limits<double>::quiet_NaN());
+    std::fill_n(out.begin(), written, std::numeric_limits<Real>::quiet_NaN());
     return false;
   }
   // exp(e_i - max) is in (0, 1] and equals 1 for the largest, so the sum is >= 1: no 0/0.
-  double sum = 0.0;
+  Real sum = 0.0;
   for (int i = 0; i < rules; ++i) {
     exponent[i] = std::exp(exponent[i] - largest);
     sum += exponent[i];
@@ -64,15 +64,15 @@ bool FuzzyModel::memberships(double phi_rad, double theta_rad, std::span<double>
 }
 
 bool FuzzyModel::blend(const State& x, DiscreteAffineModel& out,
-                       std::span<double> memberships_out) const noexcept {
-  std::array<double, kMaxFuzzyRules> mu{};
+                       std::span<Real> memberships_out) const noexcept {
+  std::array<Real, kMaxFuzzyRules> mu{};
   const int rules = rule_count();
   const bool ok = memberships(x(state_index::kPhi), x(state_index::kTheta),
-                              std::span<double>(mu.data(), static_cast<std::size_t>(rules)));
+                              std::span<Real>(mu.data(), static_cast<std::size_t>(rules)));
   const std::size_t written = std::min(memberships_out.size(), static_cast<std::size_t>(rules));
   std::copy_n(mu.begin(), written, memberships_out.begin());
   if (!ok) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Real nan = std::numeric_limits<Real>::quiet_NaN();
     out.a.setConstant(nan);
     out.b.setConstant(nan);
     out.r.setConstant(nan);

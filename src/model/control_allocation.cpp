@@ -11,7 +11,7 @@
 namespace afmpc {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr Real kInf = std::numeric_limits<Real>::infinity();
 
 /// One allocation problem in w = omega^2 [(rad/s)^2]: find s, y in [0, 1] and a collective shift
 /// delta in [shift_min, shift_max] with lo <= b + delta t + s v + y z <= hi for every rotor,
@@ -21,17 +21,17 @@ struct Problem {
   RotorSpeedsSquared t;  // collective column of E^-1, entries > 0
   RotorSpeedsSquared v;
   RotorSpeedsSquared z;
-  double lo;
-  double hi;
-  double shift_min;
-  double shift_max;
+  Real lo;
+  Real hi;
+  Real shift_min;
+  Real shift_max;
 };
 
 /// a s + b y <= c.
 struct HalfPlane {
-  double a;
-  double b;
-  double c;
+  Real a;
+  Real b;
+  Real c;
 };
 
 /// The constraints on (s, y) left when delta is eliminated (Fourier-Motzkin), plus 0 <= s, y <= 1.
@@ -59,8 +59,8 @@ class Constraints {
   }
 
   /// The largest s for which some y satisfies every row (pairs of rows eliminate y).
-  [[nodiscard]] double max_s() const noexcept {
-    double s = 1.0;
+  [[nodiscard]] Real max_s() const noexcept {
+    Real s = 1.0;
     for (int k = 0; k < count_; ++k) {
       const HalfPlane& r = rows_[k];
       if (r.b == 0.0) s = std::min(s, bound_on_s(r.a, r.c));
@@ -74,9 +74,9 @@ class Constraints {
   }
 
   /// The largest y allowed at this s (at least the smallest allowed, against rounding).
-  [[nodiscard]] double max_y(double s) const noexcept {
-    double y_lo = 0.0;
-    double y_hi = 1.0;
+  [[nodiscard]] Real max_y(Real s) const noexcept {
+    Real y_lo = 0.0;
+    Real y_hi = 1.0;
     for (int k = 0; k < count_; ++k) {
       const HalfPlane& r = rows_[k];
       if (r.b > 0.0) y_hi = std::min(y_hi, (r.c - r.a * s) / r.b);
@@ -94,23 +94,23 @@ class Constraints {
   }
 
   // a s <= c with the feasible s = 0 inside: an upper bound on s when a > 0, else none.
-  static double bound_on_s(double a, double c) noexcept { return a > 0.0 ? c / a : kInf; }
+  static Real bound_on_s(Real a, Real c) noexcept { return a > 0.0 ? c / a : kInf; }
 
   std::array<HalfPlane, kCapacity> rows_{};
   int count_ = 0;
 };
 
 /// The shift in [shift_min, shift_max] nearest 0 that keeps b + delta t + s v + y z in the box.
-double nearest_shift(const Problem& p, double s, double y) noexcept {
+Real nearest_shift(const Problem& p, Real s, Real y) noexcept {
   const RotorSpeedsSquared w = p.b + s * p.v + y * p.z;
-  const double lo_shift = std::max(p.shift_min, ((p.lo - w.array()) / p.t.array()).maxCoeff());
-  const double hi_shift = std::min(p.shift_max, ((p.hi - w.array()) / p.t.array()).minCoeff());
+  const Real lo_shift = std::max(p.shift_min, ((p.lo - w.array()) / p.t.array()).maxCoeff());
+  const Real hi_shift = std::min(p.shift_max, ((p.hi - w.array()) / p.t.array()).minCoeff());
   return std::min(std::max(0.0, lo_shift), hi_shift);
 }
 
 /// The largest a >= 0 with lo <= b + a e <= hi componentwise (+inf when e = 0). b in the box.
-double reach(const RotorSpeedsSquared& b, const RotorSpeedsSquared& e, double lo, double hi) noexcept {
-  double a = kInf;
+Real reach(const RotorSpeedsSquared& b, const RotorSpeedsSquared& e, Real lo, Real hi) noexcept {
+  Real a = kInf;
   for (int i = 0; i < 4; ++i) {
     if (e(i) > 0.0) a = std::min(a, (hi - b(i)) / e(i));
     if (e(i) < 0.0) a = std::min(a, (lo - b(i)) / e(i));
@@ -134,15 +134,15 @@ ControlAllocator::ControlAllocator(const QuadrotorParams& params, AllocationConf
   hover_thrust_ = params.mass_kg * params.gravity;
 }
 
-Allocation ControlAllocator::allocate(double thrust_n, const Input& torque_nm) const noexcept {
+Allocation ControlAllocator::allocate(Real thrust_n, const Input& torque_nm) const noexcept {
   Allocation out;
   const bool thrust_finite = std::isfinite(thrust_n);
   const bool torque_finite = torque_nm.allFinite();
   out.saturation.non_finite_demand = !thrust_finite || !torque_finite;
-  const double demand_t = thrust_finite ? thrust_n : hover_thrust_;
+  const Real demand_t = thrust_finite ? thrust_n : hover_thrust_;
   const Input u = torque_finite ? torque_nm : Input::Zero();
 
-  const double clamped_t = std::clamp(demand_t, min_thrust_, max_thrust_);
+  const Real clamped_t = std::clamp(demand_t, min_thrust_, max_thrust_);
   const RotorSpeedsSquared t = inverse_.col(0);
   // Airmode off: the collective may only be reduced below the clamped demand.
   const Problem problem{clamped_t * t,
@@ -155,14 +155,14 @@ Allocation ControlAllocator::allocate(double thrust_n, const Input& torque_nm) c
                         config_.airmode ? kInf : 0.0};
   // Priorities in order: roll/pitch scale s, then yaw scale y, then the collective shift.
   const Constraints constraints(problem);
-  const double s = constraints.max_s();
-  const double y = constraints.max_y(s);
-  const double shift = nearest_shift(problem, s, y);
+  const Real s = constraints.max_s();
+  const Real y = constraints.max_y(s);
+  const Real shift = nearest_shift(problem, s, y);
   const RotorSpeedsSquared w = problem.b + shift * t + s * problem.v + y * problem.z;
 
   // The fits are exact; the clamp only removes rounding at the box faces.
   out.omega_cmd = w.cwiseMax(w_lo_).cwiseMin(w_hi_).cwiseSqrt().cwiseMax(omega_min_).cwiseMin(omega_max_);
-  const Eigen::Vector4d produced = effectiveness_ * out.omega_cmd.cwiseAbs2();
+  const Eigen::Vector4<Real> produced = effectiveness_ * out.omega_cmd.cwiseAbs2();
   out.thrust_n = produced(0);
   out.torque_nm = produced.tail<3>();
   out.saturation.roll_pitch = s < 1.0;
@@ -171,7 +171,7 @@ Allocation ControlAllocator::allocate(double thrust_n, const Input& torque_nm) c
   return out;
 }
 
-Input ControlAllocator::torque_authority(double thrust_n) const noexcept {
+Input ControlAllocator::torque_authority(Real thrust_n) const noexcept {
   Input authority = Input::Zero();
   if (!std::isfinite(thrust_n) || thrust_n < min_thrust_ || thrust_n > max_thrust_) return authority;
   const RotorSpeedsSquared w = thrust_n * inverse_.col(0);

@@ -7,11 +7,11 @@ namespace afmpc {
 using namespace state_index;
 
 State dynamics(const QuadrotorParams& params, const State& x, const Input& u) {
-  const double phi = x(kPhi), p = x(kP), theta = x(kTheta), q = x(kQ), r = x(kR);
-  const double jx = params.inertia_xx, jy = params.inertia_yy, jz = params.inertia_zz;
-  const double s_phi = std::sin(phi), c_phi = std::cos(phi);
-  const double c_theta = std::cos(theta), t_theta = std::tan(theta);
-  const double body_to_euler = q * s_phi + r * c_phi;
+  const Real phi = x(kPhi), p = x(kP), theta = x(kTheta), q = x(kQ), r = x(kR);
+  const Real jx = params.inertia_xx, jy = params.inertia_yy, jz = params.inertia_zz;
+  const Real s_phi = std::sin(phi), c_phi = std::cos(phi);
+  const Real c_theta = std::cos(theta), t_theta = std::tan(theta);
+  const Real body_to_euler = q * s_phi + r * c_phi;
 
   State dx;
   dx(kPhi) = p + body_to_euler * t_theta;
@@ -24,13 +24,13 @@ State dynamics(const QuadrotorParams& params, const State& x, const Input& u) {
 }
 
 StateMatrix state_jacobian(const QuadrotorParams& params, const State& x, const Input& /*u*/) {
-  const double phi = x(kPhi), p = x(kP), theta = x(kTheta), q = x(kQ), r = x(kR);
-  const double jx = params.inertia_xx, jy = params.inertia_yy, jz = params.inertia_zz;
-  const double s_phi = std::sin(phi), c_phi = std::cos(phi);
-  const double s_theta = std::sin(theta), c_theta = std::cos(theta), t_theta = std::tan(theta);
-  const double a_p = (jy - jz) / jx, a_q = (jz - jx) / jy, a_r = (jx - jy) / jz;
-  const double body_to_euler = q * s_phi + r * c_phi;       // q sin(phi) + r cos(phi)
-  const double body_to_euler_dphi = q * c_phi - r * s_phi;  // its derivative in phi
+  const Real phi = x(kPhi), p = x(kP), theta = x(kTheta), q = x(kQ), r = x(kR);
+  const Real jx = params.inertia_xx, jy = params.inertia_yy, jz = params.inertia_zz;
+  const Real s_phi = std::sin(phi), c_phi = std::cos(phi);
+  const Real s_theta = std::sin(theta), c_theta = std::cos(theta), t_theta = std::tan(theta);
+  const Real a_p = (jy - jz) / jx, a_q = (jz - jx) / jy, a_r = (jx - jy) / jz;
+  const Real body_to_euler = q * s_phi + r * c_phi;       // q sin(phi) + r cos(phi)
+  const Real body_to_euler_dphi = q * c_phi - r * s_phi;  // its derivative in phi
 
   StateMatrix a = StateMatrix::Zero();
   a(kPhi, kPhi) = body_to_euler_dphi * t_theta;

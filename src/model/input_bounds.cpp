@@ -13,7 +13,7 @@ Input InputBounds::saturate(const Input& u) const {
   return out;
 }
 
-bool InputBounds::contains(const Input& u, double tolerance) const {
+bool InputBounds::contains(const Input& u, Real tolerance) const {
   for (int i = 0; i < kInputDim; ++i) {
     if (!(std::abs(u(i)) <= upper(i) + tolerance)) return false;
   }
@@ -21,8 +21,8 @@ bool InputBounds::contains(const Input& u, double tolerance) const {
 }
 
 InputBounds input_bounds(const QuadrotorParams& params) {
-  const double w_max2 = params.omega_max * params.omega_max;
-  const double w_min2 = params.omega_min * params.omega_min;
+  const Real w_max2 = params.omega_max * params.omega_max;
+  const Real w_min2 = params.omega_min * params.omega_min;
   InputBounds bounds;
   bounds.upper(0) = params.thrust_coefficient * params.arm_length_m * (w_max2 - w_min2);
   bounds.upper(1) = bounds.upper(0);

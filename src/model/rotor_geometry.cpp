@@ -3,6 +3,7 @@
 #include <numbers>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
@@ -10,7 +11,7 @@ namespace afmpc {
 RotorFrame parse_rotor_frame(std::string_view name) {
   if (name == "plus") return RotorFrame::plus;
   if (name == "x") return RotorFrame::x;
-  throw ParameterError("frame", "plus or x", "got '" + std::string(name) + "'");
+  AFMPC_RAISE(ParameterError("frame", "plus or x", "got '" + std::string(name) + "'"));
 }
 
 std::string_view rotor_frame_name(RotorFrame frame) noexcept {
@@ -23,16 +24,16 @@ std::string_view rotor_frame_name(RotorFrame frame) noexcept {
   return "plus";  // unreachable for a valid enumerator
 }
 
-Eigen::Matrix4d effectiveness_matrix(const QuadrotorParams& params, RotorFrame frame) noexcept {
-  const double kt = params.thrust_coefficient;
-  const double kd = params.drag_coefficient;
+Eigen::Matrix4<Real> effectiveness_matrix(const QuadrotorParams& params, RotorFrame frame) noexcept {
+  const Real kt = params.thrust_coefficient;
+  const Real kd = params.drag_coefficient;
   // The same product as RotorMixer, so the plus matrix equals the paper's mixer bit for bit.
-  const double kl = params.thrust_coefficient * params.arm_length_m;
-  Eigen::Matrix4d e;
+  const Real kl = params.thrust_coefficient * params.arm_length_m;
+  Eigen::Matrix4<Real> e;
   e.row(0).setConstant(kt);
   e.row(3) << kd, -kd, kd, -kd;
   if (frame == RotorFrame::x) {
-    const double kx = kl * std::numbers::sqrt2 / 2.0;  // k_T l / sqrt(2)
+    const Real kx = kl * std::numbers::sqrt2 / 2.0;  // k_T l / sqrt(2)
     e.row(1) << kx, kx, -kx, -kx;
     e.row(2) << -kx, kx, kx, -kx;
   } else {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
@@ -14,11 +15,11 @@ constexpr int kLargestPredictionHorizon = 10000;
 constexpr int kLargestControlHorizon = 50;
 
 template <int N>
-void require_non_negative(const char* field, const Eigen::Matrix<double, N, 1>& v) {
+void require_non_negative(const char* field, const Eigen::Matrix<Real, N, 1>& v) {
   for (int i = 0; i < N; ++i) {
     if (!std::isfinite(v(i)) || v(i) < 0.0) {
-      throw ParameterError(std::string(field) + "[" + std::to_string(i) + "]", ">= 0 and finite",
-                           "got " + format_number(v(i)));
+      AFMPC_RAISE(ParameterError(std::string(field) + "[" + std::to_string(i) + "]", ">= 0 and finite",
+                                 "got " + format_number(v(i))));
     }
   }
 }
@@ -27,21 +28,21 @@ void require_non_negative(const char* field, const Eigen::Matrix<double, N, 1>& 
 
 void CondenserConfig::validate() const {
   if (max_prediction_horizon < 1 || max_prediction_horizon > kLargestPredictionHorizon) {
-    throw ParameterError("max_prediction_horizon", "1 .. " + std::to_string(kLargestPredictionHorizon),
-                         "got " + std::to_string(max_prediction_horizon));
+    AFMPC_RAISE(ParameterError("max_prediction_horizon", "1 .. " + std::to_string(kLargestPredictionHorizon),
+                               "got " + std::to_string(max_prediction_horizon)));
   }
   if (control_horizon < 1 || control_horizon > kLargestControlHorizon) {
-    throw ParameterError("control_horizon", "1 .. " + std::to_string(kLargestControlHorizon),
-                         "got " + std::to_string(control_horizon));
+    AFMPC_RAISE(ParameterError("control_horizon", "1 .. " + std::to_string(kLargestControlHorizon),
+                               "got " + std::to_string(control_horizon)));
   }
   require_non_negative("output_weight", output_weight);
   require_non_negative("input_weight", input_weight);
   require_non_negative("move_weight", move_weight);
   for (int i = 0; i < kInputDim; ++i) {
     if (input_weight(i) <= 0.0 && move_weight(i) <= 0.0) {
-      throw ParameterError("input_weight[" + std::to_string(i) + "]",
-                           "> 0, or move_weight[" + std::to_string(i) + "] > 0 (positive definite E)",
-                           "both weights of input channel " + std::to_string(i) + " are 0");
+      AFMPC_RAISE(ParameterError("input_weight[" + std::to_string(i) + "]",
+                                 "> 0, or move_weight[" + std::to_string(i) + "] > 0 (positive definite E)",
+                                 "both weights of input channel " + std::to_string(i) + " are 0"));
     }
   }
 }
@@ -68,7 +69,7 @@ Condenser::Condenser(const CondenserConfig& config) : config_(config) {
       p.constraint_matrix.block<kInputDim, kInputDim>(kInputDim * i, kInputDim * i).setIdentity();
       if (i > 0) {
         p.constraint_matrix.block<kInputDim, kInputDim>(kInputDim * i, kInputDim * (i - 1)) =
-            -Eigen::Matrix3d::Identity();
+            -Eigen::Matrix3<Real>::Identity();
       }
     }
     problems_.push_back(std::move(p));
@@ -77,19 +78,19 @@ Condenser::Condenser(const CondenserConfig& config) : config_(config) {
   markov_sum_ = Stack::Zero(kOutputDim * np, kInputDim);
   q_markov_ = Stack::Zero(kOutputDim * np, kInputDim);
   q_markov_sum_ = Stack::Zero(kOutputDim * np, kInputDim);
-  free_response_ = Eigen::VectorXd::Zero(kOutputDim * np);
-  reference_ = Eigen::VectorXd::Zero(kOutputDim * np);
-  error_ = Eigen::VectorXd::Zero(kOutputDim * np);
+  free_response_ = Eigen::VectorX<Real>::Zero(kOutputDim * np);
+  reference_ = Eigen::VectorX<Real>::Zero(kOutputDim * np);
+  error_ = Eigen::VectorX<Real>::Zero(kOutputDim * np);
   q_diag_ = config_.output_weight;
   w_ = config_.input_weight.asDiagonal();
   w_move_ = config_.move_weight.asDiagonal();
 }
 
-Eigen::Matrix3d Condenser::prediction_block(int j, int i) const noexcept {
+Eigen::Matrix3<Real> Condenser::prediction_block(int j, int i) const noexcept {
   const int lag = j - 1 - i;  // y_{k+j} sees u_i through C A^{j-1-i} B
-  if (lag < 0) return Eigen::Matrix3d::Zero();
-  return i < control_horizon_ - 1 ? Eigen::Matrix3d(markov_.middleRows<3>(3 * lag))
-                                  : Eigen::Matrix3d(markov_sum_.middleRows<3>(3 * lag));
+  if (lag < 0) return Eigen::Matrix3<Real>::Zero();
+  return i < control_horizon_ - 1 ? Eigen::Matrix3<Real>(markov_.middleRows<3>(3 * lag))
+                                  : Eigen::Matrix3<Real>(markov_sum_.middleRows<3>(3 * lag));
 }
 
 void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon) noexcept {
@@ -111,9 +112,9 @@ void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon
   // Markov parameters by recursion: T_0 = B, T_{l+1} = A T_l; M_l = C T_l picks the angle rows
   // (y = [phi, theta, psi]), S_l = S_{l-1} + M_l; the Q-scaled copies for E and F.
   InputMatrix t = model.b;
-  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3<Real> sum = Eigen::Matrix3<Real>::Zero();
   for (int l = 0; l < np; ++l) {
-    Eigen::Matrix3d m;
+    Eigen::Matrix3<Real> m;
     m.row(0) = t.row(state_index::kPhi);
     m.row(1) = t.row(state_index::kTheta);
     m.row(2) = t.row(state_index::kPsi);
@@ -133,7 +134,7 @@ void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon
   // their last terms, so block (a, b) is block (a+1, b+1) plus one 3x3 product.
   const int nu = control_horizon_;
   qp::Problem& p = problems_[nu - 1];
-  const auto write = [&](int a, int b, Eigen::Matrix3d block) {
+  const auto write = [&](int a, int b, Eigen::Matrix3<Real> block) {
     if (a == b) {
       block = (0.5 * (block + block.transpose())).eval();  // exactly symmetric, not to rounding
       block += w_;
@@ -150,7 +151,7 @@ void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon
   for (int a = 0; a < nu; ++a) {
     const int d = nu - 1 - a;
     const Stack& x = a < nu - 1 ? markov_ : markov_sum_;
-    const Eigen::Matrix3d block =
+    const Eigen::Matrix3<Real> block =
         x.middleRows(3 * d, held_rows).transpose().lazyProduct(q_markov_sum_.topRows(held_rows));
     write(a, nu - 1, block);
   }
@@ -158,7 +159,7 @@ void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon
   // terms (L + 1 = Np - Nu + 2); each step up-left adds the term t = L + 1.
   for (int d = 0; d + 1 < nu; ++d) {
     int terms = np - nu + 2;
-    Eigen::Matrix3d block =
+    Eigen::Matrix3<Real> block =
         markov_.middleRows(3 * d, 3 * terms).transpose().lazyProduct(q_markov_.topRows(3 * terms));
     for (int b = nu - 2;; --b) {
       write(b - d, b, block);
@@ -194,13 +195,13 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   for (int i = 0; i < nu; ++i) {
     const int rows = 3 * (np - i);
     const Stack& qh = i < nu - 1 ? q_markov_ : q_markov_sum_;
-    Eigen::Vector3d g = qh.topRows(rows).transpose().lazyProduct(error_.segment(3 * i, rows));
+    Eigen::Vector3<Real> g = qh.topRows(rows).transpose().lazyProduct(error_.segment(3 * i, rows));
     if (i == 0) g -= w_move_ * inputs.previous_input;
     p.gradient.segment<3>(3 * i) = 2.0 * g;
   }
 
   // Bounds: amplitude on every move; rate rows, the first shifted by u_prev.
-  const Input later_limit = static_cast<double>(inputs.step_samples) * inputs.rate_limit;
+  const Input later_limit = static_cast<Real>(inputs.step_samples) * inputs.rate_limit;
   for (int i = 0; i < nu; ++i) {
     p.variable_lower.segment<3>(3 * i) = inputs.lower;
     p.variable_upper.segment<3>(3 * i) = inputs.upper;
@@ -215,11 +216,11 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   return p;
 }
 
-void Condenser::predict_outputs(const Eigen::Ref<const Eigen::VectorXd>& moves,
-                                Eigen::Ref<Eigen::VectorXd> outputs) const noexcept {
+void Condenser::predict_outputs(const Eigen::Ref<const Eigen::VectorX<Real>>& moves,
+                                Eigen::Ref<Eigen::VectorX<Real>> outputs) const noexcept {
   assert(moves.size() == 3 * control_horizon_ && outputs.size() == 3 * prediction_horizon_);
   for (int j = 1; j <= prediction_horizon_; ++j) {
-    Eigen::Vector3d y = free_response_.segment<3>(3 * (j - 1));
+    Eigen::Vector3<Real> y = free_response_.segment<3>(3 * (j - 1));
     for (int i = 0; i < control_horizon_ && i <= j - 1; ++i) {
       y.noalias() += prediction_block(j, i) * moves.segment<3>(3 * i);
     }
@@ -227,27 +228,27 @@ void Condenser::predict_outputs(const Eigen::Ref<const Eigen::VectorXd>& moves,
   }
 }
 
-double Condenser::cost(const Eigen::Ref<const Eigen::VectorXd>& moves) const noexcept {
+Real Condenser::cost(const Eigen::Ref<const Eigen::VectorX<Real>>& moves) const noexcept {
   assert(moves.size() == 3 * control_horizon_);
-  double j_total = 0.0;
+  Real j_total = 0.0;
   for (int j = 1; j <= prediction_horizon_; ++j) {
-    Eigen::Vector3d y = free_response_.segment<3>(3 * (j - 1));
+    Eigen::Vector3<Real> y = free_response_.segment<3>(3 * (j - 1));
     for (int i = 0; i < control_horizon_ && i <= j - 1; ++i) {
       y.noalias() += prediction_block(j, i) * moves.segment<3>(3 * i);
     }
-    const Eigen::Vector3d e = y - reference_.segment<3>(3 * (j - 1));
+    const Eigen::Vector3<Real> e = y - reference_.segment<3>(3 * (j - 1));
     j_total += e.dot(q_diag_.cwiseProduct(e));
   }
   for (int i = 0; i < control_horizon_; ++i) {
-    const Eigen::Vector3d u = moves.segment<3>(3 * i);
-    const Eigen::Vector3d du =
-        u - (i == 0 ? Eigen::Vector3d(previous_input_) : Eigen::Vector3d(moves.segment<3>(3 * (i - 1))));
+    const Eigen::Vector3<Real> u = moves.segment<3>(3 * i);
+    const Eigen::Vector3<Real> du = u - (i == 0 ? Eigen::Vector3<Real>(previous_input_)
+                                                : Eigen::Vector3<Real>(moves.segment<3>(3 * (i - 1))));
     j_total += u.dot(w_ * u) + du.dot(w_move_ * du);
   }
   return j_total;
 }
 
-void Condenser::prediction_matrix(Eigen::MatrixXd& out) const {
+void Condenser::prediction_matrix(Eigen::MatrixX<Real>& out) const {
   out.setZero(3 * prediction_horizon_, 3 * control_horizon_);
   for (int j = 1; j <= prediction_horizon_; ++j) {
     for (int i = 0; i < control_horizon_; ++i) out.block<3, 3>(3 * (j - 1), 3 * i) = prediction_block(j, i);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/condenser.hpp"
 
@@ -14,20 +15,21 @@ namespace {
 // weight in [1e-6, 1e6] they stay within 1e12, where the design (the unconstrained feedback and
 // the steady-state gain K_d of paper §2) is solvable in double precision; it fails from about
 // 1e15 (output weight 1e-6 against input weight 1e9).
-constexpr double kSmallestWeight = 1e-6;
-constexpr double kLargestWeight = 1e6;
+constexpr Real kSmallestWeight = 1e-6;
+constexpr Real kLargestWeight = 1e6;
 
 /// output_weight: in [1e-6, 1e6] (a channel without weight is not controlled and has no steady
 /// state); input and move weights: 0 (off) or in [1e-6, 1e6].
-void validate_weights(const char* field, const Eigen::Vector3d& w, bool zero_allowed) {
+void validate_weights(const char* field, const Eigen::Vector3<Real>& w, bool zero_allowed) {
   for (int i = 0; i < 3; ++i) {
-    const double v = w(i);
+    const Real v = w(i);
     if (zero_allowed && v == 0.0) continue;
     if (!(v >= kSmallestWeight && v <= kLargestWeight)) {
-      throw ParameterError(std::string(field) + "[" + std::to_string(i) + "]",
-                           zero_allowed ? "0 or in [1e-6, 1e6] (weight ratios beyond 1e12 defeat the design)"
-                                        : "in [1e-6, 1e6] (weight ratios beyond 1e12 defeat the design)",
-                           "got " + format_number(v));
+      AFMPC_RAISE(ParameterError(std::string(field) + "[" + std::to_string(i) + "]",
+                                 zero_allowed
+                                     ? "0 or in [1e-6, 1e6] (weight ratios beyond 1e12 defeat the design)"
+                                     : "in [1e-6, 1e6] (weight ratios beyond 1e12 defeat the design)",
+                                 "got " + format_number(v)));
     }
   }
 }
@@ -35,62 +37,53 @@ void validate_weights(const char* field, const Eigen::Vector3d& w, bool zero_all
 }  // namespace
 
 void MpcConfig::validate() const {
-  try {
-    fuzzy.validate();
-  } catch (const ParameterError& e) {
-    throw e.nested_in("fuzzy");
-  }
-  try {
-    horizon.validate();
-  } catch (const ParameterError& e) {
-    throw e.nested_in("horizon");
-  }
+  AFMPC_TRY { fuzzy.validate(); }
+  AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("fuzzy")); }
+  AFMPC_TRY { horizon.validate(); }
+  AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("horizon")); }
   // The threshold compares the norm of the attitude error: with references within |phi|, |psi|
   // <= pi and |theta| < 1.5 it stays below 10 rad, so a larger threshold would never be crossed.
   if (horizon.threshold_rad > 10.0) {
-    throw ParameterError("horizon.threshold_rad", "in (0, 10] rad (above, no attitude error crosses it)",
-                         "got " + format_number(horizon.threshold_rad));
+    AFMPC_RAISE(ParameterError("horizon.threshold_rad",
+                               "in (0, 10] rad (above, no attitude error crosses it)",
+                               "got " + format_number(horizon.threshold_rad)));
   }
   if (observer) {
-    try {
-      observer->validate();
-    } catch (const ParameterError& e) {
-      throw e.nested_in("observer");
-    }
+    AFMPC_TRY { observer->validate(); }
+    AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("observer")); }
   }
   validate_weights("output_weight", output_weight, false);
   validate_weights("input_weight", input_weight, true);
   validate_weights("move_weight", move_weight, true);
   // Weights and Nc, with the condenser's rules (field names are the same as here).
   CondenserConfig condenser = CondenserConfig::from(*this);
-  try {
-    condenser.validate();
-  } catch (const ParameterError& e) {
-    if (e.field() == "max_prediction_horizon") throw e.nested_in("horizon");
-    throw;
+  AFMPC_TRY { condenser.validate(); }
+  AFMPC_CATCH(const ParameterError& e) {
+    AFMPC_RAISE_CAUGHT(e.field() == "max_prediction_horizon" ? e.nested_in("horizon") : e);
   }
   if (!std::isfinite(rate_limit_fraction) || rate_limit_fraction <= 0.0 || rate_limit_fraction > 2.0) {
-    throw ParameterError("rate_limit_fraction", "in (0, 2]", "got " + format_number(rate_limit_fraction));
+    AFMPC_RAISE(
+        ParameterError("rate_limit_fraction", "in (0, 2]", "got " + format_number(rate_limit_fraction)));
   }
   if (model != PredictionModel::hover && model != PredictionModel::fuzzy) {
-    throw ParameterError("model", "hover or fuzzy", "got an unknown enumerator");
+    AFMPC_RAISE(ParameterError("model", "hover or fuzzy", "got an unknown enumerator"));
   }
   if (control_horizon > kMaxControlHorizon) {
-    throw ParameterError("control_horizon",
-                         "1 .. " + std::to_string(kMaxControlHorizon) + " (QP solver capacity)",
-                         "got " + std::to_string(control_horizon));
+    AFMPC_RAISE(ParameterError("control_horizon",
+                               "1 .. " + std::to_string(kMaxControlHorizon) + " (QP solver capacity)",
+                               "got " + std::to_string(control_horizon)));
   }
   if (!std::isfinite(fault_hold_s) || fault_hold_s < 0.0) {
-    throw ParameterError("fault_hold_s", ">= 0 and finite", "got " + format_number(fault_hold_s));
+    AFMPC_RAISE(ParameterError("fault_hold_s", ">= 0 and finite", "got " + format_number(fault_hold_s)));
   }
   if (prediction_step_samples < 1 || prediction_step_samples > kMaxPredictionStepSamples) {
-    throw ParameterError("prediction_step_samples", "1 .. " + std::to_string(kMaxPredictionStepSamples),
-                         "got " + std::to_string(prediction_step_samples));
+    AFMPC_RAISE(ParameterError("prediction_step_samples", "1 .. " + std::to_string(kMaxPredictionStepSamples),
+                               "got " + std::to_string(prediction_step_samples)));
   }
   timing.validate();
   if (max_qp_iterations < 0) {
-    throw ParameterError("max_qp_iterations", ">= 0 (0: automatic)",
-                         "got " + std::to_string(max_qp_iterations));
+    AFMPC_RAISE(ParameterError("max_qp_iterations", ">= 0 (0: automatic)",
+                               "got " + std::to_string(max_qp_iterations)));
   }
 }
 

@@ -3,27 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/mpc/unconstrained_feedback.hpp"
 
 namespace afmpc {
 namespace {
 
-FuzzyModel make_model(const QuadrotorParams& nominal, double ts, const MpcConfig& config) {
+FuzzyModel make_model(const QuadrotorParams& nominal, Real ts, const MpcConfig& config) {
   return config.model == PredictionModel::hover ? FuzzyModel::hover(nominal, ts, config.fuzzy.discretisation)
                                                 : FuzzyModel(nominal, ts, config.fuzzy);
 }
 
 /// The sample-count configuration of `config` at ts (resolve_timing), validated.
-MpcConfig validated(const MpcConfig& config, const QuadrotorParams& nominal, double ts) {
+MpcConfig validated(const MpcConfig& config, const QuadrotorParams& nominal, Real ts) {
   config.validate();
   nominal.validate();
   if (!std::isfinite(ts) || ts <= 0.0)
-    throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts));
+    AFMPC_RAISE(ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts)));
   return resolve_timing(config, ts);
 }
 
 /// The model on the prediction step Tp = m ts, when it differs from the sample-rate model.
-std::optional<FuzzyModel> make_prediction_model(const QuadrotorParams& nominal, double ts,
+std::optional<FuzzyModel> make_prediction_model(const QuadrotorParams& nominal, Real ts,
                                                 const MpcConfig& config) {
   if (config.prediction_step_samples == 1) return std::nullopt;
   return make_model(nominal, ts * config.prediction_step_samples, config);
@@ -57,7 +58,7 @@ bool finite_preview(const ReferencePreview& reference, int needed, int stride) {
 
 }  // namespace
 
-MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+MpcController::MpcController(const QuadrotorParams& nominal, Real sample_time_s, const MpcConfig& config,
                              std::string name)
     : config_(validated(config, nominal, sample_time_s)),
       name_(std::move(name)),
@@ -74,7 +75,7 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
   // K_d from the steady-state condition of paper §2 with the unconstrained MPC law of the hover
   // model (on the prediction step) as the stabilising feedback; G_z = B_z (matched), so this is
   // -I (docs/paper-notes.md).
-  const double tp = sample_time_s * config_.prediction_step_samples;
+  const Real tp = sample_time_s * config_.prediction_step_samples;
   const FuzzyModel hover = FuzzyModel::hover(nominal, tp, config_.fuzzy.discretisation);
   const DiscreteAffineModel& hover_model = hover.local_model(0);
   const FeedbackGain feedback = unconstrained_feedback(condenser_, hover_model, config_.horizon.initial);
@@ -117,8 +118,8 @@ Input MpcController::fallback_first_move(const Input& lower, const Input& upper)
   if (r.x.size() >= kInputDim && r.x.head<kInputDim>().allFinite()) candidate = r.x.head<kInputDim>();
   Input out;
   for (int i = 0; i < kInputDim; ++i) {
-    const double lo = std::max(lower(i), previous_rate_reference_(i) - rate_limit_(i));
-    const double hi = std::min(upper(i), previous_rate_reference_(i) + rate_limit_(i));
+    const Real lo = std::max(lower(i), previous_rate_reference_(i) - rate_limit_(i));
+    const Real hi = std::min(upper(i), previous_rate_reference_(i) + rate_limit_(i));
     out(i) = lo <= hi ? std::clamp(candidate(i), lo, hi) : std::clamp(candidate(i), lower(i), upper(i));
   }
   return out;
@@ -151,8 +152,8 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
 
   // 2. Blended model at the premise (phi_k, theta_k): on the sample step for the observer, and on
   // the prediction step Tp for the QP (the same model when Tp = ts).
-  const std::span<double> memberships(d.memberships.data(),
-                                      static_cast<std::size_t>(std::min(model_.rule_count(), kMaxRules)));
+  const std::span<Real> memberships(d.memberships.data(),
+                                    static_cast<std::size_t>(std::min(model_.rule_count(), kMaxRules)));
   if (!model_.blend(x, blended_, memberships)) return fault_command(StepFlag::non_finite_measurement);
   d.rule_count = static_cast<int>(memberships.size());
   const DiscreteAffineModel& sample_model = blended_;

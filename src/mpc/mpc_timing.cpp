@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/format_number.hpp"
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
@@ -11,34 +12,36 @@
 namespace afmpc {
 namespace {
 
-constexpr double kRatioTolerance = 1e-9;  // relative, as for duration_s / ts (closed_loop.hpp)
+constexpr Real kRatioTolerance =
+    AFMPC_SCALAR_TOLERANCE(1e-9, 1e-4);  // relative, as for duration_s / ts (closed_loop.hpp)
 
-void validate_duration(const char* field, const std::optional<double>& value) {
+void validate_duration(const char* field, const std::optional<Real>& value) {
   if (value && !(std::isfinite(*value) && *value > 0.0)) {
-    throw ParameterError(std::string("timing.") + field, "> 0 and finite [s]",
-                         "got " + format_number(*value));
+    AFMPC_RAISE(
+        ParameterError(std::string("timing.") + field, "> 0 and finite [s]", "got " + format_number(*value)));
   }
 }
 
 /// Six significant digits: for the ratio and the suggested durations of a message.
-std::string short_text(double value) {
+std::string short_text(Real value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
   return text;
 }
 
 /// value / step as an integer count, or a ParameterError naming the nearest valid durations.
-int count_of(const char* field, double value, double step, const char* step_name) {
-  const double ratio = value / step;
-  const double rounded = std::round(ratio);
+int count_of(const char* field, Real value, Real step, const char* step_name) {
+  const Real ratio = value / step;
+  const Real rounded = std::round(ratio);
   if (rounded >= 1.0 && rounded <= 1e6 && std::abs(ratio - rounded) <= kRatioTolerance * rounded) {
     return static_cast<int>(rounded);
   }
-  const double below = std::max(1.0, std::floor(ratio));
-  throw ParameterError(std::string("timing.") + field,
-                       std::string("an integer multiple of ") + step_name + " = " + format_number(step) +
-                           " s, e.g. " + short_text(below * step) + " or " + short_text((below + 1.0) * step),
-                       "got " + format_number(value) + " s (" + short_text(ratio) + " " + step_name + ")");
+  const Real below = std::max(1.0, std::floor(ratio));
+  AFMPC_RAISE(
+      ParameterError(std::string("timing.") + field,
+                     std::string("an integer multiple of ") + step_name + " = " + format_number(step) +
+                         " s, e.g. " + short_text(below * step) + " or " + short_text((below + 1.0) * step),
+                     "got " + format_number(value) + " s (" + short_text(ratio) + " " + step_name + ")"));
 }
 
 }  // namespace
@@ -55,7 +58,7 @@ void MpcTiming::validate() const {
   validate_duration("control_horizon_s", control_horizon_s);
 }
 
-MpcConfig resolve_timing(const MpcConfig& config, double sample_time_s) {
+MpcConfig resolve_timing(const MpcConfig& config, Real sample_time_s) {
   const bool observer_tau = config.observer && config.observer->time_constant_s;
   if (!config.timing.any() && !observer_tau) return config;
   const MpcTiming& t = config.timing;
@@ -65,7 +68,7 @@ MpcConfig resolve_timing(const MpcConfig& config, double sample_time_s) {
   if (t.prediction_step_s) {
     out.prediction_step_samples = count_of("prediction_step_s", *t.prediction_step_s, sample_time_s, "ts");
   }
-  const double tp = sample_time_s * out.prediction_step_samples;
+  const Real tp = sample_time_s * out.prediction_step_samples;
   if (t.prediction_horizon_s)
     out.horizon.initial = count_of("prediction_horizon_s", *t.prediction_horizon_s, tp, "Tp");
   if (t.horizon_min_s) out.horizon.minimum = count_of("horizon_min_s", *t.horizon_min_s, tp, "Tp");

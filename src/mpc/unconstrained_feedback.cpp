@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "afmpc/model/error_policy.hpp"
+
 namespace afmpc {
 
 FeedbackGain unconstrained_feedback(Condenser& condenser, const DiscreteAffineModel& model,
@@ -18,10 +20,10 @@ FeedbackGain unconstrained_feedback(Condenser& condenser, const DiscreteAffineMo
     StepInputs inputs;
     inputs.state = State::Unit(i);
     const qp::Problem& p = condenser.update(inputs, reference);
-    const Eigen::LLT<Eigen::MatrixXd> llt(p.hessian);
+    const Eigen::LLT<Eigen::MatrixX<Real>> llt(p.hessian);
     if (llt.info() != Eigen::Success)
-      throw std::runtime_error("unconstrained_feedback: E is not positive definite");
-    const Eigen::VectorXd moves = llt.solve(-p.gradient);
+      AFMPC_RAISE(std::runtime_error("unconstrained_feedback: E is not positive definite"));
+    const Eigen::VectorX<Real> moves = llt.solve(-p.gradient);
     k.col(i) = moves.head<kInputDim>();
   }
   return k;

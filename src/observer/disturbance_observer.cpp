@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/types.hpp"
 
 namespace afmpc {
@@ -17,12 +18,12 @@ bool finite_model(const DiscreteAffineModel& m) noexcept {
 }  // namespace
 
 bool observer_gain(const Input& lambda, const InputMatrix& g, ObserverGain& k) noexcept {
-  const Eigen::Matrix3d gtg = g.transpose() * g;
-  const Eigen::LLT<Eigen::Matrix3d> llt(gtg);
+  const Eigen::Matrix3<Real> gtg = g.transpose() * g;
+  const Eigen::LLT<Eigen::Matrix3<Real>> llt(gtg);
   // Reject a (numerically) rank-deficient G: the smallest pivot relative to the largest diagonal.
-  const double scale = gtg.diagonal().maxCoeff();
+  const Real scale = gtg.diagonal().maxCoeff();
   if (!g.allFinite() || llt.info() != Eigen::Success || !(scale > 0.0) ||
-      llt.matrixLLT().diagonal().minCoeff() <= 1e-8 * std::sqrt(scale)) {
+      llt.matrixLLT().diagonal().minCoeff() <= AFMPC_SCALAR_TOLERANCE(1e-8, 3e-4) * std::sqrt(scale)) {
     k.setConstant(NAN);
     return false;
   }
@@ -86,23 +87,23 @@ bool DisturbanceObserver::record_applied_input(const Input& u_applied) noexcept 
   return true;
 }
 
-Eigen::Matrix3d compensation_gain(const DiscreteAffineModel& model, const InputMatrix& g,
-                                  const Eigen::Matrix<double, kInputDim, kStateDim>& feedback) {
+Eigen::Matrix3<Real> compensation_gain(const DiscreteAffineModel& model, const InputMatrix& g,
+                                       const Eigen::Matrix<Real, kInputDim, kStateDim>& feedback) {
   const StateMatrix loop = StateMatrix::Identity() - model.a - model.b * feedback;
   const Eigen::FullPivLU<StateMatrix> lu_loop(loop);
-  if (!(lu_loop.rcond() > 1e-12)) {
-    throw std::invalid_argument(
-        "compensation_gain: I - A - B F is singular (no steady state for this feedback)");
+  if (!(lu_loop.rcond() > AFMPC_SCALAR_TOLERANCE(1e-12, 5e-6))) {
+    AFMPC_RAISE(std::invalid_argument(
+        "compensation_gain: I - A - B F is singular (no steady state for this feedback)"));
   }
   const OutputMatrix c_phi = output_matrix() * lu_loop.inverse();
-  const Eigen::Matrix3d c_phi_b = c_phi * model.b;
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu_gain(c_phi_b);
-  if (!(lu_gain.rcond() > 1e-12)) {
-    throw std::invalid_argument(
-        "compensation_gain: C (I - A - B F)^-1 B is singular (outputs not controllable "
-        "in steady state)");
+  const Eigen::Matrix3<Real> c_phi_b = c_phi * model.b;
+  const Eigen::FullPivLU<Eigen::Matrix3<Real>> lu_gain(c_phi_b);
+  if (!(lu_gain.rcond() > AFMPC_SCALAR_TOLERANCE(1e-12, 5e-6))) {
+    AFMPC_RAISE(
+        std::invalid_argument("compensation_gain: C (I - A - B F)^-1 B is singular (outputs not controllable "
+                              "in steady state)"));
   }
-  return -lu_gain.solve(Eigen::Matrix3d(c_phi * g));
+  return -lu_gain.solve(Eigen::Matrix3<Real>(c_phi * g));
 }
 
 }  // namespace afmpc

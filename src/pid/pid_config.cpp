@@ -3,13 +3,14 @@
 #include <cmath>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
 
 void PidConfig::validate() const {
   if (!(closed_loop_pole >= 0.0 && closed_loop_pole < 1.0)) {
-    throw ParameterError("closed_loop_pole", "[0, 1)", "got " + format_number(closed_loop_pole));
+    AFMPC_RAISE(ParameterError("closed_loop_pole", "[0, 1)", "got " + format_number(closed_loop_pole)));
   }
 }
 

@@ -5,36 +5,37 @@
 #include <cstdio>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
-PidGains design_pid_gains(double inertia, double sample_time_s, double pole) {
+PidGains design_pid_gains(Real inertia, Real sample_time_s, Real pole) {
   if (!std::isfinite(inertia) || inertia <= 0.0) {
-    throw ParameterError("inertia", "> 0 and finite", "got " + format_number(inertia));
+    AFMPC_RAISE(ParameterError("inertia", "> 0 and finite", "got " + format_number(inertia)));
   }
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
-    throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s));
+    AFMPC_RAISE(ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s)));
   }
   PidConfig{pole, true}.validate();
-  const double p = pole, ts = sample_time_s, j = inertia;
-  const double one_minus = 1.0 - p;
+  const Real p = pole, ts = sample_time_s, j = inertia;
+  const Real one_minus = 1.0 - p;
   // Normalised gains alpha = kp b1, beta = kd b2, gamma = ki ts b1 with b1 = ts^2/(2J), b2 = ts/J.
-  const double alpha = one_minus * one_minus * (p + 5.0) / 4.0;
-  const double beta = one_minus * (p * p + 4.0 * p + 7.0) / 4.0;
-  const double gamma = one_minus * one_minus * one_minus / 2.0;
-  const double b1 = ts * ts / (2.0 * j);
-  const double b2 = ts / j;
+  const Real alpha = one_minus * one_minus * (p + 5.0) / 4.0;
+  const Real beta = one_minus * (p * p + 4.0 * p + 7.0) / 4.0;
+  const Real gamma = one_minus * one_minus * one_minus / 2.0;
+  const Real b1 = ts * ts / (2.0 * j);
+  const Real b2 = ts / j;
   return PidGains{alpha / b1, gamma / (ts * b1), beta / b2};
 }
 
-PidController::PidController(const QuadrotorParams& nominal, double sample_time_s, const PidConfig& config)
+PidController::PidController(const QuadrotorParams& nominal, Real sample_time_s, const PidConfig& config)
     : sample_time_s_(sample_time_s), anti_windup_(config.anti_windup) {
   nominal.validate();
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0) {
-    throw ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s));
+    AFMPC_RAISE(ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(sample_time_s)));
   }
   config.validate();
-  const double inertia[3] = {nominal.inertia_xx, nominal.inertia_yy, nominal.inertia_zz};
+  const Real inertia[3] = {nominal.inertia_xx, nominal.inertia_yy, nominal.inertia_zz};
   for (std::size_t i = 0; i < 3; ++i) {
     gains_[i] = design_pid_gains(inertia[i], sample_time_s, config.closed_loop_pole);
   }
@@ -50,8 +51,8 @@ void PidController::reset() noexcept {
 void PidController::observe_applied(const Input& achieved_torque_nm) noexcept {
   if (!achieved_torque_nm.allFinite()) return;
   for (int i = 0; i < kInputDim; ++i) {
-    const double shortfall = last_command_(i) - achieved_torque_nm(i);
-    const double tolerance = 1e-9 * bounds_.upper(i);
+    const Real shortfall = last_command_(i) - achieved_torque_nm(i);
+    const Real tolerance = AFMPC_SCALAR_TOLERANCE(1e-9, 1e-4) * bounds_.upper(i);
     allocation_cut_(i) = shortfall > tolerance ? 1.0 : (shortfall < -tolerance ? -1.0 : 0.0);
   }
 }
@@ -68,10 +69,10 @@ Command PidController::step(const State& x, const ReferencePreview& reference) n
   bool saturated = false;
   for (int i = 0; i < 3; ++i) {
     const PidGains& g = gains_[static_cast<std::size_t>(i)];
-    const double raw = g.kp * error(i) + g.ki * integrator_(i) - g.kd * rates(i);
-    const double upper = bounds_.upper(i);
+    const Real raw = g.kp * error(i) + g.ki * integrator_(i) - g.kd * rates(i);
+    const Real upper = bounds_.upper(i);
     // A NaN can only arise from inf - inf for absurdly large finite states; command 0 then.
-    const double u = std::isnan(raw) ? 0.0 : std::clamp(raw, -upper, upper);
+    const Real u = std::isnan(raw) ? 0.0 : std::clamp(raw, -upper, upper);
     const bool high = raw > upper, low = raw < -upper;
     saturated = saturated || high || low;
     const bool cut_high = high || allocation_cut_(i) > 0.0, cut_low = low || allocation_cut_(i) < 0.0;

@@ -97,9 +97,9 @@ void BlockSplit::assemble_factors(FactorStore& factors, int n) noexcept {
   std::size_t factor_offset = 0;
   for (int b = 0; b < factors.blocks; ++b) {
     const auto [nb, mb, vars, rows] = extent(b);
-    const double* bj0 = block_j0_.data() + factor_offset;
-    const double* blinv = block_linv_.data() + factor_offset;
-    const double* bnorm2 = block_bound_norm2_.data() + var_start_[static_cast<std::size_t>(b)];
+    const Real* bj0 = block_j0_.data() + factor_offset;
+    const Real* blinv = block_linv_.data() + factor_offset;
+    const Real* bnorm2 = block_bound_norm2_.data() + var_start_[static_cast<std::size_t>(b)];
     for (int k = 0; k < nb; ++k) {
       const std::ptrdiff_t column = static_cast<std::ptrdiff_t>(vars[k]) * n;
       for (int i = 0; i < nb; ++i) {
@@ -113,15 +113,14 @@ void BlockSplit::assemble_factors(FactorStore& factors, int n) noexcept {
   factors.blocks = 1;
 }
 
-void BlockSplit::unconstrained_minimiser(const FactorStore& factors, const double* f,
-                                         double* x0) const noexcept {
+void BlockSplit::unconstrained_minimiser(const FactorStore& factors, const Real* f, Real* x0) const noexcept {
   std::size_t factor_offset = 0;
-  double fb[kMaxVariables];
-  double scratch[kMaxVariables];
-  double xb[kMaxVariables];
+  Real fb[kMaxVariables];
+  Real scratch[kMaxVariables];
+  Real xb[kMaxVariables];
   for (int b = 0; b < factors.blocks; ++b) {
     const auto [nb, mb, vars, rows] = extent(b);
-    const double* j0 = block_j0_.data() + factor_offset;
+    const Real* j0 = block_j0_.data() + factor_offset;
     for (int k = 0; k < nb; ++k) fb[k] = f[vars[k]];
     if (nb == 3) {
       InverseFactors<3>{.j0 = j0, .linv = nullptr, .bound_norm2 = nullptr, .n = 3}.minimiser(fb, scratch, xb);
@@ -134,7 +133,7 @@ void BlockSplit::unconstrained_minimiser(const FactorStore& factors, const doubl
   }
 }
 
-bool BlockSplit::h_connects_all(const double* h, int n, bool& h_same) noexcept {
+bool BlockSplit::h_connects_all(const Real* h, int n, bool& h_same) noexcept {
   // The lower triangle's pattern (the only part of H that is read). A full first column (the
   // fuzzy model's H) already connects every variable.
   const std::uint64_t all = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
@@ -159,8 +158,8 @@ bool BlockSplit::h_connects_all(const double* h, int n, bool& h_same) noexcept {
   return h_connected_;
 }
 
-bool BlockSplit::update_row_masks(const double* A, int n, int m) noexcept {
-  const auto a_bytes = static_cast<std::size_t>(m) * static_cast<std::size_t>(n) * sizeof(double);
+bool BlockSplit::update_row_masks(const Real* A, int n, int m) noexcept {
+  const auto a_bytes = static_cast<std::size_t>(m) * static_cast<std::size_t>(n) * sizeof(Real);
   const bool a_same =
       m == 0 || (mask_rows_ == m && mask_cols_ == n && std::memcmp(A, mask_a_.data(), a_bytes) == 0);
   if (a_same) return true;
@@ -168,7 +167,7 @@ bool BlockSplit::update_row_masks(const double* A, int n, int m) noexcept {
   for (int j = 0; j < m; ++j) {
     std::uint64_t mask = 0;
     for (int k = 0; k < n; ++k) {
-      const double a = A[j + k * m];
+      const Real a = A[j + k * m];
       mask |= static_cast<std::uint64_t>(a != 0.0 ? 1 : 0) << k;
       finite &= std::isfinite(a);
     }
@@ -186,7 +185,7 @@ int BlockSplit::find_blocks(const Problem& problem) noexcept {
   const int m = problem.num_constraints();
   bool h_same = false;  // the coupling pattern of H is the one the layout was built from
   if (h_connects_all(problem.hessian.data(), n, h_same)) return 1;
-  const double* A = problem.constraint_matrix.data();
+  const Real* A = problem.constraint_matrix.data();
   const bool a_same = update_row_masks(A, n, m);
   if (m > 0 && !a_finite_) return 1;  // a bad entry: the whole problem's solve reports it
   if (h_same && a_same && layout_n_ == n && layout_m_ == m) return layout_blocks_;
@@ -223,7 +222,7 @@ BlockSplit::Extent BlockSplit::extent(int block) const noexcept {
                 block_variables_.data() + var_start_[b], block_rows_.data() + row_start_[b]};
 }
 
-void BlockSplit::build_layout(const double* A, int n, int m, int blocks) noexcept {
+void BlockSplit::build_layout(const Real* A, int n, int m, int blocks) noexcept {
   layout_blocks_ = blocks;
   // Variables and rows grouped by block (increasing within each), and their local indices.
   std::fill_n(var_start_.begin(), blocks + 1, 0);
@@ -257,9 +256,9 @@ void BlockSplit::build_layout(const double* A, int n, int m, int blocks) noexcep
   for (int b = 0; b < blocks; ++b) {
     const auto bs = static_cast<std::size_t>(b);
     const auto [nb, mb, vars, rows] = extent(b);
-    double* ab = split_a_.data() + a_offset;
+    Real* ab = split_a_.data() + a_offset;
     for (int kk = 0; kk < nb; ++kk) {
-      const double* ak = A + static_cast<std::ptrdiff_t>(vars[kk]) * m;
+      const Real* ak = A + static_cast<std::ptrdiff_t>(vars[kk]) * m;
       for (int jj = 0; jj < mb; ++jj) ab[jj + kk * mb] = ak[rows[jj]];
     }
     int max_nnz = 0;
@@ -276,10 +275,10 @@ void BlockSplit::build_layout(const double* A, int n, int m, int blocks) noexcep
 void BlockSplit::copy_block(const Problem& problem, const Extent& e) noexcept {
   const auto [nb, mb, vars, rows] = e;
   const int n = problem.num_variables();
-  const double* h = problem.hessian.data();
+  const Real* h = problem.hessian.data();
   for (int k = 0; k < nb; ++k) {
-    const double* hk = h + static_cast<std::ptrdiff_t>(vars[k]) * n;
-    double* hb = block_h_.data() + static_cast<std::ptrdiff_t>(k) * nb;
+    const Real* hk = h + static_cast<std::ptrdiff_t>(vars[k]) * n;
+    Real* hb = block_h_.data() + static_cast<std::ptrdiff_t>(k) * nb;
     for (int i = 0; i < nb; ++i) hb[i] = hk[vars[i]];
   }
   for (int k = 0; k < nb; ++k) {

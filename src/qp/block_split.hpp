@@ -44,7 +44,7 @@ class BlockSplit {
   // Puts the kept blocks' factors in place in `factors` (the whole H, unchanged since).
   void assemble_factors(FactorStore& factors, int n) noexcept;
   // x0 = -H^-1 f from the kept blocks' factors (the whole H, unchanged since), block by block.
-  void unconstrained_minimiser(const FactorStore& factors, const double* f, double* x0) const noexcept;
+  void unconstrained_minimiser(const FactorStore& factors, const Real* f, Real* x0) const noexcept;
 
  private:
   // Block `block` of the layout: its numbers of variables and rows and their indices.
@@ -56,10 +56,10 @@ class BlockSplit {
   };
   [[nodiscard]] Extent extent(int block) const noexcept;
   // Whether H's lower triangle connects all variables; keeps its pattern (h_same: unchanged).
-  bool h_connects_all(const double* h, int n, bool& h_same) noexcept;
+  bool h_connects_all(const Real* h, int n, bool& h_same) noexcept;
   // The rows' non-zero masks, kept while A is bitwise the same; whether they were.
-  bool update_row_masks(const double* A, int n, int m) noexcept;
-  void build_layout(const double* A, int n, int m, int blocks) noexcept;
+  bool update_row_masks(const Real* A, int n, int m) noexcept;
+  void build_layout(const Real* A, int n, int m, int blocks) noexcept;
   // Copies a block's H, f and sides out of the problem.
   void copy_block(const Problem& problem, const Extent& e) noexcept;
   // Block b's constraints of the warm-start set, in order, in local indices; returns their number.
@@ -70,7 +70,7 @@ class BlockSplit {
   std::array<std::uint64_t, kMaxVariables> h_below_{};  // column k: bits i > k with H_ik != 0
   bool h_connected_ = false;
   int h_pattern_n_ = -1;  // h_below_ holds the pattern of an H of this size that is not connected
-  std::vector<double> mask_a_;
+  std::vector<Real> mask_a_;
   std::vector<std::uint64_t> row_mask_;
   int mask_rows_ = -1;
   int mask_cols_ = -1;
@@ -89,14 +89,14 @@ class BlockSplit {
   std::vector<int> block_variables_;
   std::vector<int> block_rows_;
   std::vector<int> local_index_;  // index of a variable (or row, after max_n_) within its block
-  std::vector<double> split_a_;
+  std::vector<Real> split_a_;
   std::vector<int> split_index_;
-  std::vector<double> split_value_;
-  std::vector<double> split_norm1_;
+  std::vector<Real> split_value_;
+  std::vector<Real> split_norm1_;
   // The blocks' factorisations of the last split solve, block after block (nb x nb each).
-  std::vector<double> block_j0_, block_linv_, block_bound_norm2_;
+  std::vector<Real> block_j0_, block_linv_, block_bound_norm2_;
   // One block's H, f, sides and warm-start set, copied out of the problem.
-  std::vector<double> block_h_, block_f_, block_lb_, block_ub_, block_la_, block_ua_;
+  std::vector<Real> block_h_, block_f_, block_lb_, block_ub_, block_la_, block_ua_;
   std::vector<int> block_warm_constraint_;
   std::vector<std::int8_t> block_warm_side_;
 };

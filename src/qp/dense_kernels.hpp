@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "lanes.hpp"
@@ -126,10 +127,11 @@ inline void rotate(Scalar c, Scalar s, Scalar* __restrict a, Scalar* __restrict 
 
 // first ? a : b on the bit patterns, so that it cannot become a branch (the scan's choice of side
 // is data-dependent and unpredictable).
-inline double select(bool first, double a, double b) {
-  const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(first);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
-                               (std::bit_cast<std::uint64_t>(b) & ~mask));
+inline Real select(bool first, Real a, Real b) {
+  using Bits = std::conditional_t<sizeof(Real) == sizeof(std::uint64_t), std::uint64_t, std::uint32_t>;
+  const Bits mask = Bits{0} - static_cast<Bits>(first);
+  return std::bit_cast<Real>(
+      static_cast<Bits>((std::bit_cast<Bits>(a) & mask) | (std::bit_cast<Bits>(b) & ~mask)));
 }
 
 // max_i |x_i| over n entries (a NaN entry is skipped), in pairs.

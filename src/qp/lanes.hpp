@@ -22,7 +22,9 @@
     (defined(__SSE2__) || defined(__ARM_NEON))
 #define AFMPC_QP_NATIVE_LANES 1
 #endif
-#if (defined(__GNUC__) || defined(__clang__))
+// The vector extension's comparison bits are written for double (SSE2's movemask_pd): a float
+// core (AFMPC_SCALAR_FLOAT, include/afmpc/scalar.hpp) has the portable lanes only.
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(AFMPC_SCALAR_FLOAT)
 #define AFMPC_QP_HAVE_VECTOR_LANES 1
 #endif
 

@@ -6,9 +6,11 @@
 // them) so that a single-precision build (a Cortex-M4F's FPU) can change it in one place.
 #include <limits>
 
+#include "afmpc/scalar.hpp"
+
 namespace afmpc::qp::detail {
 
-using Scalar = double;
+using Scalar = Real;
 
 inline constexpr Scalar kInf = std::numeric_limits<Scalar>::infinity();
 // A side with |v| >= kInfiniteBound is infinite (docs/qp-format.md).

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "block_kernel.hpp"
 #include "solver_state.hpp"
 
@@ -30,7 +31,7 @@ const char* to_string(Status status) noexcept {
 }
 
 detail::WarmStartJudgement Solver::State::judge_warm_start(const Problem& problem) noexcept {
-  double* x0 = start_point.data();
+  Real* x0 = start_point.data();
   if (factors.blocks > 1) {
     split.unconstrained_minimiser(factors, problem.gradient.data(), x0);
   } else {
@@ -55,9 +56,9 @@ Solver::State::State(int max_n, int max_m) {
 
 namespace {
 
-void check_tolerance(double v, const char* name) {
+void check_tolerance(Real v, const char* name) {
   if (!(v > 0.0) || !std::isfinite(v)) {
-    throw std::invalid_argument(std::string("qp::Settings::") + name + " must be finite and > 0");
+    AFMPC_RAISE(std::invalid_argument(std::string("qp::Settings::") + name + " must be finite and > 0"));
   }
 }
 
@@ -72,8 +73,8 @@ int iteration_cap(const Settings& settings, int n, int m) noexcept {
 // otherwise (a packed sum without -ffast-math).
 Status end_solve(Status status, int n, int m, Result& result, detail::WarmStartMemory& warm) noexcept {
   if (status == Status::optimal || status == Status::iteration_limit) {
-    const double* x = result.x.data();
-    double probe = 0.0;
+    const Real* x = result.x.data();
+    Real probe = 0.0;
     for (int i = 0; i < n; ++i) probe += x[i] - x[i];
     if (probe != 0.0) {
       detail::clear_result<0, 0>(result, warm, n, m);
@@ -94,15 +95,15 @@ Status end_solve(Status status, int n, int m, Result& result, detail::WarmStartM
 Solver::Solver(int max_variables, int max_constraints, Settings settings)
     : max_n_(max_variables), max_m_(max_constraints), settings_(settings) {
   if (max_variables < 1 || max_variables > kMaxVariables) {
-    throw std::invalid_argument("qp::Solver: max_variables = " + std::to_string(max_variables) +
-                                " must be in [1, " + std::to_string(kMaxVariables) + "]");
+    AFMPC_RAISE(std::invalid_argument("qp::Solver: max_variables = " + std::to_string(max_variables) +
+                                      " must be in [1, " + std::to_string(kMaxVariables) + "]"));
   }
   if (max_constraints < 0 || max_constraints > kMaxConstraints) {
-    throw std::invalid_argument("qp::Solver: max_constraints = " + std::to_string(max_constraints) +
-                                " must be in [0, " + std::to_string(kMaxConstraints) + "]");
+    AFMPC_RAISE(std::invalid_argument("qp::Solver: max_constraints = " + std::to_string(max_constraints) +
+                                      " must be in [0, " + std::to_string(kMaxConstraints) + "]"));
   }
   if (settings.max_iterations < 0) {
-    throw std::invalid_argument("qp::Settings::max_iterations must be >= 0");
+    AFMPC_RAISE(std::invalid_argument("qp::Settings::max_iterations must be >= 0"));
   }
   check_tolerance(settings.feasibility_tolerance, "feasibility_tolerance");
   check_tolerance(settings.activation_tolerance, "activation_tolerance");

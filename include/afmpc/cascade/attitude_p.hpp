@@ -4,6 +4,8 @@
 /// (IDSC), 2013. Quaternion conventions: afmpc/control/attitude_quaternion.hpp.
 #include <Eigen/Geometry>
 
+#include "afmpc/scalar.hpp"
+
 namespace afmpc {
 
 /// The attitude error e_q [rad-like, = 2 sin(alpha/2) axis] of q (measured) towards qd (desired),
@@ -18,14 +20,14 @@ namespace afmpc {
 /// For yaw_weight = 1, e_q is the full-attitude error 2 vec(canonical(q^-1 qd)); for 0, e_q has no
 /// component about e_z_d's yaw. The tilt part has the full tilt angle for every weight.
 /// Preconditions: q, qd unit (normalised inside), yaw_weight in [0, 1].
-Eigen::Vector3d attitude_error(const Eigen::Quaterniond& q, const Eigen::Quaterniond& qd,
-                               double yaw_weight) noexcept;
+Eigen::Vector3<Real> attitude_error(const Eigen::Quaternion<Real>& q, const Eigen::Quaternion<Real>& qd,
+                                    Real yaw_weight) noexcept;
 
 /// Gains and limits of the attitude loop (SI); see Px4CascadeConfig for their PX4 names.
 struct AttitudeGains {
-  Eigen::Vector3d p_per_s = Eigen::Vector3d::Zero();         ///< (MC_ROLL_P, MC_PITCH_P, MC_YAW_P) [1/s]
-  double yaw_weight = 1.0;                                   ///< MC_YAW_WEIGHT in [0, 1]
-  Eigen::Vector3d rate_max_rad_s = Eigen::Vector3d::Zero();  ///< MC_*RATE_MAX, > 0 [rad/s]
+  Eigen::Vector3<Real> p_per_s = Eigen::Vector3<Real>::Zero();  ///< (MC_ROLL_P, MC_PITCH_P, MC_YAW_P) [1/s]
+  Real yaw_weight = 1.0;                                        ///< MC_YAW_WEIGHT in [0, 1]
+  Eigen::Vector3<Real> rate_max_rad_s = Eigen::Vector3<Real>::Zero();  ///< MC_*RATE_MAX, > 0 [rad/s]
 };
 
 /// Body-rate setpoint of the attitude loop, PX4's AttitudeControl::update:
@@ -40,17 +42,18 @@ class AttitudeP {
   explicit AttitudeP(const AttitudeGains& gains) noexcept;
 
   /// w_sp [rad/s, body frame]; `clamped` (optional) is set when any axis hit its rate limit.
-  [[nodiscard]] Eigen::Vector3d rate_setpoint(const Eigen::Quaterniond& q, const Eigen::Quaterniond& qd,
-                                              double yaw_rate_ff_rad_s = 0.0,
-                                              bool* clamped = nullptr) const noexcept;
+  [[nodiscard]] Eigen::Vector3<Real> rate_setpoint(const Eigen::Quaternion<Real>& q,
+                                                   const Eigen::Quaternion<Real>& qd,
+                                                   Real yaw_rate_ff_rad_s = 0.0,
+                                                   bool* clamped = nullptr) const noexcept;
 
   /// K of the law (yaw compensated by the weight) [1/s].
-  [[nodiscard]] const Eigen::Vector3d& gain() const noexcept { return gain_; }
+  [[nodiscard]] const Eigen::Vector3<Real>& gain() const noexcept { return gain_; }
   [[nodiscard]] const AttitudeGains& gains() const noexcept { return gains_; }
 
  private:
   AttitudeGains gains_;
-  Eigen::Vector3d gain_;
+  Eigen::Vector3<Real> gain_;
 };
 
 }  // namespace afmpc

@@ -9,6 +9,7 @@
 #include "afmpc/control/controller.hpp"
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
+#include "afmpc/scalar.hpp"
 
 namespace afmpc {
 
@@ -45,10 +46,10 @@ class Px4CascadeController final : public Controller {
  public:
   /// Throws ParameterError for invalid `config` (its field names), `nominal` (its field names),
   /// "sample_time_s" (> 0, finite) or "torque_authority_nm" (each component > 0 and finite).
-  Px4CascadeController(const Px4CascadeConfig& config, const QuadrotorParams& nominal, double sample_time_s,
+  Px4CascadeController(const Px4CascadeConfig& config, const QuadrotorParams& nominal, Real sample_time_s,
                        const Input& torque_authority_nm);
   /// Authority = the paper's torque box input_bounds(nominal).upper.
-  Px4CascadeController(const Px4CascadeConfig& config, const QuadrotorParams& nominal, double sample_time_s);
+  Px4CascadeController(const Px4CascadeConfig& config, const QuadrotorParams& nominal, Real sample_time_s);
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void observe_applied(const Input& achieved_torque_nm) noexcept override;
@@ -60,21 +61,21 @@ class Px4CascadeController final : public Controller {
   /// authority [N m] per body axis; bounds().upper is the same vector.
   [[nodiscard]] const Input& torque_authority() const noexcept { return bounds_.upper; }
   [[nodiscard]] const InputBounds& bounds() const noexcept { return bounds_; }
-  [[nodiscard]] double sample_time_s() const noexcept { return sample_time_s_; }
+  [[nodiscard]] Real sample_time_s() const noexcept { return sample_time_s_; }
   [[nodiscard]] const AttitudeP& attitude_loop() const noexcept { return attitude_; }
   [[nodiscard]] const RatePid& rate_loop() const noexcept { return rate_; }
   /// w_sp of the last valid step [rad/s, body frame] (0 after construction or reset).
-  [[nodiscard]] const Eigen::Vector3d& rate_setpoint() const noexcept { return rate_setpoint_; }
+  [[nodiscard]] const Eigen::Vector3<Real>& rate_setpoint() const noexcept { return rate_setpoint_; }
 
  private:
   Command fault_command() noexcept;
 
   Px4CascadeConfig config_;
-  double sample_time_s_;
+  Real sample_time_s_;
   InputBounds bounds_;
   AttitudeP attitude_;
   RatePid rate_;
-  Eigen::Vector3d rate_setpoint_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3<Real> rate_setpoint_ = Eigen::Vector3<Real>::Zero();
   Input last_command_ = Input::Zero();
   AxisSaturation reported_;  ///< from observe_applied() since the last step
   bool faulted_ = false;

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "afmpc/cascade/px4_cascade_config.hpp"
+#include "afmpc/scalar.hpp"
 
 namespace afmpc {
 
@@ -30,29 +31,30 @@ struct AxisSaturation {
 class RatePid {
  public:
   /// Preconditions (Px4CascadeConfig::validate): gains valid, ts > 0 finite.
-  RatePid(const Px4CascadeConfig& config, double sample_time_s) noexcept;
+  RatePid(const Px4CascadeConfig& config, Real sample_time_s) noexcept;
 
   /// tau_k for the measured rate w [rad/s] and setpoint w_sp [rad/s] (body frame); advances the
   /// D filter. Call integrate() afterwards with this step's saturation.
-  Eigen::Vector3d torque(const Eigen::Vector3d& rate, const Eigen::Vector3d& rate_setpoint) noexcept;
+  Eigen::Vector3<Real> torque(const Eigen::Vector3<Real>& rate,
+                              const Eigen::Vector3<Real>& rate_setpoint) noexcept;
   /// I_{k+1} from the error of the last torque() call.
   void integrate(const AxisSaturation& saturation) noexcept;
   void reset() noexcept;
 
   /// k I: the integral's share of tau [normalised torque].
-  [[nodiscard]] Eigen::Vector3d integral() const noexcept { return k_.cwiseProduct(integral_); }
-  [[nodiscard]] const Eigen::Vector3d& filtered_acceleration() const noexcept { return filtered_; }
-  [[nodiscard]] double filter_alpha() const noexcept { return alpha_; }
+  [[nodiscard]] Eigen::Vector3<Real> integral() const noexcept { return k_.cwiseProduct(integral_); }
+  [[nodiscard]] const Eigen::Vector3<Real>& filtered_acceleration() const noexcept { return filtered_; }
+  [[nodiscard]] Real filter_alpha() const noexcept { return alpha_; }
 
  private:
-  Eigen::Vector3d p_, i_, d_, ff_, k_, limit_;
-  double sample_time_s_;
-  double alpha_;
-  double attenuation_rate_;
-  Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d filtered_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d previous_rate_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d error_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3<Real> p_, i_, d_, ff_, k_, limit_;
+  Real sample_time_s_;
+  Real alpha_;
+  Real attenuation_rate_;
+  Eigen::Vector3<Real> integral_ = Eigen::Vector3<Real>::Zero();
+  Eigen::Vector3<Real> filtered_ = Eigen::Vector3<Real>::Zero();
+  Eigen::Vector3<Real> previous_rate_ = Eigen::Vector3<Real>::Zero();
+  Eigen::Vector3<Real> error_ = Eigen::Vector3<Real>::Zero();
   bool has_previous_ = false;
 };
 

@@ -23,16 +23,16 @@ namespace afmpc {
 /// |cos(theta)| below which an attitude counts as near the Euler singularity (theta = +-pi/2,
 /// gimbal lock): |theta| > acos(0.05) = 87.13 deg. There d(phi, psi)/d(attitude) grows as
 /// 1/|cos(theta)| (20 at the threshold), and the paper's kinematics divide by cos(theta).
-inline constexpr double kEulerSingularityCos = 0.05;
+inline constexpr Real kEulerSingularityCos = 0.05;
 
 /// q = q_z(psi) q_y(theta) q_x(phi) [rad], unit; any finite angles (no range restriction).
 /// In components, with c_a = cos(a/2), s_a = sin(a/2):
 ///   w = c_phi c_theta c_psi + s_phi s_theta s_psi,   x = s_phi c_theta c_psi - c_phi s_theta s_psi,
 ///   y = c_phi s_theta c_psi + s_phi c_theta s_psi,   z = c_phi c_theta s_psi - s_phi s_theta c_psi.
-Eigen::Quaterniond quaternion_from_euler(double phi, double theta, double psi) noexcept;
+Eigen::Quaternion<Real> quaternion_from_euler(Real phi, Real theta, Real psi) noexcept;
 
 /// The same for y = (phi, theta, psi) [rad], the paper's output order.
-Eigen::Quaterniond quaternion_from_euler(const Output& euler) noexcept;
+Eigen::Quaternion<Real> quaternion_from_euler(const Output& euler) noexcept;
 
 /// (phi, theta, psi) [rad] of q, in the principal ranges. q is normalised first (any finite non-zero
 /// q; q and -q give the same angles, as the formulas use only R(q), which is quadratic in q):
@@ -42,18 +42,18 @@ Eigen::Quaterniond quaternion_from_euler(const Output& euler) noexcept;
 /// phi = 0 and psi = atan2(-R12, R22), theta = +-pi/2 exactly. The result then still satisfies
 /// quaternion_from_euler(result) = +-q.
 /// Precondition: q finite and non-zero (else the result is NaN).
-Output euler_from_quaternion(const Eigen::Quaterniond& q) noexcept;
+Output euler_from_quaternion(const Eigen::Quaternion<Real>& q) noexcept;
 
 /// |cos(theta)| of q's ZYX pitch, computed without the angles: hypot(R32, R33) (q normalised).
 /// 1 for a level attitude, 0 at theta = +-pi/2. NaN for a non-finite or zero q.
-double euler_singularity_measure(const Eigen::Quaterniond& q) noexcept;
+Real euler_singularity_measure(const Eigen::Quaternion<Real>& q) noexcept;
 
 /// euler_singularity_measure(q) < cos_threshold (default kEulerSingularityCos).
-bool near_euler_singularity(const Eigen::Quaterniond& q,
-                            double cos_threshold = kEulerSingularityCos) noexcept;
+bool near_euler_singularity(const Eigen::Quaternion<Real>& q,
+                            Real cos_threshold = kEulerSingularityCos) noexcept;
 
 /// q with w >= 0 (and, when w = 0, the first non-zero of x, y, z positive): the representative
 /// of the rotation whose angle is in [0, pi]. The same rotation as q.
-Eigen::Quaterniond canonical(const Eigen::Quaterniond& q) noexcept;
+Eigen::Quaternion<Real> canonical(const Eigen::Quaternion<Real>& q) noexcept;
 
 }  // namespace afmpc

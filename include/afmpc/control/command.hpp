@@ -48,11 +48,11 @@ struct StepDiagnostics {
   int qp_iterations = 0;
   StepFlag flags = StepFlag::none;
   bool disturbance_estimate_valid = false;
-  Input disturbance_estimate = Input::Zero();   ///< d̂_k [N m] when valid
-  Input optimiser_command = Input::Zero();      ///< u_c, the QP's first move [N m] (MPC family)
-  int rule_count = 0;                           ///< number of valid entries in memberships
-  std::array<double, kMaxRules> memberships{};  ///< normalised mu_i(z_k)
-  double tracking_error = std::numeric_limits<double>::quiet_NaN();  ///< e(k) = ||y_k - r_k|| [rad]
+  Input disturbance_estimate = Input::Zero();  ///< d̂_k [N m] when valid
+  Input optimiser_command = Input::Zero();     ///< u_c, the QP's first move [N m] (MPC family)
+  int rule_count = 0;                          ///< number of valid entries in memberships
+  std::array<Real, kMaxRules> memberships{};   ///< normalised mu_i(z_k)
+  Real tracking_error = std::numeric_limits<Real>::quiet_NaN();  ///< e(k) = ||y_k - r_k|| [rad]
 };
 
 /// A controller's output for one sample: the torque to hold over [t_k, t_k + ts) [N m],

@@ -21,26 +21,27 @@ enum class ThrustUnit : std::uint8_t {
 
 /// What the estimator reports.
 struct AttitudeMeasurement {
-  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  ///< body-to-world (any norm > 0)
-  Eigen::Vector3d body_rate_rad_s = Eigen::Vector3d::Zero();     ///< (p, q, r) about body x, y, z
+  Eigen::Quaternion<Real> attitude = Eigen::Quaternion<Real>::Identity();  ///< body-to-world (any norm > 0)
+  Eigen::Vector3<Real> body_rate_rad_s = Eigen::Vector3<Real>::Zero();     ///< (p, q, r) about body x, y, z
 };
 
 /// What the position loop or pilot asks for: an attitude, as a quaternion or as ZYX Euler angles.
 struct AttitudeSetpoint {
   enum class Form : std::uint8_t { quaternion, euler };
   Form form = Form::quaternion;
-  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  ///< body-to-world, if form = quaternion
-  Output euler_rad = Output::Zero();                             ///< (phi, theta, psi), if form = euler
-  double thrust = 0.0;
+  Eigen::Quaternion<Real> attitude =
+      Eigen::Quaternion<Real>::Identity();  ///< body-to-world, if form = quaternion
+  Output euler_rad = Output::Zero();        ///< (phi, theta, psi), if form = euler
+  Real thrust = 0.0;
   ThrustUnit thrust_unit = ThrustUnit::normalised;
 
-  static AttitudeSetpoint from_quaternion(const Eigen::Quaterniond& q, double thrust = 0.0,
+  static AttitudeSetpoint from_quaternion(const Eigen::Quaternion<Real>& q, Real thrust = 0.0,
                                           ThrustUnit unit = ThrustUnit::normalised) {
     return {Form::quaternion, q, Output::Zero(), thrust, unit};
   }
-  static AttitudeSetpoint from_euler(const Output& euler_rad, double thrust = 0.0,
+  static AttitudeSetpoint from_euler(const Output& euler_rad, Real thrust = 0.0,
                                      ThrustUnit unit = ThrustUnit::normalised) {
-    return {Form::euler, Eigen::Quaterniond::Identity(), euler_rad, thrust, unit};
+    return {Form::euler, Eigen::Quaternion<Real>::Identity(), euler_rad, thrust, unit};
   }
 };
 
@@ -58,9 +59,10 @@ struct AdapterEvents {
 
 /// What goes to the control allocation.
 struct ActuatorSetpoint {
-  Eigen::Vector3d torque_normalised = Eigen::Vector3d::Zero();  ///< torque_nm ./ authority, in [-1, 1]
-  Input torque_nm = Input::Zero();                              ///< body x, y, z [N m]
-  double thrust = 0.0;                                          ///< the setpoint's, in thrust_unit
+  Eigen::Vector3<Real> torque_normalised =
+      Eigen::Vector3<Real>::Zero();  ///< torque_nm ./ authority, in [-1, 1]
+  Input torque_nm = Input::Zero();   ///< body x, y, z [N m]
+  Real thrust = 0.0;                 ///< the setpoint's, in thrust_unit
   ThrustUnit thrust_unit = ThrustUnit::normalised;
   AdapterEvents events;
   State state = State::Zero();        ///< the Euler state x handed to the controller
@@ -71,7 +73,7 @@ struct ActuatorSetpoint {
 /// Settings of the adapter.
 struct FlightStackOptions {
   /// |cos(theta)| below which Euler angles count as singular, in (0, 1).
-  double singularity_cos_threshold = kEulerSingularityCos;
+  Real singularity_cos_threshold = kEulerSingularityCos;
 };
 
 /// Wraps a Controller (not owned; it must outlive the adapter) for flight-stack I/O.
@@ -109,7 +111,7 @@ class FlightStackAdapter {
     controller_.observe_applied(achieved_torque_nm);
   }
   /// The same for an achieved torque in normalised units.
-  void observe_applied_normalised(const Eigen::Vector3d& achieved) noexcept {
+  void observe_applied_normalised(const Eigen::Vector3<Real>& achieved) noexcept {
     observe_applied(physical_torque(achieved));
   }
 
@@ -117,27 +119,26 @@ class FlightStackAdapter {
   void reset() noexcept;
 
   /// torque [N m] ./ authority, and its inverse authority .* normalised.
-  [[nodiscard]] Eigen::Vector3d normalised_torque(const Input& torque_nm) const noexcept {
+  [[nodiscard]] Eigen::Vector3<Real> normalised_torque(const Input& torque_nm) const noexcept {
     return torque_nm.cwiseQuotient(authority_);
   }
-  [[nodiscard]] Input physical_torque(const Eigen::Vector3d& normalised) const noexcept {
+  [[nodiscard]] Input physical_torque(const Eigen::Vector3<Real>& normalised) const noexcept {
     return normalised.cwiseProduct(authority_);
   }
   [[nodiscard]] const Input& torque_authority() const noexcept { return authority_; }
 
  private:
   State euler_state(const AttitudeMeasurement& m, AdapterEvents& events) noexcept;
-  Output euler_reference(const AttitudeSetpoint& s, double measured_psi,
-                         AdapterEvents& events) const noexcept;
+  Output euler_reference(const AttitudeSetpoint& s, Real measured_psi, AdapterEvents& events) const noexcept;
 
   Controller& controller_;
   Input authority_;
-  double threshold_;
-  double max_pitch_rad_;
+  Real threshold_;
+  Real max_pitch_rad_;
   std::vector<Output> preview_;
   bool has_valid_angles_ = false;
   Output last_angles_ = Output::Zero();
-  double last_thrust_ = 0.0;
+  Real last_thrust_ = 0.0;
 };
 
 }  // namespace afmpc

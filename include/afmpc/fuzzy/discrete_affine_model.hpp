@@ -24,6 +24,6 @@ struct DiscreteAffineModel {
 ///    Rd = int_0^ts e^{A s} ds R (exact for the affine model);
 ///  - Discretisation::euler: the paper's literal Ad = I + A ts, Bd = B ts, Rd = R ts.
 /// Throws ParameterError("ts", ...) unless ts > 0 and finite. Design-time (allocates).
-DiscreteAffineModel discretise(const AffineModel& continuous, double ts_s, Discretisation method);
+DiscreteAffineModel discretise(const AffineModel& continuous, Real ts_s, Discretisation method);
 
 }  // namespace afmpc

@@ -2,6 +2,8 @@
 /// Settings of the T-S fuzzy model (paper §3, docs/experiments.md "AFMPC").
 #include <vector>
 
+#include "afmpc/scalar.hpp"
+
 namespace afmpc {
 
 /// How a continuous local affine model x' = A x + B u + R becomes x+ = Ad x + Bd u + Rd.
@@ -12,9 +14,9 @@ enum class Discretisation {
 
 /// Operating-point grid over the premise variables (phi, theta) and Gaussian memberships.
 struct FuzzyModelConfig {
-  std::vector<double> phi_points_rad{-0.5, 0.0, 0.5};    ///< grid in phi [rad]
-  std::vector<double> theta_points_rad{-0.5, 0.0, 0.5};  ///< grid in theta [rad]
-  double sigma_rad = 0.25;                               ///< Gaussian width [rad], > 0
+  std::vector<Real> phi_points_rad{-0.5, 0.0, 0.5};    ///< grid in phi [rad]
+  std::vector<Real> theta_points_rad{-0.5, 0.0, 0.5};  ///< grid in theta [rad]
+  Real sigma_rad = 0.25;                               ///< Gaussian width [rad], > 0
   Discretisation discretisation = Discretisation::zoh;
   /// Throws ParameterError: 1..7 points per axis, strictly increasing, finite, |point| < pi/2;
   /// sigma > 0 and finite.

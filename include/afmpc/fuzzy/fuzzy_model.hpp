@@ -16,8 +16,8 @@ inline constexpr int kMaxFuzzyRules = 49;
 
 /// One rule's premise: the operating point (phi_i, theta_i) [rad].
 struct OperatingPoint {
-  double phi_rad = 0.0;
-  double theta_rad = 0.0;
+  Real phi_rad = 0.0;
+  Real theta_rad = 0.0;
 };
 
 /// T-S model x_{k+1} = sum_i mu_i(z_k) (A_i x_k + B_i u_k + R_i), z = (phi, theta) (paper §3).
@@ -37,33 +37,33 @@ class FuzzyModel {
  public:
   /// Throws ParameterError: params.validate(), config.validate() (fields unprefixed, as in the
   /// config) and "ts" unless ts > 0 and finite.
-  FuzzyModel(const QuadrotorParams& nominal, double ts_s, const FuzzyModelConfig& config);
+  FuzzyModel(const QuadrotorParams& nominal, Real ts_s, const FuzzyModelConfig& config);
 
   /// The single-rule hover model (phi = theta = 0) of plain MPC, through the same type.
-  static FuzzyModel hover(const QuadrotorParams& nominal, double ts_s, Discretisation method);
+  static FuzzyModel hover(const QuadrotorParams& nominal, Real ts_s, Discretisation method);
 
   [[nodiscard]] int rule_count() const noexcept { return static_cast<int>(points_.size()); }
   [[nodiscard]] const OperatingPoint& operating_point(int rule) const { return points_.at(rule); }
   [[nodiscard]] const DiscreteAffineModel& local_model(int rule) const { return models_.at(rule); }
-  [[nodiscard]] double sample_time_s() const noexcept { return ts_s_; }
-  [[nodiscard]] double sigma_rad() const noexcept { return sigma_rad_; }
+  [[nodiscard]] Real sample_time_s() const noexcept { return ts_s_; }
+  [[nodiscard]] Real sigma_rad() const noexcept { return sigma_rad_; }
   [[nodiscard]] Discretisation discretisation() const noexcept { return method_; }
 
   /// mu_i(phi, theta) for i = 0 .. rule_count()-1, written to out[0 .. min(out.size(), rules)-1].
   /// Returns false (and writes NaN) when phi or theta is not finite or so large that every
   /// squared distance overflows; true otherwise, then every mu_i >= 0, sum mu_i = 1 (to rounding).
-  bool memberships(double phi_rad, double theta_rad, std::span<double> out) const noexcept;
+  bool memberships(Real phi_rad, Real theta_rad, std::span<Real> out) const noexcept;
 
   /// The blended model at the premise of x: out = sum_i mu_i (A_i, B_i, R_i); the memberships are
   /// also written to memberships_out (its first min(size, rule_count()) entries; may be empty).
   /// Returns false when the premise is not usable (see memberships()); out is then NaN-filled.
-  bool blend(const State& x, DiscreteAffineModel& out, std::span<double> memberships_out = {}) const noexcept;
+  bool blend(const State& x, DiscreteAffineModel& out, std::span<Real> memberships_out = {}) const noexcept;
 
  private:
   std::vector<OperatingPoint> points_;
   std::vector<DiscreteAffineModel> models_;
-  double ts_s_ = 0.0;
-  double sigma_rad_ = 1.0;
+  Real ts_s_ = 0.0;
+  Real sigma_rad_ = 1.0;
   Discretisation method_ = Discretisation::zoh;
 };
 

@@ -53,7 +53,7 @@ struct AllocationSaturation {
 /// One allocation: the rotor commands and what they produce in steady state.
 struct Allocation {
   RotorSpeeds omega_cmd = RotorSpeeds::Zero();  ///< [rad/s], each in [omega_min, omega_max]
-  double thrust_n = 0.0;                        ///< achieved collective k_T sum(omega_cmd^2) [N]
+  Real thrust_n = 0.0;                          ///< achieved collective k_T sum(omega_cmd^2) [N]
   Input torque_nm = Input::Zero();              ///< achieved body torques, rows 2-4 of E omega_cmd^2 [N m]
   AllocationSaturation saturation;
 };
@@ -70,7 +70,7 @@ class ControlAllocator {
   /// thrust m g, and a torque demand with any non-finite component by zero torque (all three axes:
   /// its direction is undefined); non_finite_demand is then set and the rest proceeds as usual.
   /// noexcept, allocation-free.
-  [[nodiscard]] Allocation allocate(double thrust_n, const Input& torque_nm) const noexcept;
+  [[nodiscard]] Allocation allocate(Real thrust_n, const Input& torque_nm) const noexcept;
 
   /// Torque authority at collective `thrust_n` [N]: per axis i, the largest |u_i| [N m] that the
   /// rotors can produce with that axis alone demanded and the collective held at thrust_n
@@ -79,25 +79,25 @@ class ControlAllocator {
   /// 4 k_D min(...) on yaw, with w_c = T / (4 k_T); at the middle of the thrust range these are
   /// the paper's InputBounds. Zero outside [T_min, T_max] and for a non-finite thrust.
   /// A PX4-style controller maps normalised torque [-1, 1] to N m with it.
-  [[nodiscard]] Input torque_authority(double thrust_n) const noexcept;
+  [[nodiscard]] Input torque_authority(Real thrust_n) const noexcept;
 
-  [[nodiscard]] const Eigen::Matrix4d& effectiveness() const noexcept { return effectiveness_; }
+  [[nodiscard]] const Eigen::Matrix4<Real>& effectiveness() const noexcept { return effectiveness_; }
   [[nodiscard]] const AllocationConfig& config() const noexcept { return config_; }
-  [[nodiscard]] double min_thrust_n() const noexcept { return min_thrust_; }      ///< 4 k_T omega_min^2 [N]
-  [[nodiscard]] double max_thrust_n() const noexcept { return max_thrust_; }      ///< 4 k_T omega_max^2 [N]
-  [[nodiscard]] double hover_thrust_n() const noexcept { return hover_thrust_; }  ///< m g [N]
+  [[nodiscard]] Real min_thrust_n() const noexcept { return min_thrust_; }      ///< 4 k_T omega_min^2 [N]
+  [[nodiscard]] Real max_thrust_n() const noexcept { return max_thrust_; }      ///< 4 k_T omega_max^2 [N]
+  [[nodiscard]] Real hover_thrust_n() const noexcept { return hover_thrust_; }  ///< m g [N]
 
  private:
   AllocationConfig config_;
-  Eigen::Matrix4d effectiveness_;
-  Eigen::Matrix4d inverse_;
-  double omega_min_;
-  double omega_max_;
-  double w_lo_;  // omega_min^2
-  double w_hi_;  // omega_max^2
-  double min_thrust_;
-  double max_thrust_;
-  double hover_thrust_;
+  Eigen::Matrix4<Real> effectiveness_;
+  Eigen::Matrix4<Real> inverse_;
+  Real omega_min_;
+  Real omega_max_;
+  Real w_lo_;  // omega_min^2
+  Real w_hi_;  // omega_max^2
+  Real min_thrust_;
+  Real max_thrust_;
+  Real hover_thrust_;
 };
 
 }  // namespace afmpc

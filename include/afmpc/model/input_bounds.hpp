@@ -15,7 +15,7 @@ struct InputBounds {
   /// Component-wise clamp into [-upper, upper]; a NaN component maps to 0.
   [[nodiscard]] Input saturate(const Input& u) const;
   /// True when every component is within the box (with absolute slack `tolerance`).
-  [[nodiscard]] bool contains(const Input& u, double tolerance = 0.0) const;
+  [[nodiscard]] bool contains(const Input& u, Real tolerance = 0.0) const;
 };
 
 /// The bounds of paper §1 for these parameters.

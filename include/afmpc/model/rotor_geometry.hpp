@@ -21,10 +21,11 @@
 #include <string_view>
 
 #include "afmpc/model/quadrotor_params.hpp"
+#include "afmpc/scalar.hpp"
 
 namespace afmpc {
 
-using RotorSpeeds = Eigen::Matrix<double, 4, 1>;  ///< [omega_1 .. omega_4] [rad/s], numbered as above
+using RotorSpeeds = Eigen::Matrix<Real, 4, 1>;  ///< [omega_1 .. omega_4] [rad/s], numbered as above
 
 /// Arrangement of the four rotors (see the file comment for numbering and positions).
 enum class RotorFrame {
@@ -47,6 +48,7 @@ enum class RotorFrame {
 /// with d = l / sqrt(2). The plus rows 2-4 are the paper's M (RotorMixer::torque_matrix()).
 /// The rows are mutually orthogonal, so E is invertible for any k_T, k_D, l > 0.
 /// Preconditions: params valid (QuadrotorParams::validate); not checked here.
-[[nodiscard]] Eigen::Matrix4d effectiveness_matrix(const QuadrotorParams& params, RotorFrame frame) noexcept;
+[[nodiscard]] Eigen::Matrix4<Real> effectiveness_matrix(const QuadrotorParams& params,
+                                                        RotorFrame frame) noexcept;
 
 }  // namespace afmpc

@@ -5,18 +5,20 @@
 /// the body rates [rad/s]. Input u = [u1, u2, u3] are body torques [N m]; output y = [phi, theta, psi].
 #include <Eigen/Core>
 
+#include "afmpc/scalar.hpp"
+
 namespace afmpc {
 
 inline constexpr int kStateDim = 6;
 inline constexpr int kInputDim = 3;
 inline constexpr int kOutputDim = 3;
 
-using State = Eigen::Matrix<double, kStateDim, 1>;
-using Input = Eigen::Matrix<double, kInputDim, 1>;
-using Output = Eigen::Matrix<double, kOutputDim, 1>;
-using StateMatrix = Eigen::Matrix<double, kStateDim, kStateDim>;
-using InputMatrix = Eigen::Matrix<double, kStateDim, kInputDim>;
-using OutputMatrix = Eigen::Matrix<double, kOutputDim, kStateDim>;
+using State = Eigen::Matrix<Real, kStateDim, 1>;
+using Input = Eigen::Matrix<Real, kInputDim, 1>;
+using Output = Eigen::Matrix<Real, kOutputDim, 1>;
+using StateMatrix = Eigen::Matrix<Real, kStateDim, kStateDim>;
+using InputMatrix = Eigen::Matrix<Real, kStateDim, kInputDim>;
+using OutputMatrix = Eigen::Matrix<Real, kOutputDim, kStateDim>;
 
 /// Indices into State, in the paper's order.
 namespace state_index {

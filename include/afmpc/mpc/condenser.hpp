@@ -98,38 +98,38 @@ class Condenser {
   [[nodiscard]] const CondenserConfig& config() const noexcept { return config_; }
 
   /// Y = Y_free + H U for the last update(): moves has 3 Nu entries, outputs 3 Np (preconditions).
-  void predict_outputs(const Eigen::Ref<const Eigen::VectorXd>& moves,
-                       Eigen::Ref<Eigen::VectorXd> outputs) const noexcept;
+  void predict_outputs(const Eigen::Ref<const Eigen::VectorX<Real>>& moves,
+                       Eigen::Ref<Eigen::VectorX<Real>> outputs) const noexcept;
   /// Y_free (3 Np) of the last update().
-  [[nodiscard]] Eigen::VectorXd::ConstSegmentReturnType free_response() const noexcept {
+  [[nodiscard]] Eigen::VectorX<Real>::ConstSegmentReturnType free_response() const noexcept {
     return free_response_.head(kOutputDim * prediction_horizon_);
   }
   /// The cost J(U) above, evaluated directly (not through E and F), for the last update().
-  [[nodiscard]] double cost(const Eigen::Ref<const Eigen::VectorXd>& moves) const noexcept;
+  [[nodiscard]] Real cost(const Eigen::Ref<const Eigen::VectorX<Real>>& moves) const noexcept;
   /// Block (j, i) of H: the effect of move i on y_{k+j}, j = 1..Np, i = 0..Nu-1.
-  [[nodiscard]] Eigen::Matrix3d prediction_block(int j, int i) const noexcept;
+  [[nodiscard]] Eigen::Matrix3<Real> prediction_block(int j, int i) const noexcept;
   /// The dense H (3 Np x 3 Nu) for diagnostics and tests (resizes out: allocates).
-  void prediction_matrix(Eigen::MatrixXd& out) const;
+  void prediction_matrix(Eigen::MatrixX<Real>& out) const;
 
  private:
   CondenserConfig config_;
   std::vector<qp::Problem> problems_;  // index Nu - 1
   // Markov parameters stacked by rows (3 Np x 3): block l is M_l = C A^l B, and the cumulative
   // sums S_l = sum_{s<=l} M_s; q_markov_ / q_markov_sum_ are the same scaled by Q (diagonal).
-  using Stack = Eigen::Matrix<double, Eigen::Dynamic, kInputDim>;
+  using Stack = Eigen::Matrix<Real, Eigen::Dynamic, kInputDim>;
   Stack markov_;
   Stack markov_sum_;
   Stack q_markov_;
   Stack q_markov_sum_;
-  Eigen::VectorXd free_response_;                                                    // 3 Npmax
-  Eigen::VectorXd reference_;                                                        // 3 Npmax: r_1 .. r_Np
-  Eigen::VectorXd error_;                                                            // 3 Npmax: Y_free - Rref
-  StateMatrix a_ = StateMatrix::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN: none yet
-  InputMatrix b_ = InputMatrix::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::VectorX<Real> free_response_;                                             // 3 Npmax
+  Eigen::VectorX<Real> reference_;                                                 // 3 Npmax: r_1 .. r_Np
+  Eigen::VectorX<Real> error_;                                                     // 3 Npmax: Y_free - Rref
+  StateMatrix a_ = StateMatrix::Constant(std::numeric_limits<Real>::quiet_NaN());  // NaN: none yet
+  InputMatrix b_ = InputMatrix::Constant(std::numeric_limits<Real>::quiet_NaN());
   State r_ = State::Zero();
   Output q_diag_ = Output::Ones();
-  Eigen::Matrix3d w_ = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d w_move_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3<Real> w_ = Eigen::Matrix3<Real>::Zero();
+  Eigen::Matrix3<Real> w_move_ = Eigen::Matrix3<Real>::Zero();
   int prepared_horizon_ = 0;  // Np of the last full prepare() (0: none)
   Input previous_input_ = Input::Zero();
   int prediction_horizon_ = 1;

@@ -31,14 +31,14 @@ struct MpcConfig {
   /// m: the prediction (and each decision move) steps Tp = m ts; the model is discretised exactly
   /// at Tp and the QP re-solved every ts (docs/flight-rates.md). 1: the paper's single rate.
   int prediction_step_samples = 1;
-  MpcTiming timing;                  ///< physical-unit settings, resolved into the counts by resolve_timing()
-  double rate_limit_fraction = 0.5;  ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
+  MpcTiming timing;                ///< physical-unit settings, resolved into the counts by resolve_timing()
+  Real rate_limit_fraction = 0.5;  ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
   PredictionModel model = PredictionModel::fuzzy;
   FuzzyModelConfig fuzzy;  ///< used for the fuzzy model, and its discretisation for hover too
   HorizonConfig horizon;
   std::optional<ObserverConfig> observer;  ///< present: DO-AFMPC
   int max_qp_iterations = 0;               ///< 0: the solver's automatic cap
-  double fault_hold_s =
+  Real fault_hold_s =
       0.4;  ///< on a non-finite measurement: hold the last command this long [s], then ramp to 0
   void validate() const;  ///< throws ParameterError
 };

@@ -13,6 +13,7 @@
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/qp/solver.hpp"
+#include "afmpc/scalar.hpp"
 
 namespace afmpc {
 
@@ -52,7 +53,7 @@ class MpcController final : public Controller {
  public:
   /// Throws ParameterError for invalid parameters or settings (fields of MpcConfig, "sample_time_s",
   /// and those of resolve_timing(), whose sample-count configuration config() then returns).
-  MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+  MpcController(const QuadrotorParams& nominal, Real sample_time_s, const MpcConfig& config,
                 std::string name = "mpc");
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
@@ -67,7 +68,7 @@ class MpcController final : public Controller {
   }
 
   /// K_d of the compensation u = u_c + K_d d̂ (paper §2; -I for the matched disturbance).
-  [[nodiscard]] const Eigen::Matrix3d& compensation_gain() const noexcept { return compensation_gain_; }
+  [[nodiscard]] const Eigen::Matrix3<Real>& compensation_gain() const noexcept { return compensation_gain_; }
   [[nodiscard]] const InputBounds& bounds() const noexcept { return bounds_; }
   [[nodiscard]] const Input& rate_limit() const noexcept { return rate_limit_; }
   [[nodiscard]] const FuzzyModel& model() const noexcept { return model_; }
@@ -81,7 +82,7 @@ class MpcController final : public Controller {
 
   MpcConfig config_;
   std::string name_;
-  double sample_time_s_;
+  Real sample_time_s_;
   InputBounds bounds_;
   Input rate_limit_;
   FuzzyModel model_;                            // on the sample step ts
@@ -90,7 +91,7 @@ class MpcController final : public Controller {
   Condenser condenser_;
   qp::Solver solver_;
   std::optional<DisturbanceObserver> observer_;
-  Eigen::Matrix3d compensation_gain_ = -Eigen::Matrix3d::Identity();
+  Eigen::Matrix3<Real> compensation_gain_ = -Eigen::Matrix3<Real>::Identity();
   QpSink* qp_sink_ = nullptr;
 
   // Per-run state.
@@ -102,7 +103,7 @@ class MpcController final : public Controller {
   int last_problem_size_ = 0;
   int last_horizon_ = 0;
   bool faulted_ = false;
-  double fault_elapsed_s_ = 0.0;
+  Real fault_elapsed_s_ = 0.0;
 };
 
 }  // namespace afmpc

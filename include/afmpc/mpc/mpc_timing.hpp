@@ -4,6 +4,8 @@
 /// sample count it stands for when the controller is built for a sample time ts.
 #include <optional>
 
+#include "afmpc/scalar.hpp"
+
 namespace afmpc {
 
 struct MpcConfig;
@@ -11,11 +13,11 @@ struct MpcConfig;
 /// Optional physical-unit settings of an MpcConfig. Tp is the prediction step (ts when
 /// prediction_step_s is not given).
 struct MpcTiming {
-  std::optional<double> prediction_step_s;     ///< Tp = m ts, m an integer >= 1 -> prediction_step_samples
-  std::optional<double> prediction_horizon_s;  ///< Np(0) Tp -> horizon.initial
-  std::optional<double> horizon_min_s;         ///< Np_min Tp -> horizon.minimum
-  std::optional<double> horizon_max_s;         ///< Np_max Tp -> horizon.maximum
-  std::optional<double> control_horizon_s;     ///< Nc Tp -> control_horizon
+  std::optional<Real> prediction_step_s;     ///< Tp = m ts, m an integer >= 1 -> prediction_step_samples
+  std::optional<Real> prediction_horizon_s;  ///< Np(0) Tp -> horizon.initial
+  std::optional<Real> horizon_min_s;         ///< Np_min Tp -> horizon.minimum
+  std::optional<Real> horizon_max_s;         ///< Np_max Tp -> horizon.maximum
+  std::optional<Real> control_horizon_s;     ///< Nc Tp -> control_horizon
 
   [[nodiscard]] bool any() const noexcept;
   /// Throws ParameterError naming the field: every given value finite and > 0.
@@ -29,6 +31,6 @@ struct MpcTiming {
 /// settings comes back unchanged. Throws ParameterError("timing.<field>", ...) naming the
 /// nearest valid durations when a ratio is not an integer, and the errors of MpcConfig::validate()
 /// for the resolved counts (so the allowed ranges of the counts apply).
-MpcConfig resolve_timing(const MpcConfig& config, double sample_time_s);
+MpcConfig resolve_timing(const MpcConfig& config, Real sample_time_s);
 
 }  // namespace afmpc

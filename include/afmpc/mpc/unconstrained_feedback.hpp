@@ -4,10 +4,11 @@
 
 #include "afmpc/fuzzy/discrete_affine_model.hpp"
 #include "afmpc/mpc/condenser.hpp"
+#include "afmpc/scalar.hpp"
 
 namespace afmpc {
 
-using FeedbackGain = Eigen::Matrix<double, kInputDim, kStateDim>;
+using FeedbackGain = Eigen::Matrix<Real, kInputDim, kStateDim>;
 
 /// With no constraints, zero reference, zero affine term and u_prev = 0, the MPC's first move is
 /// linear in the state: U_0 = K x with K the first 3 rows of -E^{-1} (dF/dx). Computed column by

@@ -9,7 +9,7 @@
 
 namespace afmpc {
 
-using ObserverGain = Eigen::Matrix<double, kInputDim, kStateDim>;  ///< K, 3 x 6
+using ObserverGain = Eigen::Matrix<Real, kInputDim, kStateDim>;  ///< K, 3 x 6
 
 /// K = (I - Lambda) G^+ with G^+ = (G'G)^{-1} G' (G full column rank, 6 x 3). Paper §2.
 /// Returns false (k NaN-filled) when G'G is not numerically positive definite or not finite.
@@ -72,7 +72,7 @@ class DisturbanceObserver {
 /// vanishes for every constant d when C Phi B K_d = -C Phi G, i.e. K_d = -(C Phi B)^+ (C Phi G).
 /// For a matched disturbance G = B this is K_d = -I whatever F. Throws std::invalid_argument when
 /// I - A - B F or C Phi B is singular (rcond < 1e-12). Design-time.
-Eigen::Matrix3d compensation_gain(const DiscreteAffineModel& model, const InputMatrix& g,
-                                  const Eigen::Matrix<double, kInputDim, kStateDim>& feedback);
+Eigen::Matrix3<Real> compensation_gain(const DiscreteAffineModel& model, const InputMatrix& g,
+                                       const Eigen::Matrix<Real, kInputDim, kStateDim>& feedback);
 
 }  // namespace afmpc

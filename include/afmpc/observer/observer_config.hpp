@@ -31,7 +31,7 @@ struct ObserverConfig {
   /// tau [s] of the error decay e_{k+1} = Lambda e_k in physical units: when given, the controller
   /// uses lambda = exp(-ts / tau) on every axis at its sample time ts (resolve_timing), so the
   /// observer's bandwidth 1 / tau is the same at any rate (paper §2's Lambda is per sample).
-  std::optional<double> time_constant_s;
+  std::optional<Real> time_constant_s;
   /// Throws ParameterError: "lambda[i]" unless finite with |lambda_i| < 1; "time_constant_s"
   /// unless > 0 and finite; unknown enumerators.
   void validate() const;

@@ -8,14 +8,15 @@
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/pid/pid_config.hpp"
+#include "afmpc/scalar.hpp"
 
 namespace afmpc {
 
 /// Gains of one axis: u = kp e + ki I - kd w  [N m/rad, N m/(rad s), N m s/rad].
 struct PidGains {
-  double kp = 0.0;
-  double ki = 0.0;
-  double kd = 0.0;
+  Real kp = 0.0;
+  Real ki = 0.0;
+  Real kd = 0.0;
 };
 
 /// Gains placing the three closed-loop poles of one axis at z = pole (docs/pid-design.md).
@@ -28,7 +29,7 @@ struct PidGains {
 ///   kp = (1 - p)^2 (p + 5) / 4 * 2J/ts^2,  kd = (1 - p)(p^2 + 4p + 7) / 4 * J/ts,
 ///   ki = (1 - p)^3 / 2 * 2J/ts^3.
 /// Preconditions: inertia > 0, ts > 0 (finite), 0 <= pole < 1 (else ParameterError).
-PidGains design_pid_gains(double inertia, double sample_time_s, double pole);
+PidGains design_pid_gains(Real inertia, Real sample_time_s, Real pole);
 
 /// Per-axis PID on (phi, p), (theta, q), (psi, r) with anti-windup and output clamping.
 ///
@@ -44,7 +45,7 @@ class PidController final : public Controller {
  public:
   /// Throws ParameterError for invalid `nominal` (its field names), "sample_time_s" (> 0, finite)
   /// or `config` (its field names).
-  PidController(const QuadrotorParams& nominal, double sample_time_s, const PidConfig& config = {});
+  PidController(const QuadrotorParams& nominal, Real sample_time_s, const PidConfig& config = {});
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
@@ -64,12 +65,12 @@ class PidController final : public Controller {
   /// Integrator states I [rad s] per axis.
   [[nodiscard]] const Output& integrator() const noexcept { return integrator_; }
   [[nodiscard]] const InputBounds& bounds() const noexcept { return bounds_; }
-  [[nodiscard]] double sample_time_s() const noexcept { return sample_time_s_; }
+  [[nodiscard]] Real sample_time_s() const noexcept { return sample_time_s_; }
 
  private:
   std::array<PidGains, 3> gains_;
   InputBounds bounds_;
-  double sample_time_s_;
+  Real sample_time_s_;
   bool anti_windup_;
   Output integrator_ = Output::Zero();
   Input last_command_ = Input::Zero();

@@ -52,6 +52,7 @@
 
 #include "afmpc/qp/problem.hpp"
 #include "afmpc/qp/types.hpp"
+#include "afmpc/scalar.hpp"
 
 namespace afmpc::qp {
 
@@ -109,11 +110,11 @@ class Solver {
 ///                         slack is the distance of the value to the side lambda's sign selects
 /// (a = e_i for a bound; |v| >= 1e20 counts as infinite).
 struct KktResiduals {
-  double stationarity = 0.0;
-  double primal_feasibility = 0.0;
-  double dual_feasibility = 0.0;
-  double complementarity = 0.0;
-  [[nodiscard]] double worst() const;
+  Real stationarity = 0.0;
+  Real primal_feasibility = 0.0;
+  Real dual_feasibility = 0.0;
+  Real complementarity = 0.0;
+  [[nodiscard]] Real worst() const;
 };
 /// Preconditions: result.x, multipliers sized to the problem (else all residuals are +inf).
 KktResiduals kkt_residuals(const Problem& problem, const Result& result);

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 
+#include "afmpc/scalar.hpp"
+
 namespace afmpc::qp {
 
 /// Capacity of the fixed-size result vectors (and upper limit of Solver's max sizes).
@@ -12,8 +14,8 @@ inline constexpr int kMaxVariables = 48;
 inline constexpr int kMaxConstraints = 192;
 
 /// Dynamic-size vectors with fixed capacity: resizing them never touches the heap.
-using VariableVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxVariables, 1>;
-using ConstraintVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxConstraints, 1>;
+using VariableVector = Eigen::Matrix<Real, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxVariables, 1>;
+using ConstraintVector = Eigen::Matrix<Real, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxConstraints, 1>;
 
 /// Ordered by severity: a split solve (Settings::decompose) reports the largest of its blocks'.
 enum class Status : std::uint8_t {
@@ -44,14 +46,14 @@ struct Settings {
   int max_iterations = 0;  ///< 0: automatic cap, 5 (n + m) + 10 dual iterations
   /// Scaled violation accepted as feasible for Result::primal_feasible (same scaling as
   /// KktResiduals::primal_feasibility).
-  double feasibility_tolerance = 1e-9;
+  Real feasibility_tolerance = AFMPC_SCALAR_TOLERANCE(1e-9, 1e-4);
   /// A constraint is added when its violation exceeds
   /// activation_tolerance * (1 + |bound| + ||a||_1 ||x||_inf)  (a = e_i for a bound).
-  double activation_tolerance = 1e-12;
+  Real activation_tolerance = AFMPC_SCALAR_TOLERANCE(1e-12, 5e-6);
   /// A constraint normal n is dependent on the active ones when ||J2' n|| <= this * ||J' n||.
-  double dependency_tolerance = 1e-11;
+  Real dependency_tolerance = AFMPC_SCALAR_TOLERANCE(1e-11, 1e-5);
   /// H is not positive definite when a Cholesky pivot is <= this * max_i H_ii.
-  double pivot_tolerance = 1e-14;
+  Real pivot_tolerance = AFMPC_SCALAR_TOLERANCE(1e-14, 1e-6);
   /// Solve independent blocks separately when H is factorised (Hessian::changed, or no kept
   /// factorisation). The variables are split into the connected components of their coupling
   /// graph (x_i and x_k are coupled by a non-zero H_ik of the lower triangle, or by a row of A in
@@ -102,7 +104,7 @@ struct Result {
   VariableVector multipliers_variable;      ///< bound multipliers, n (qp-format.md sign convention)
   ConstraintVector multipliers_constraint;  ///< general-constraint multipliers, m
   bool primal_feasible = false;             ///< x satisfies all constraints within tolerance
-  double max_violation = 0.0;               ///< largest absolute constraint violation of x
+  Real max_violation = 0.0;                 ///< largest absolute constraint violation of x
   /// Final active set in the order it was built (block after block when split): index i < n is
   /// the bound on x_i, index n + j is row j of A. Only the first active_set_size entries are
   /// meaningful.
