@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
@@ -13,7 +14,7 @@ namespace {
 constexpr int kLargestHorizon = 10000;  // storage is O(Np); beyond this a configuration is a typo
 
 void require_range(const char* field, int value, int lo, int hi, const std::string& allowed) {
-  if (value < lo || value > hi) throw ParameterError(field, allowed, "got " + std::to_string(value));
+  if (value < lo || value > hi) AFMPC_RAISE(ParameterError(field, allowed, "got " + std::to_string(value)));
 }
 
 void validate_rule(int initial, int minimum, int maximum, double threshold_rad, int alpha,
@@ -24,7 +25,8 @@ void validate_rule(int initial, int minimum, int maximum, double threshold_rad, 
   require_range("initial", initial, minimum, maximum,
                 "within [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]");
   if (!std::isfinite(threshold_rad) || threshold_rad <= 0.0) {
-    throw ParameterError("threshold_rad", "> 0 and finite [rad]", "got " + format_number(threshold_rad));
+    AFMPC_RAISE(
+        ParameterError("threshold_rad", "> 0 and finite [rad]", "got " + format_number(threshold_rad)));
   }
   require_range("alpha", alpha, 1, kLargestHorizon, ">= 1");
 }
@@ -56,7 +58,7 @@ void HorizonConfig::validate() const {
       validate_rule(initial, 1, allocation_cap, threshold_rad, alpha, "allocation_cap");
       return;
   }
-  throw ParameterError("rule", "fixed, adaptive or adaptive_unbounded", "got an unknown enumerator");
+  AFMPC_RAISE(ParameterError("rule", "fixed, adaptive or adaptive_unbounded", "got an unknown enumerator"));
 }
 
 FixedHorizon::FixedHorizon(int horizon) : horizon_(horizon) {
