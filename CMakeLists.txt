@@ -18,17 +18,37 @@ option(AFMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(AFMPC_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 option(AFMPC_PYTHON "Build the afmpc Python module (pybind11; docs/python.md)" OFF)
 option(AFMPC_QP_PORTABLE "QP solver: plain C++ two-lane helpers instead of GCC vector extensions (same results, bit for bit)" OFF)
+# The core alone (docs/embedded.md): afmpc::core and the tests that apply to it, Eigen the only
+# dependency; the float host build and the firmware are such builds.
+option(AFMPC_CORE_ONLY "Build only the core (afmpc::core) and the tests that apply to it (Eigen only)" OFF)
+set(AFMPC_SCALAR double CACHE STRING "The core's scalar type, double or float (float: AFMPC_CORE_ONLY)")
+set_property(CACHE AFMPC_SCALAR PROPERTY STRINGS double float)
+option(AFMPC_CORE_NO_EXCEPTIONS "Compile the core with -fno-exceptions -fno-rtti, as the firmware" OFF)
+if(NOT AFMPC_SCALAR MATCHES "^(double|float)$")
+  message(FATAL_ERROR "AFMPC_SCALAR is '${AFMPC_SCALAR}': expected double or float")
+endif()
+if(AFMPC_SCALAR STREQUAL "float" AND NOT AFMPC_CORE_ONLY)
+  message(FATAL_ERROR "AFMPC_SCALAR=float needs AFMPC_CORE_ONLY=ON: the simulator, I/O and reports are double")
+endif()
+if(AFMPC_CORE_ONLY)
+  set(AFMPC_BUILD_APPS OFF)
+  set(AFMPC_BUILD_BENCHMARKS OFF)
+  set(AFMPC_PYTHON OFF)
+  set(AFMPC_FUZZ OFF)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(fmt REQUIRED)
-find_package(TBB REQUIRED)
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-find_package(SDPA REQUIRED)  # LMI solves of the stability certificate (analysis module)
+if(NOT AFMPC_CORE_ONLY)
+  find_package(yaml-cpp REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(fmt REQUIRED)
+  find_package(TBB REQUIRED)
+  list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+  find_package(SDPA REQUIRED)  # LMI solves of the stability certificate (analysis module)
+endif()
 
 # Warning flags for the project's own targets only.
 add_library(afmpc_warnings INTERFACE)
@@ -38,20 +58,56 @@ if(AFMPC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library: one target, one folder per module of docs/architecture.md.
+# The library, in two targets (docs/architecture.md, "Targets"):
+#  - afmpc_core (afmpc::core): the controllers and what they are made of (model, fuzzy, qp, mpc,
+#    observer, pid, cascade, control), on Eigen alone: what a flight controller links;
+#  - afmpc (afmpc::afmpc): the rest (sim, io, report, analysis) on yaml-cpp, JSON, fmt, TBB and
+#    SDPA, linking the core publicly, so a consumer of afmpc::afmpc gets everything as before.
+set(AFMPC_CORE_MODULES model fuzzy qp mpc observer pid cascade control)
+set(AFMPC_CORE_SOURCES "")
+foreach(module ${AFMPC_CORE_MODULES})
+  file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
+  list(APPEND AFMPC_CORE_SOURCES ${module_sources})
+endforeach()
 file(GLOB_RECURSE AFMPC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(afmpc ${AFMPC_SOURCES})
-add_library(afmpc::afmpc ALIAS afmpc)
-target_include_directories(afmpc PUBLIC
+list(REMOVE_ITEM AFMPC_SOURCES ${AFMPC_CORE_SOURCES})
+
+add_library(afmpc_core ${AFMPC_CORE_SOURCES})
+add_library(afmpc::core ALIAS afmpc_core)
+set_target_properties(afmpc_core PROPERTIES EXPORT_NAME core)
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  # Bare metal (firmware/cortex-m4f.cmake): no position-independent code; the stack use of
+  # every function beside its object (-fstack-usage, read by scripts/embedded-test.sh).
+  target_compile_options(afmpc_core PRIVATE -fstack-usage)
+else()
+  set_target_properties(afmpc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+target_include_directories(afmpc_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(afmpc PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt TBB::tbb SDPA::SDPA
-                      $<BUILD_INTERFACE:afmpc_warnings>)
-target_compile_features(afmpc PUBLIC cxx_std_20)
-set_target_properties(afmpc PROPERTIES POSITION_INDEPENDENT_CODE ON)
-if(AFMPC_QP_PORTABLE)
-  target_compile_definitions(afmpc PRIVATE AFMPC_QP_PORTABLE)  # src/qp/lanes.hpp
+target_link_libraries(afmpc_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:afmpc_warnings>)
+target_compile_features(afmpc_core PUBLIC cxx_std_20)
+# float: every scalar of the core is single precision (include/afmpc/scalar.hpp); unsuffixed
+# constants too, so that no expression of the core is promoted to double; the QP's two lanes
+# are plain structs (the vector-extension path is written for double's SSE2 comparisons).
+if(AFMPC_SCALAR STREQUAL "float")
+  target_compile_definitions(afmpc_core PUBLIC AFMPC_SCALAR_FLOAT)
+  target_compile_options(afmpc_core PRIVATE -fsingle-precision-constant)
+endif()
+if(AFMPC_QP_PORTABLE OR AFMPC_SCALAR STREQUAL "float")
+  target_compile_definitions(afmpc_core PRIVATE AFMPC_QP_PORTABLE)  # src/qp/lanes.hpp
+endif()
+if(AFMPC_CORE_NO_EXCEPTIONS)
+  target_compile_options(afmpc_core PRIVATE -fno-exceptions -fno-rtti)
+endif()
+
+if(NOT AFMPC_CORE_ONLY)
+  add_library(afmpc ${AFMPC_SOURCES})
+  add_library(afmpc::afmpc ALIAS afmpc)
+  target_link_libraries(afmpc PUBLIC afmpc_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt TBB::tbb SDPA::SDPA
+                        $<BUILD_INTERFACE:afmpc_warnings>)
+  set_target_properties(afmpc PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
 # The commit the build came from, for the reports (configure time; "unknown" outside git).
@@ -97,6 +153,14 @@ if(AFMPC_PYTHON)
   add_subdirectory(python)
 endif()
 
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND AFMPC_CORE_ONLY)
+  add_subdirectory(firmware)
+elseif(NOT AFMPC_CORE_ONLY)
+  # Records the closed-loop runs the core-only builds replay (tests/data/embedded/README.md).
+  add_executable(afmpc_record_trajectory firmware/tools/record_trajectory.cpp)
+  target_link_libraries(afmpc_record_trajectory PRIVATE afmpc afmpc_warnings)
+endif()
+
 if(AFMPC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -110,14 +174,22 @@ if(AFMPC_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# Install and export the CMake package afmpc::afmpc.
-install(TARGETS afmpc EXPORT afmpcTargets
+# Install and export the CMake package: afmpc::core (component core) and afmpc::afmpc (component
+# afmpc), each in its own export file so that asking for the core alone finds Eigen alone.
+install(TARGETS afmpc_core EXPORT afmpcCoreTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(NOT AFMPC_CORE_ONLY)
+  install(TARGETS afmpc EXPORT afmpcTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT afmpcTargets NAMESPACE afmpc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)
+endif()
 install(DIRECTORY include/afmpc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/include/afmpc/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/afmpc)
-install(EXPORT afmpcTargets NAMESPACE afmpc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)
+install(EXPORT afmpcCoreTargets NAMESPACE afmpc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)
 configure_package_config_file(cmake/afmpcConfig.cmake.in ${PROJECT_BINARY_DIR}/afmpcConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/afmpc)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/afmpcConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -15,7 +15,7 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFMPC_WERROR=
 cmake --build "$build"
 
 # The exported CMake package works for a separate project (built against the installed tree).
-rm -rf "$build/install" "$build/consumer"
+rm -rf "$build/install" "$build/consumer" "$build/consumer-core"
 cmake --install "$build" >/dev/null
 # The installed afmpc finds its installed scenarios from any folder (`reproduce --help` says where).
 found=$(cd /tmp && "$build/install/bin/afmpc" reproduce --help | sed -n 's/^found: //p')
@@ -34,6 +34,8 @@ cmake -S "$root/examples/consumer" -B "$build/consumer" -G Ninja -DCMAKE_BUILD_T
   -DCMAKE_PREFIX_PATH="$build/install" >/dev/null
 cmake --build "$build/consumer"
 "$build/consumer/afmpc_consumer"
+# The core component alone: Eigen is the only package found, nothing else on the link line.
+bash "$root/tests/scripts/core_consumer_test.sh" "$build/install" "$build/consumer-core"
 
 # Sanitizer build + tests, fuzzing, clang-tidy (docs/reliability.md); AFMPC_SKIP_EXTRA=1 skips it.
 if [[ "${AFMPC_SKIP_EXTRA:-0}" != 1 ]]; then
