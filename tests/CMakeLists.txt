@@ -2,6 +2,32 @@ find_package(GTest REQUIRED)
 find_package(rapidcheck QUIET)
 include(GoogleTest)
 
+# The core-only build (AFMPC_CORE_ONLY; docs/embedded.md): the float host build of the core,
+# compiled as the firmware (float, -fno-exceptions, -fno-rtti), runs these tests, which use the
+# core alone and state their tolerances for either scalar (tests/core/README.md).
+if(AFMPC_CORE_ONLY)
+  add_library(afmpc_test_support STATIC support/allocation_counter.cpp)
+  target_include_directories(afmpc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(afmpc_test_support PUBLIC afmpc_core afmpc_warnings)
+  file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+  add_executable(afmpc_test_core ${core_sources})
+  target_link_libraries(afmpc_test_core PRIVATE afmpc_test_support GTest::gtest_main)
+  gtest_discover_tests(afmpc_test_core DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+endif()
+# tests/core replays tests/data/embedded with firmware/replay.hpp, in either build.
+function(afmpc_core_test_settings target)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/firmware ${PROJECT_SOURCE_DIR}/tests/data/embedded)
+  if(AFMPC_CORE_NO_EXCEPTIONS)
+    target_compile_definitions(${target} PRIVATE AFMPC_TEST_CORE_HAS_EXCEPTIONS=0)
+  else()
+    target_compile_definitions(${target} PRIVATE AFMPC_TEST_CORE_HAS_EXCEPTIONS=1)
+  endif()
+endfunction()
+if(AFMPC_CORE_ONLY)
+  afmpc_core_test_settings(afmpc_test_core)
+  return()
+endif()
+
 # Shared test support: a global allocation counter (to prove step()/solve() allocate nothing).
 add_library(afmpc_test_support STATIC support/allocation_counter.cpp)
 target_include_directories(afmpc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -22,6 +48,9 @@ foreach(dir ${AFMPC_TEST_DIRS})
         AFMPC_CLI_PATH="$<$<TARGET_EXISTS:afmpc_cli>:$<TARGET_FILE:afmpc_cli>>")
       if(rapidcheck_FOUND)
         target_link_libraries(afmpc_test_${module} PRIVATE rapidcheck)
+      endif()
+      if(module STREQUAL "core")
+        afmpc_core_test_settings(afmpc_test_core)
       endif()
       if(module STREQUAL "report")
         # The tests on the paper-only reproduction share one run of it (a static in the test
@@ -56,6 +85,19 @@ if(TARGET afmpc_cli)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_world_digest_test.sh
                    $<TARGET_FILE:afmpc_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scripts.paper_world_unchanged PROPERTIES LABELS scripts)
+endif()
+
+# The core-only builds (docs/embedded.md): the float host build of the core with the tests of
+# tests/core, and the Cortex-M4F firmware under QEMU (skipped without the toolchain or QEMU).
+# Not in the sanitizer tree (scripts/ci-extra.sh): they build their own trees.
+if(NOT AFMPC_SANITIZE)
+  add_test(NAME core.float_build
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/float_core_test.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR}/float-core ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+  add_test(NAME firmware.qemu
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/embedded-test.sh ${PROJECT_BINARY_DIR}/firmware)
+  set_tests_properties(core.float_build PROPERTIES LABELS core TIMEOUT 1200)
+  set_tests_properties(firmware.qemu PROPERTIES LABELS firmware TIMEOUT 1800 SKIP_RETURN_CODE 77)
 endif()
 
 # The Python module's tests and examples (AFMPC_PYTHON; tests/python/CMakeLists.txt).
