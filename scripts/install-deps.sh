@@ -5,7 +5,8 @@
 #         the library and CLI link, gnuplot for the plots (scripts/reproduce.sh);
 #   test  main plus what the test suite needs: GoogleTest, Google Benchmark, rapidcheck, clang
 #         with its sanitizer runtime, clang-format and clang-tidy, the Python module's pybind11,
-#         numpy, pytest and matplotlib (docs/python.md), Slurm and munge (scripts/test.sh). Default.
+#         numpy, pytest and matplotlib (docs/python.md), Slurm and munge, the arm-none-eabi
+#         toolchain and QEMU for the firmware test (docs/embedded.md) (scripts/test.sh). Default.
 # Idempotent; prints nothing when everything is already installed.
 set -euo pipefail
 
@@ -21,6 +22,8 @@ test_packages=(
   clang-14 libclang-rt-14-dev clang-format clang-tidy
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
   slurm-wlm munge  # tests/scripts/slurm_test.sh: a single-node Slurm cluster for scripts/slurm/
+  # scripts/embedded-test.sh: the Cortex-M4F firmware, built and run under QEMU (docs/embedded.md)
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
 )
 case "$profile" in
   main) packages=("${main_packages[@]}") ;;
