@@ -4,7 +4,7 @@ include(GoogleTest)
 
 # The core-only build (AFMPC_CORE_ONLY; docs/embedded.md): the float host build of the core,
 # compiled as the firmware (float, -fno-exceptions, -fno-rtti), runs these tests, which use the
-# core alone and state their tolerances for either scalar (tests/core/README.md).
+# core alone and state their tolerances for either scalar (docs/embedded.md "Float host build").
 if(AFMPC_CORE_ONLY)
   add_library(afmpc_test_support STATIC support/allocation_counter.cpp)
   target_include_directories(afmpc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

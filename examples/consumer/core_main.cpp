@@ -11,7 +11,7 @@ int main() {
   const afmpc::QuadrotorParams params = afmpc::QuadrotorParams::paper();
   afmpc::MpcConfig config;
   config.observer = afmpc::ObserverConfig{};  // DO-AFMPC
-  const double ts = 0.2;
+  const afmpc::Real ts = 0.2;                 // [s]; Real: double, or float in a float build of the core
   afmpc::MpcController controller(params, ts, config, "do-afmpc");
   std::vector<afmpc::Output> reference(static_cast<std::size_t>(controller.preview_length()),
                                        afmpc::Output(0.1, 0.0, 0.0));

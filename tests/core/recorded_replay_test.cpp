@@ -26,30 +26,30 @@ MpcController recorded_do_afmpc() {
                        "do-afmpc");
 }
 
-TEST(RecordedReplay, DoAfmpcGivesTheHostDoubleCommandsWithinTheScalarsTolerance) {
-  // GIVEN DO-AFMPC with the paper's settings and its recorded run (E2 references, E3 disturbance)
-  MpcController controller = recorded_do_afmpc();
-  const Recording run = recorded::do_afmpc();
-  // WHEN the recorded measurements are replayed through it
+/// Replays `run` through `controller`: every step ran, every command is finite and within the
+/// tolerance of the recorded double command; the worst deviation goes to the test's properties.
+void expect_replay_within_tolerance(Controller& controller, const Recording& run) {
   const ReplayResult result = replay(controller, run);
-  // THEN every command is finite and within the tolerance of the recorded double command
   EXPECT_EQ(result.steps, static_cast<int>(run.samples.size()));
   EXPECT_TRUE(result.finite);
   EXPECT_LE(result.max_error, kCommandTolerance)
       << "worst at step " << result.worst_step << ", axis " << result.worst_axis;
-  RecordProperty("max_error_n_m", scientific(result.max_error));
+  testing::Test::RecordProperty("max_error_n_m", scientific(result.max_error));
+}
+
+TEST(RecordedReplay, DoAfmpcGivesTheHostDoubleCommandsWithinTheScalarsTolerance) {
+  // GIVEN DO-AFMPC with the paper's settings and its recorded run (E2 references, E3 disturbance)
+  MpcController controller = recorded_do_afmpc();
+  // WHEN the recorded measurements are replayed through it
+  // THEN every command is finite and within the tolerance of the recorded double command
+  expect_replay_within_tolerance(controller, recorded::do_afmpc());
 }
 
 TEST(RecordedReplay, Px4CascadeGivesTheHostDoubleCommandsWithinTheScalarsTolerance) {
   const Recording run = recorded::px4_cascade();
   Px4CascadeController controller(Px4CascadeConfig{}, QuadrotorParams::paper(),
                                   static_cast<Real>(run.sample_time_s));
-  const ReplayResult result = replay(controller, run);
-  EXPECT_EQ(result.steps, static_cast<int>(run.samples.size()));
-  EXPECT_TRUE(result.finite);
-  EXPECT_LE(result.max_error, kCommandTolerance)
-      << "worst at step " << result.worst_step << ", axis " << result.worst_axis;
-  RecordProperty("max_error_n_m", scientific(result.max_error));
+  expect_replay_within_tolerance(controller, run);
 }
 
 TEST(RecordedReplay, AControllerWithoutTheObserverIsFarOutsideTheTolerance) {
