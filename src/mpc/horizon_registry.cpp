@@ -4,14 +4,30 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <mutex>
 #include <stdexcept>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/horizon_rules.hpp"
 
+#if !defined(__GLIBCXX__) || defined(_GLIBCXX_HAS_GTHREADS)
+#include <mutex>
+#define AFMPC_REGISTRY_THREADS 1
+#endif
+
 namespace afmpc {
 namespace {
+
+#ifdef AFMPC_REGISTRY_THREADS
+using RegistryMutex = std::mutex;
+using RegistryLock = std::lock_guard<std::mutex>;
+#else
+/// A target without threads (bare-metal newlib: no std::mutex): nothing to lock.
+struct RegistryMutex {};
+struct RegistryLock {
+  explicit RegistryLock(RegistryMutex& /*unused*/) noexcept {}
+};
+#endif
 
 /// The keys of HorizonConfig itself: no rule may declare them as its own.
 constexpr const char* kSharedKeys[] = {"rule",          "initial", "minimum",       "maximum",
@@ -52,17 +68,19 @@ std::vector<HorizonRuleDefinition> builtin_rules() {
 
 void check_definition(const HorizonRuleDefinition& d) {
   if (!is_word(d.name, "-"))
-    throw std::invalid_argument("horizon rule '" + d.name + "': a name of letters, digits, '_' and '-'");
-  if (!d.make) throw std::invalid_argument("horizon rule '" + d.name + "': no factory");
+    AFMPC_RAISE(
+        std::invalid_argument("horizon rule '" + d.name + "': a name of letters, digits, '_' and '-'"));
+  if (!d.make) AFMPC_RAISE(std::invalid_argument("horizon rule '" + d.name + "': no factory"));
   for (const HorizonParameterSpec& p : d.parameters) {
     const std::string what = "horizon rule '" + d.name + "', parameter '" + p.key + "': ";
-    if (!is_word(p.key)) throw std::invalid_argument(what + "a key of letters, digits and '_'");
+    if (!is_word(p.key)) AFMPC_RAISE(std::invalid_argument(what + "a key of letters, digits and '_'"));
     if (std::find(std::begin(kSharedKeys), std::end(kSharedKeys), p.key) != std::end(kSharedKeys))
-      throw std::invalid_argument(what + "a shared key of mpc.horizon (HorizonConfig) cannot be redeclared");
+      AFMPC_RAISE(
+          std::invalid_argument(what + "a shared key of mpc.horizon (HorizonConfig) cannot be redeclared"));
     if (!(p.lowest <= p.highest) || !std::isfinite(p.lowest) || !std::isfinite(p.highest))
-      throw std::invalid_argument(what + "an empty or non-finite range");
+      AFMPC_RAISE(std::invalid_argument(what + "an empty or non-finite range"));
     if (!(p.default_value >= p.lowest && p.default_value <= p.highest))
-      throw std::invalid_argument(what + "the default lies outside the range");
+      AFMPC_RAISE(std::invalid_argument(what + "the default lies outside the range"));
   }
 }
 
@@ -73,27 +91,27 @@ class Registry {
   }
   void add(HorizonRuleDefinition definition) {
     check_definition(definition);
-    const std::lock_guard<std::mutex> lock(mutex_);
+    const RegistryLock lock(mutex_);
     for (const auto& rule : rules_) {
       if (rule->name == definition.name)
-        throw std::invalid_argument("horizon rule '" + definition.name + "' is already registered");
+        AFMPC_RAISE(std::invalid_argument("horizon rule '" + definition.name + "' is already registered"));
     }
     rules_.push_back(std::make_shared<const HorizonRuleDefinition>(std::move(definition)));
   }
   std::shared_ptr<const HorizonRuleDefinition> find(std::string_view name) const {
-    const std::lock_guard<std::mutex> lock(mutex_);
+    const RegistryLock lock(mutex_);
     for (const auto& rule : rules_) {
       if (rule->name == name) return rule;
     }
     return nullptr;
   }
   std::vector<std::shared_ptr<const HorizonRuleDefinition>> all() const {
-    const std::lock_guard<std::mutex> lock(mutex_);
+    const RegistryLock lock(mutex_);
     return rules_;
   }
 
  private:
-  mutable std::mutex mutex_;
+  mutable RegistryMutex mutex_;
   std::vector<std::shared_ptr<const HorizonRuleDefinition>> rules_;
 };
 
@@ -116,17 +134,17 @@ void check_parameters(const HorizonConfig& config, const HorizonRuleDefinition& 
     if (spec == rule.parameters.end()) {
       std::string own;
       for (const HorizonParameterSpec& s : rule.parameters) own += (own.empty() ? "" : ", ") + s.key;
-      throw ParameterError(
+      AFMPC_RAISE(ParameterError(
           p.key, "a setting of rule '" + rule.name + "' (its own: " + (own.empty() ? "none" : own) + ")",
-          "rule '" + rule.name + "' has no setting '" + p.key + "'");
+          "rule '" + rule.name + "' has no setting '" + p.key + "'"));
     }
     const bool whole = !spec->integer || std::floor(p.value) == p.value;
     if (!(p.value >= spec->lowest && p.value <= spec->highest) || !whole) {
-      throw ParameterError(p.key,
-                           std::string(spec->integer ? "an integer " : "") + "in [" +
-                               format_number(spec->lowest) + ", " + format_number(spec->highest) + "] (" +
-                               spec->description + ")",
-                           "got " + format_number(p.value));
+      AFMPC_RAISE(ParameterError(p.key,
+                                 std::string(spec->integer ? "an integer " : "") + "in [" +
+                                     format_number(spec->lowest) + ", " + format_number(spec->highest) +
+                                     "] (" + spec->description + ")",
+                                 "got " + format_number(p.value)));
     }
   }
 }
@@ -137,7 +155,8 @@ double HorizonRuleArgs::parameter(std::string_view key) const {
   for (const HorizonParameterSpec& spec : declared_) {
     if (spec.key == key) return config_.parameter(key).value_or(spec.default_value);
   }
-  throw std::logic_error("horizon rule factory reads '" + std::string(key) + "', which it does not declare");
+  AFMPC_RAISE(
+      std::logic_error("horizon rule factory reads '" + std::string(key) + "', which it does not declare"));
 }
 
 void register_horizon_rule(HorizonRuleDefinition definition) { registry().add(std::move(definition)); }
@@ -164,16 +183,17 @@ std::vector<std::string> horizon_parameter_keys() {
 
 std::unique_ptr<HorizonPolicy> make_horizon_policy(const HorizonConfig& config, const HorizonTiming& timing) {
   const std::shared_ptr<const HorizonRuleDefinition> rule = find_horizon_rule(config.rule);
-  if (!rule) throw ParameterError("rule", "one of " + joined_names(), "got '" + config.rule + "'");
+  if (!rule) AFMPC_RAISE(ParameterError("rule", "one of " + joined_names(), "got '" + config.rule + "'"));
   check_parameters(config, *rule);
   std::unique_ptr<HorizonPolicy> policy = rule->make(HorizonRuleArgs(config, rule->parameters, timing));
   const std::string built = "rule '" + rule->name + "' built ";
-  if (!policy) throw ParameterError("rule", "a rule whose factory builds a policy", built + "no policy");
+  if (!policy)
+    AFMPC_RAISE(ParameterError("rule", "a rule whose factory builds a policy", built + "no policy"));
   const int lo = policy->minimum(), hi = policy->capacity(), now = policy->current();
   if (!(1 <= lo && lo <= now && now <= hi && hi <= kLargestHorizon)) {
-    throw ParameterError("rule", "a policy with 1 <= minimum() <= current() <= capacity() <= 10000",
-                         built + "one with minimum " + std::to_string(lo) + ", current " +
-                             std::to_string(now) + ", capacity " + std::to_string(hi));
+    AFMPC_RAISE(ParameterError("rule", "a policy with 1 <= minimum() <= current() <= capacity() <= 10000",
+                               built + "one with minimum " + std::to_string(lo) + ", current " +
+                                   std::to_string(now) + ", capacity " + std::to_string(hi)));
   }
   return policy;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
@@ -11,8 +12,8 @@ namespace {
 
 void require_int(const char* field, int value, int lo, int hi) {
   if (value < lo || value > hi) {
-    throw ParameterError(field, "within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
-                         "got " + std::to_string(value));
+    AFMPC_RAISE(ParameterError(field, "within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
+                               "got " + std::to_string(value)));
   }
 }
 
@@ -25,8 +26,8 @@ void require_bounds(int initial, int minimum, int maximum) {
 
 void require_positive(const char* field, double value, bool zero_allowed) {
   if (!std::isfinite(value) || value < 0.0 || (!zero_allowed && value == 0.0)) {
-    throw ParameterError(field, zero_allowed ? ">= 0 and finite" : "> 0 and finite",
-                         "got " + format_number(value));
+    AFMPC_RAISE(ParameterError(field, zero_allowed ? ">= 0 and finite" : "> 0 and finite",
+                               "got " + format_number(value)));
   }
 }
 
@@ -48,8 +49,9 @@ HysteresisHorizon::HysteresisHorizon(int initial, int minimum, int maximum, int 
   require_positive("grow_below_rad", grow_below_rad, false);
   require_positive("shrink_above_rad", shrink_above_rad, false);
   if (shrink_above_rad < grow_below_rad) {
-    throw ParameterError("shrink_above_rad", ">= grow_below_rad (" + format_number(grow_below_rad) + ")",
-                         "got " + format_number(shrink_above_rad));
+    AFMPC_RAISE(ParameterError("shrink_above_rad",
+                               ">= grow_below_rad (" + format_number(grow_below_rad) + ")",
+                               "got " + format_number(shrink_above_rad)));
   }
 }
 
@@ -86,9 +88,9 @@ int ScheduledHorizon::update(double tracking_error_rad) noexcept {
   const double rate = have_previous_ ? (e - previous_error_rad_) / s_.sample_time_s : 0.0;
   previous_error_rad_ = e;
   have_previous_ = true;
-  const double s = std::min(1.0, (e + s_.rate_weight_s * std::max(0.0, rate)) / s_.full_error_rad);
+  const double s = std::min<double>(1.0, (e + s_.rate_weight_s * std::max<double>(0.0, rate)) / s_.full_error_rad);
   const int target = static_cast<int>(
-      std::lround(s_.calm_horizon + (s_.transient_horizon - s_.calm_horizon) * std::max(0.0, s)));
+      std::lround(s_.calm_horizon + (s_.transient_horizon - s_.calm_horizon) * std::max<double>(0.0, s)));
   const int step = std::clamp(target - current_, -s_.max_step, s_.max_step);
   current_ = std::clamp(current_ + step, s_.minimum, s_.maximum);
   return current_;

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
@@ -16,8 +17,8 @@ std::size_t checked_size(int latency_samples) {
 
 void LatencyPredictor::validate_latency(int latency_samples) {
   if (latency_samples < 0 || latency_samples > kMaxLatencySamples) {
-    throw ParameterError("measurement_latency_samples", "0 .. " + std::to_string(kMaxLatencySamples),
-                         "got " + std::to_string(latency_samples));
+    AFMPC_RAISE(ParameterError("measurement_latency_samples", "0 .. " + std::to_string(kMaxLatencySamples),
+                               "got " + std::to_string(latency_samples)));
   }
 }
 

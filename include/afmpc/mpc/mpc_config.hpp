@@ -34,14 +34,14 @@ struct MpcConfig {
   /// L: the measurement a step receives is L samples old, y_k = x_{k-L}; the step predicts it
   /// forward to the present with the torques applied since (LatencyPredictor). 0: none (the paper).
   int measurement_latency_samples = 0;
-  MpcTiming timing;                  ///< physical-unit settings, resolved into the counts by resolve_timing()
-  double rate_limit_fraction = 0.5;  ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
+  MpcTiming timing;                ///< physical-unit settings, resolved into the counts by resolve_timing()
+  Real rate_limit_fraction = 0.5;  ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
   PredictionModel model = PredictionModel::fuzzy;
   FuzzyModelConfig fuzzy;  ///< used for the fuzzy model, and its discretisation for hover too
   HorizonConfig horizon;
   std::optional<ObserverConfig> observer;  ///< present: DO-AFMPC
   int max_qp_iterations = 0;               ///< 0: the solver's automatic cap
-  double fault_hold_s =
+  Real fault_hold_s =
       0.4;  ///< on a non-finite measurement: hold the last command this long [s], then ramp to 0
   void validate() const;  ///< throws ParameterError
 };
