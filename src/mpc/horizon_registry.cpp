@@ -189,13 +189,17 @@ std::unique_ptr<HorizonPolicy> make_horizon_policy(const HorizonConfig& config, 
   const std::string built = "rule '" + rule->name + "' built ";
   if (!policy)
     AFMPC_RAISE(ParameterError("rule", "a rule whose factory builds a policy", built + "no policy"));
-  const int lo = policy->minimum(), hi = policy->capacity(), now = policy->current();
+  require_policy_bounds(*policy, "rule", built + "one with ");
+  return policy;
+}
+
+void require_policy_bounds(const HorizonPolicy& policy, const char* field, const std::string& got_prefix) {
+  const int lo = policy.minimum(), hi = policy.capacity(), now = policy.current();
   if (!(1 <= lo && lo <= now && now <= hi && hi <= kLargestHorizon)) {
-    AFMPC_RAISE(ParameterError("rule", "a policy with 1 <= minimum() <= current() <= capacity() <= 10000",
-                               built + "one with minimum " + std::to_string(lo) + ", current " +
+    AFMPC_RAISE(ParameterError(field, "a policy with 1 <= minimum() <= current() <= capacity() <= 10000",
+                               got_prefix + "minimum " + std::to_string(lo) + ", current " +
                                    std::to_string(now) + ", capacity " + std::to_string(hi)));
   }
-  return policy;
 }
 
 std::optional<double> HorizonConfig::parameter(std::string_view key) const {

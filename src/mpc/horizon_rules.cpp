@@ -88,7 +88,8 @@ int ScheduledHorizon::update(double tracking_error_rad) noexcept {
   const double rate = have_previous_ ? (e - previous_error_rad_) / s_.sample_time_s : 0.0;
   previous_error_rad_ = e;
   have_previous_ = true;
-  const double s = std::min<double>(1.0, (e + s_.rate_weight_s * std::max<double>(0.0, rate)) / s_.full_error_rad);
+  const double s =
+      std::min<double>(1.0, (e + s_.rate_weight_s * std::max<double>(0.0, rate)) / s_.full_error_rad);
   const int target = static_cast<int>(
       std::lround(s_.calm_horizon + (s_.transient_horizon - s_.calm_horizon) * std::max<double>(0.0, s)));
   const int step = std::clamp(target - current_, -s_.max_step, s_.max_step);

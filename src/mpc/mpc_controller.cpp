@@ -39,12 +39,7 @@ std::unique_ptr<HorizonPolicy> named_policy(const MpcConfig& config, double ts) 
 /// A program's own policy, checked as make_horizon_policy() checks a registered rule's.
 std::unique_ptr<HorizonPolicy> checked_policy(std::unique_ptr<HorizonPolicy> policy) {  // not null
   policy->reset();
-  const int lo = policy->minimum(), hi = policy->capacity(), now = policy->current();
-  if (!(1 <= lo && lo <= now && now <= hi && hi <= kLargestHorizon)) {
-    AFMPC_RAISE(ParameterError("horizon", "a policy with 1 <= minimum() <= current() <= capacity() <= 10000",
-                               "got minimum " + std::to_string(lo) + ", current " + std::to_string(now) +
-                                   ", capacity " + std::to_string(hi)));
-  }
+  require_policy_bounds(*policy, "horizon", "got ");
   return policy;
 }
 

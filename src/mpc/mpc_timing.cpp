@@ -15,10 +15,12 @@ namespace {
 constexpr Real kRatioTolerance =
     AFMPC_SCALAR_TOLERANCE(1e-9, 1e-4);  // relative, as for duration_s / ts (closed_loop.hpp)
 
-void validate_duration(const char* field, const std::optional<Real>& value) {
-  if (value && !(std::isfinite(*value) && *value > 0.0)) {
-    AFMPC_RAISE(
-        ParameterError(std::string("timing.") + field, "> 0 and finite [s]", "got " + format_number(*value)));
+/// A given duration is finite and > 0 (>= 0 when zero is allowed, as for a latency).
+void validate_duration(const char* field, const std::optional<Real>& value, bool zero_allowed = false) {
+  if (value && !(std::isfinite(*value) && (*value > 0.0 || (zero_allowed && *value == 0.0)))) {
+    AFMPC_RAISE(ParameterError(std::string("timing.") + field,
+                               zero_allowed ? ">= 0 and finite [s]" : "> 0 and finite [s]",
+                               "got " + format_number(*value)));
   }
 }
 
@@ -58,10 +60,7 @@ void MpcTiming::validate() const {
   validate_duration("horizon_min_s", horizon_min_s);
   validate_duration("horizon_max_s", horizon_max_s);
   validate_duration("control_horizon_s", control_horizon_s);
-  if (measurement_latency_s && !(std::isfinite(*measurement_latency_s) && *measurement_latency_s >= 0.0)) {
-    AFMPC_RAISE(ParameterError("timing.measurement_latency_s", ">= 0 and finite [s]",
-                               "got " + format_number(*measurement_latency_s)));
-  }
+  validate_duration("measurement_latency_s", measurement_latency_s, true);
 }
 
 MpcConfig resolve_timing(const MpcConfig& config, Real sample_time_s) {

@@ -76,4 +76,9 @@ std::vector<std::string> horizon_parameter_keys();
 std::unique_ptr<HorizonPolicy> make_horizon_policy(const HorizonConfig& config,
                                                    const HorizonTiming& timing = {});
 
+/// The check make_horizon_policy() makes of what a factory built, for any policy: throws
+/// ParameterError(field, "a policy with 1 <= minimum() <= current() <= capacity() <= 10000",
+/// got_prefix + "minimum .., current .., capacity ..") unless those hold.
+void require_policy_bounds(const HorizonPolicy& policy, const char* field, const std::string& got_prefix);
+
 }  // namespace afmpc
