@@ -303,7 +303,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
   const FuzzyModel model =
       c.fuzzy ? FuzzyModel(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy)
               : FuzzyModel::hover(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy.discretisation);
-  Condenser condenser(CondenserConfig::from(problem.mpc));
+  Condenser condenser(CondenserConfig::from(resolve_weights(problem.mpc, input_bounds(problem.nominal))));
   Design design{&model, &condenser, &c.horizons, {}};
   for (const int np : c.horizons) {
     std::vector<FeedbackGain> row;

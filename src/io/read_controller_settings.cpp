@@ -67,6 +67,16 @@ void read_observer(const Field& f, ObserverConfig& o) {
   f.read_enum("form", o.form, kObserverFormNames);
 }
 
+/// `normalised_weights: {reference_scale_rad: [s1, s2, s3]}` (scales validated when the
+/// controller is built); a block without the key keeps the scale it inherits, 1 rad by default.
+void read_weight_normalisation(const Field& f, std::optional<WeightNormalisation>& n) {
+  if (!f.defined()) return;
+  f.expect_map({"reference_scale_rad"});
+  WeightNormalisation out = n.value_or(WeightNormalisation{});
+  if (const Field c = f.child("reference_scale_rad"); c.defined()) out.reference_scale_rad = read_vector3(c);
+  n = out;
+}
+
 void read_timing(const Field& f, MpcTiming& t) {
   if (!f.defined()) return;
   f.expect_map({"prediction_step_s", "prediction_horizon_s", "horizon_min_s", "horizon_max_s",
@@ -151,10 +161,12 @@ void read_px4(const Field& f, Px4CascadeConfig& px4) {
 void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
   f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "prediction_step_samples",
                 "measurement_latency_samples", "rate_limit_fraction", "model", "fuzzy", "horizon", "observer",
-                "max_qp_iterations", "fault_hold_s", "timing"});
+                "max_qp_iterations", "fault_hold_s", "timing", "actuator_time_constant_s",
+                "normalised_weights"});
   if (const Field c = f.child("output_weight"); c.defined()) m.output_weight = read_vector3(c);
   if (const Field c = f.child("input_weight"); c.defined()) m.input_weight = read_vector3(c);
   if (const Field c = f.child("move_weight"); c.defined()) m.move_weight = read_vector3(c);
+  read_weight_normalisation(f.child("normalised_weights"), m.normalised_weights);
   f.read_int("control_horizon", m.control_horizon, 1, kMaxControlHorizon);
   f.read_int("prediction_step_samples", m.prediction_step_samples, 1, kMaxPredictionStepSamples);
   f.read_int("measurement_latency_samples", m.measurement_latency_samples, 0, kMaxLatencySamples);
@@ -162,6 +174,7 @@ void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_l
   f.read_number("rate_limit_fraction", m.rate_limit_fraction);
   f.read_int("max_qp_iterations", m.max_qp_iterations, 0, 1000000);
   f.read_number("fault_hold_s", m.fault_hold_s);
+  f.read_number("actuator_time_constant_s", m.actuator_time_constant_s);
   f.read_enum("model", m.model, kPredictionModelNames);
   read_fuzzy(f.child("fuzzy"), m.fuzzy);
   const Field horizon = f.child("horizon");

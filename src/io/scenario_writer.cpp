@@ -121,6 +121,11 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   emit_vector3(out, "output_weight", m.output_weight);
   emit_vector3(out, "input_weight", m.input_weight);
   emit_vector3(out, "move_weight", m.move_weight);
+  if (m.normalised_weights) {
+    out << YAML::Key << "normalised_weights" << YAML::Value << YAML::BeginMap;
+    emit_vector3(out, "reference_scale_rad", m.normalised_weights->reference_scale_rad);
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "control_horizon" << YAML::Value << m.control_horizon;
   out << YAML::Key << "prediction_step_samples" << YAML::Value << m.prediction_step_samples;
   out << YAML::Key << "measurement_latency_samples" << YAML::Value << m.measurement_latency_samples;
@@ -130,6 +135,8 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::Key << "max_qp_iterations" << YAML::Value << m.max_qp_iterations;
   out << YAML::Key << "fault_hold_s";
   emit_number(out, m.fault_hold_s);
+  out << YAML::Key << "actuator_time_constant_s";
+  emit_number(out, m.actuator_time_constant_s);
   out << YAML::Key << "fuzzy" << YAML::Value << YAML::BeginMap;
   emit_list(out, "phi_points_rad", m.fuzzy.phi_points_rad);
   emit_list(out, "theta_points_rad", m.fuzzy.theta_points_rad);

@@ -93,25 +93,24 @@ Eigen::Matrix3<Real> Condenser::prediction_block(int j, int i) const noexcept {
                                   : Eigen::Matrix3<Real>(markov_sum_.middleRows<3>(3 * lag));
 }
 
-void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon) noexcept {
-  prediction_horizon_ = std::clamp(prediction_horizon, 1, config_.max_prediction_horizon);
-  control_horizon_ = std::min(config_.control_horizon, prediction_horizon_);
-  r_ = model.r;  // enters update() only
-  // Markov parameters and E depend on (A, B, Np) only: nothing to do when they are those of the
-  // last prepare() (e.g. the hover model at a fixed horizon). Exact comparison, so the problem
-  // is bit-for-bit the one a full prepare() would write.
-  const int np = prediction_horizon_;
-  if (np == prepared_horizon_ && std::equal(a_.data(), a_.data() + a_.size(), model.a.data()) &&
-      std::equal(b_.data(), b_.data() + b_.size(), model.b.data())) {
-    return;
-  }
-  a_ = model.a;
-  b_ = model.b;
-  prepared_horizon_ = np;
+namespace {
 
+bool same_lag(const std::optional<ActuatorLagTerms>& last, const ActuatorLagTerms* lag) {
+  if (!last || lag == nullptr) return !last && lag == nullptr;
+  return last->b_torque == lag->b_torque && last->pole == lag->pole;
+}
+
+}  // namespace
+
+void Condenser::write_markov_parameters(const DiscreteAffineModel& model,
+                                        const ActuatorLagTerms* lag) noexcept {
+  const int np = prediction_horizon_;
   // Markov parameters by recursion: T_0 = B, T_{l+1} = A T_l; M_l = C T_l picks the angle rows
-  // (y = [phi, theta, psi]), S_l = S_{l-1} + M_l; the Q-scaled copies for E and F.
-  InputMatrix t = model.b;
+  // (y = [phi, theta, psi]), S_l = S_{l-1} + M_l; the Q-scaled copies for E and F. With the lag,
+  // T_l is the x-rows of [[A, B_tau], [0, a]]^l [B - B_tau; 1 - a]: T_0 = B - B_tau,
+  // T_{l+1} = A T_l + B_tau diag(g_l), g_l = (1 - a) a^l (the tau-rows).
+  InputMatrix t = lag != nullptr ? InputMatrix(model.b - lag->b_torque) : model.b;
+  Input g = lag != nullptr ? Input(Input::Ones() - lag->pole) : Input::Zero();
   Eigen::Matrix3<Real> sum = Eigen::Matrix3<Real>::Zero();
   for (int l = 0; l < np; ++l) {
     Eigen::Matrix3<Real> m;
@@ -123,8 +122,40 @@ void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon
     markov_sum_.middleRows<3>(3 * l) = sum;
     q_markov_.middleRows<3>(3 * l) = q_diag_.asDiagonal() * m;
     q_markov_sum_.middleRows<3>(3 * l) = q_diag_.asDiagonal() * sum;
-    if (l + 1 < np) t = (model.a * t).eval();
+    if (l + 1 < np) {
+      if (lag != nullptr) {
+        t = (model.a * t + lag->b_torque * g.asDiagonal()).eval();
+        g = g.cwiseProduct(lag->pole);
+      } else {
+        t = (model.a * t).eval();
+      }
+    }
   }
+}
+
+void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon,
+                        const ActuatorLagTerms* lag) noexcept {
+  prediction_horizon_ = std::clamp(prediction_horizon, 1, config_.max_prediction_horizon);
+  control_horizon_ = std::min(config_.control_horizon, prediction_horizon_);
+  r_ = model.r;  // enters update() only
+  // Markov parameters and E depend on (A, B, the lag, Np) only: nothing to do when they are those of the
+  // last prepare() (e.g. the hover model at a fixed horizon). Exact comparison, so the problem
+  // is bit-for-bit the one a full prepare() would write.
+  const int np = prediction_horizon_;
+  if (np == prepared_horizon_ && std::equal(a_.data(), a_.data() + a_.size(), model.a.data()) &&
+      std::equal(b_.data(), b_.data() + b_.size(), model.b.data()) && same_lag(lag_, lag)) {
+    return;
+  }
+  a_ = model.a;
+  b_ = model.b;
+  if (lag != nullptr) {
+    lag_ = *lag;
+  } else {
+    lag_.reset();
+  }
+  prepared_horizon_ = np;
+
+  write_markov_parameters(model, lag);
 
   // E = 2 (H'QH + W + D'W_d D), block by block (a, b), a <= b, mirrored.
   // H(j, i) = M_{j-1-i} for i < Nu-1 and S_{j-Nu} for the held i = Nu-1, so with d = b - a:
@@ -178,11 +209,18 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   qp::Problem& p = problems_[nu - 1];
   previous_input_ = inputs.previous_input;
 
-  // Free response: x_j = A x_{j-1} + c with U = 0, c = R + offset; e = Y_free - Rref.
+  // Free response: x_j = A x_{j-1} + c with U = 0, c = R + offset (with the lag, + B_tau tau_{j-1},
+  // tau_j = a tau_{j-1}); e = Y_free - Rref.
   const State c = r_ + inputs.offset;
   State x = inputs.state;
+  Input tau = inputs.actuator_torque;
   for (int j = 1; j <= np; ++j) {
-    x = (a_ * x + c).eval();
+    if (lag_) {
+      x = (a_ * x + c + lag_->b_torque * tau).eval();
+      tau = tau.cwiseProduct(lag_->pole);
+    } else {
+      x = (a_ * x + c).eval();
+    }
     const Output y = output_of(x);
     const Output& r =
         reference.at(static_cast<std::size_t>(j) * static_cast<std::size_t>(inputs.step_samples));

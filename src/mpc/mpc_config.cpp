@@ -82,7 +82,16 @@ void MpcConfig::validate() const {
                                "got " + std::to_string(prediction_step_samples)));
   }
   LatencyPredictor::validate_latency(measurement_latency_samples);
+  validate_actuator_time_constant(actuator_time_constant_s);
+  if (actuator_time_constant_s > 0.0 && fuzzy.discretisation != Discretisation::zoh) {
+    AFMPC_RAISE(ParameterError("actuator_time_constant_s", "0 unless fuzzy.discretisation is zoh",
+                               "got " + format_number(actuator_time_constant_s) + " with euler"));
+  }
   timing.validate();
+  if (normalised_weights) {
+    AFMPC_TRY { normalised_weights->validate(); }
+    AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("normalised_weights")); }
+  }
   if (max_qp_iterations < 0) {
     AFMPC_RAISE(ParameterError("max_qp_iterations", ">= 0 (0: automatic)",
                                "got " + std::to_string(max_qp_iterations)));

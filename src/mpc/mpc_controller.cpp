@@ -14,13 +14,14 @@ FuzzyModel make_model(const QuadrotorParams& nominal, Real ts, const MpcConfig& 
                                                 : FuzzyModel(nominal, ts, config.fuzzy);
 }
 
-/// The sample-count configuration of `config` at ts (resolve_timing), validated.
+/// The sample-count configuration of `config` at ts (resolve_timing) in absolute weights
+/// (resolve_weights), validated.
 MpcConfig validated(const MpcConfig& config, const QuadrotorParams& nominal, Real ts) {
   config.validate();
   nominal.validate();
   if (!std::isfinite(ts) || ts <= 0.0)
     AFMPC_RAISE(ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts)));
-  return resolve_timing(config, ts);
+  return resolve_weights(resolve_timing(config, ts), input_bounds(nominal));
 }
 
 /// The model on the prediction step Tp = m ts, when it differs from the sample-rate model.
@@ -97,6 +98,11 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
       solver_(kInputDim * config_.control_horizon, kInputDim * config_.control_horizon,
               qp::Settings{.max_iterations = config_.max_qp_iterations}) {
   if (config_.observer) observer_.emplace(*config_.observer);
+  if (config_.actuator_time_constant_s > 0.0) {
+    lag_model_.emplace(nominal, prediction_model_ ? *prediction_model_ : model_,
+                       config_.actuator_time_constant_s);
+    lag_state_ = ActuatorLagState(config_.actuator_time_constant_s, sample_time_s);
+  }
   // K_d from the steady-state condition of paper §2 with the unconstrained MPC law of the hover
   // model (on the prediction step) as the stabilising feedback; G_z = B_z (matched), so this is
   // -I (docs/paper-notes.md).
@@ -112,6 +118,7 @@ void MpcController::reset() noexcept {
   horizon_->reset();
   if (observer_) observer_->reset();
   latency_.reset();
+  lag_state_.reset();
   solver_.reset_warm_start();
   previous_rate_reference_.setZero();
   last_command_.setZero();
@@ -153,9 +160,15 @@ Input MpcController::fallback_first_move(const Input& lower, const Input& upper)
 
 void MpcController::observe_applied(const Input& achieved_torque_nm) noexcept {
   if (!applied_unrecorded_ || !achieved_torque_nm.allFinite()) return;
+  // With a motor lag, the models without it are told the mean motor torque over the sample.
+  Input applied = achieved_torque_nm;
+  if (lag_model_) {
+    applied = lag_state_.mean_over_sample(achieved_torque_nm);
+    lag_state_.advance(achieved_torque_nm);
+  }
   // With a latency of L samples the observer follows the measurements' time: its transition
   // x_{k-L} -> x_{k+1-L} was driven by u_{k-L} (LatencyPredictor::record_applied).
-  const Input& at_measurement = latency_.record_applied(achieved_torque_nm);
+  const Input& at_measurement = latency_.record_applied(applied);
   if (observer_) observer_->record_applied_input(at_measurement);
   applied_unrecorded_ = false;
 }
@@ -167,6 +180,16 @@ Input MpcController::estimate_disturbance(const State& x, StepDiagnostics& d) no
   d.disturbance_estimate_valid = true;
   d.disturbance_estimate = *estimate;
   return *estimate;
+}
+
+const ActuatorLagTerms* MpcController::blend_lag(const State& present) noexcept {
+  if (!lag_model_) return nullptr;
+  const FuzzyModel& model = prediction_model_ ? *prediction_model_ : model_;
+  const std::span<Real> mu(lag_memberships_.data(), static_cast<std::size_t>(model.rule_count()));
+  // The premise was usable for the blend of the same model at `present`, so are its memberships.
+  model.memberships(present(state_index::kPhi), present(state_index::kTheta), mu);
+  lag_model_->blend(mu, blended_lag_);
+  return &blended_lag_;
 }
 
 Command MpcController::step(const State& x, const ReferencePreview& reference) noexcept {
@@ -219,7 +242,14 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   inputs.rate_limit = rate_limit_;
   inputs.step_samples = config_.prediction_step_samples;
   if (integrated) inputs.offset = predict_model.b * d_hat;  // G_z d̂ with G_z = B_z, over Tp
-  const qp::Problem& problem = condenser_.condense(predict_model, np, inputs, reference);
+  const ActuatorLagTerms* lag = blend_lag(present);
+  if (lag != nullptr) {
+    inputs.actuator_torque = observer_ && !integrated
+                                 ? Input(lag_state_.torque() - compensation_gain_ * d_hat)
+                                 : lag_state_.torque();
+  }
+  condenser_.prepare(predict_model, np, lag);
+  const qp::Problem& problem = condenser_.update(inputs, reference);
   if (qp_sink_ != nullptr) qp_sink_->on_qp(problem);
 
   // 5. Solve, warm-started while the size is unchanged; H is unchanged for the hover model at the same Np.
@@ -255,7 +285,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
 
   // 6. The observer and the latency history record the torque actually applied (observe_applied or
   // the next step).
-  applied_unrecorded_ = observer_.has_value() || late;
+  applied_unrecorded_ = observer_.has_value() || late || lag_model_.has_value();
   previous_rate_reference_ = integrated || !observer_ ? command.torque : first_move;
   last_command_ = command.torque;
   d.flags = flags;

@@ -13,6 +13,7 @@
 #include "afmpc/mpc/latency_predictor.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/mpc/mpc_timing.hpp"
+#include "hover_mpc.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace afmpc {
@@ -83,17 +84,8 @@ TEST(LatencyPredictor, RefusesLatenciesOutsideItsRange) {
 }
 
 MpcConfig hover_mpc(int latency, bool observer) {
-  MpcConfig c;
-  c.model = PredictionModel::hover;
-  c.horizon.rule = "fixed";
-  c.horizon.initial = 12;
-  c.prediction_step_samples = 5;  // Np Tp = 0.24 s
-  c.move_weight = Input::Ones();
+  MpcConfig c = test::hover_mpc_on_tp(observer);
   c.measurement_latency_samples = latency;
-  if (observer) {
-    c.observer = ObserverConfig{};
-    c.observer->lambda = Input::Constant(0.9);
-  }
   return c;
 }
 

@@ -2,9 +2,11 @@
 /// Condensing of the MPC problem of paper §3.1 into a dense QP (qp::Problem), for any Np and Nc.
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "afmpc/control/reference_preview.hpp"
+#include "afmpc/fuzzy/actuator_lag.hpp"
 #include "afmpc/fuzzy/discrete_affine_model.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
@@ -40,6 +42,9 @@ struct StepInputs {
   /// with reference.at(j m) = r(t_k + j Tp), and |U_i - U_{i-1}| <= m rate_limit for i >= 1
   /// (consecutive moves are Tp apart).
   int step_samples = 1;
+  /// tau_k, the torque the motors produce now [N m]: the start of the lag's state when the model
+  /// of prepare() has a motor lag (unused otherwise).
+  Input actuator_torque = Input::Zero();
 };
 
 /// The condensed MPC QP of paper §3.1.
@@ -74,8 +79,10 @@ class Condenser {
   explicit Condenser(const CondenserConfig& config);  ///< validates; allocates all workspace
 
   /// The part that depends on the model and Np only: Markov parameters and the Hessian E of the
-  /// problem for Nu = min(Nc, Np). Np is clamped to [1, max_prediction_horizon].
-  void prepare(const DiscreteAffineModel& model, int prediction_horizon) noexcept;
+  /// problem for Nu = min(Nc, Np). Np is clamped to [1, max_prediction_horizon]. `lag`: the model's
+  /// motor lag over its step (nullptr: none, the paper's model).
+  void prepare(const DiscreteAffineModel& model, int prediction_horizon,
+               const ActuatorLagTerms* lag = nullptr) noexcept;
 
   /// The part that depends on x_k, the reference and the limits: free response, gradient F and
   /// the bounds, for the model of the last prepare(). Precondition: prepare() was called and
@@ -112,6 +119,9 @@ class Condenser {
   void prediction_matrix(Eigen::MatrixX<Real>& out) const;
 
  private:
+  /// The Markov parameters M_l, S_l and their Q-scaled copies for l < Np (prepare()).
+  void write_markov_parameters(const DiscreteAffineModel& model, const ActuatorLagTerms* lag) noexcept;
+
   CondenserConfig config_;
   std::vector<qp::Problem> problems_;  // index Nu - 1
   // Markov parameters stacked by rows (3 Np x 3): block l is M_l = C A^l B, and the cumulative
@@ -126,6 +136,7 @@ class Condenser {
   Eigen::VectorX<Real> error_;                                                     // 3 Npmax: Y_free - Rref
   StateMatrix a_ = StateMatrix::Constant(std::numeric_limits<Real>::quiet_NaN());  // NaN: none yet
   InputMatrix b_ = InputMatrix::Constant(std::numeric_limits<Real>::quiet_NaN());
+  std::optional<ActuatorLagTerms> lag_;  // the motor lag of the last prepare()
   State r_ = State::Zero();
   Output q_diag_ = Output::Ones();
   Eigen::Matrix3<Real> w_ = Eigen::Matrix3<Real>::Zero();

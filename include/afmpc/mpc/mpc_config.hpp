@@ -6,6 +6,7 @@
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/horizon_config.hpp"
 #include "afmpc/mpc/mpc_timing.hpp"
+#include "afmpc/mpc/weight_normalisation.hpp"
 #include "afmpc/observer/observer_config.hpp"
 
 namespace afmpc {
@@ -22,18 +23,25 @@ inline constexpr int kMaxControlHorizon = 16;
 inline constexpr int kMaxPredictionStepSamples = 1000;
 
 /// The MPC family: MPC = hover + fixed; fuzzy MPC = fuzzy + fixed; AFMPC = fuzzy + adaptive;
-/// DO-AFMPC = AFMPC + observer. Weights are diagonals.
+/// DO-AFMPC = AFMPC + observer. Weights are diagonals, in absolute units unless
+/// normalised_weights is present.
 struct MpcConfig {
   Output output_weight = Output::Ones();      ///< Q = diag, on every predicted output (SCENARIOS: I3)
   Input input_weight = Input::Constant(0.1);  ///< W = diag, on absolute torques (paper's U'WU)
   Input move_weight = Input::Zero();          ///< optional weight on moves dU (0: off)
-  int control_horizon = 3;                    ///< Nc >= 1, in prediction steps
+  /// Present: the three weights above are dimensionless, scaled by the references' scale and the
+  /// torque bounds when the controller is built (resolve_weights()). Absent: the paper's units.
+  std::optional<WeightNormalisation> normalised_weights;
+  int control_horizon = 3;  ///< Nc >= 1, in prediction steps
   /// m: the prediction (and each decision move) steps Tp = m ts; the model is discretised exactly
   /// at Tp and the QP re-solved every ts (docs/flight-rates.md). 1: the paper's single rate.
   int prediction_step_samples = 1;
   /// L: the measurement a step receives is L samples old, y_k = x_{k-L}; the step predicts it
   /// forward to the present with the torques applied since (LatencyPredictor). 0: none (the paper).
   int measurement_latency_samples = 0;
+  /// T_a: the motors' torque lag tau' = (u - tau) / T_a in the prediction model [s]
+  /// (ActuatorLagModel; docs/flight-rates.md "Motor lag in the prediction"). 0: none (the paper).
+  Real actuator_time_constant_s = 0.0;
   MpcTiming timing;                ///< physical-unit settings, resolved into the counts by resolve_timing()
   Real rate_limit_fraction = 0.5;  ///< |u_k - u_{k-1}| <= fraction * upper bound, (0, 2]
   PredictionModel model = PredictionModel::fuzzy;

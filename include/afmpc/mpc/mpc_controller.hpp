@@ -1,11 +1,13 @@
 #pragma once
 /// The MPC family of paper §3 as one controller composed of small parts (docs/architecture.md):
 /// model source (hover or T-S fuzzy) + horizon policy + condenser + QP solver + optional observer.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "afmpc/control/controller.hpp"
+#include "afmpc/fuzzy/actuator_lag.hpp"
 #include "afmpc/fuzzy/fuzzy_model.hpp"
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/mpc/condenser.hpp"
@@ -39,6 +41,10 @@ class QpSink {
 ///     blocking; the first applies now and is re-solved at the next sample), and the observer
 ///     keeps the model at ts;
 ///  3. e(k) = ||y(x̂_k) - r(t_k)||; Np <- policy(e(k)) (the updated Np is used by this step's QP);
+///     With a motor lag T_a (MpcConfig::actuator_time_constant_s) the QP's model carries the motor
+///     torque tau as three more states (ActuatorLagModel, on Tp), started at the controller's own
+///     tau_k (ActuatorLagState: the torques applied so far through the lag, at ts; in `paper` mode
+///     less the present compensation K_d d̂, which the model takes to cancel d);
 ///  4. condensed QP (paper §3.1) from x̂_k: amplitude bounds on every move and rate limits
 ///     |U_0 - u_prev| <= l, |U_i - U_{i-1}| <= l, l = rate_limit_fraction * bound;
 ///       compensation `paper`:      limits on u_c, u_prev = previous u_c, then u = sat(u_c + K_d d̂);
@@ -48,7 +54,8 @@ class QpSink {
 ///     torque when the loop reports it through observe_applied() before the next step, else the
 ///     saturated command (recorded at the start of the next step; the same result as recording it
 ///     at once, since nothing reads them in between). With a latency the observer follows the
-///     measurements' time: it records u_{k-L}.
+///     measurements' time: it records u_{k-L}. With a motor lag they record the mean of the
+///     modelled motor torque over the sample (ActuatorLagState::mean_over_sample), and tau advances.
 /// With L = 0 step 2 is the identity and the steps are those of the paper (§2, §3).
 /// Faults (never thrown): a non-finite measurement or reference returns the last valid command
 /// for fault_hold_s, then ramps it to zero within the rate limits; internal state is untouched,
@@ -99,6 +106,9 @@ class MpcController final : public Controller {
   Input fallback_first_move(const Input& lower, const Input& upper) const noexcept;
   /// d̂_k from the observer with the sample model blended_ (zero without an observer or estimate).
   Input estimate_disturbance(const State& x, StepDiagnostics& d) noexcept;
+  /// The motor lag's terms of the QP's model at the premise of x̂_k (blended_lag_), or nullptr
+  /// without a lag.
+  const ActuatorLagTerms* blend_lag(const State& present) noexcept;
 
   MpcConfig config_;
   std::string name_;
@@ -108,7 +118,9 @@ class MpcController final : public Controller {
   FuzzyModel model_;                            // on the sample step ts
   std::optional<FuzzyModel> prediction_model_;  // on Tp = m ts when m > 1
   std::unique_ptr<HorizonPolicy> horizon_;
-  LatencyPredictor latency_;  // L = 0: the identity
+  LatencyPredictor latency_;                   // L = 0: the identity
+  std::optional<ActuatorLagModel> lag_model_;  // T_a > 0: the motor lag of the QP's model (on Tp)
+  ActuatorLagState lag_state_;                 // tau_k, at ts
   Condenser condenser_;
   qp::Solver solver_;
   std::optional<DisturbanceObserver> observer_;
@@ -116,8 +128,10 @@ class MpcController final : public Controller {
   QpSink* qp_sink_ = nullptr;
 
   // Per-run state.
-  DiscreteAffineModel blended_;                    // at ts
-  DiscreteAffineModel blended_prediction_;         // at Tp (m > 1)
+  DiscreteAffineModel blended_;             // at ts
+  DiscreteAffineModel blended_prediction_;  // at Tp (m > 1)
+  ActuatorLagTerms blended_lag_;            // at Tp, with lag_model_
+  std::array<Real, kMaxFuzzyRules> lag_memberships_{};
   Input previous_rate_reference_ = Input::Zero();  // u_prev of the rate limit (u_c or total by mode)
   Input last_command_ = Input::Zero();             // last total command returned
   bool applied_unrecorded_ = false;                // the observer has not yet recorded last_command_'s torque
