@@ -18,6 +18,15 @@ option(AFMPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(AFMPC_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 option(AFMPC_PYTHON "Build the afmpc Python module (pybind11; docs/python.md)" OFF)
 option(AFMPC_QP_PORTABLE "QP solver: plain C++ two-lane helpers instead of GCC vector extensions (same results, bit for bit)" OFF)
+# The QP's compile-time kernels (src/qp/block_kernel.cpp: n = 9, and n = m = 3) beside the
+# run-time one: faster on the host; the firmware has the run-time kernel alone (flash).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(afmpc_fixed_kernels_default OFF)
+else()
+  set(afmpc_fixed_kernels_default ON)
+endif()
+option(AFMPC_QP_FIXED_SIZE_KERNELS "QP solver: compile-time kernels for the default MPC sizes (OFF: the run-time kernel alone, less code)"
+       ${afmpc_fixed_kernels_default})
 # The core alone (docs/embedded.md): afmpc::core and the tests that apply to it, Eigen the only
 # dependency; the float host build and the firmware are such builds.
 option(AFMPC_CORE_ONLY "Build only the core (afmpc::core) and the tests that apply to it (Eigen only)" OFF)
@@ -99,6 +108,7 @@ endif()
 if(AFMPC_QP_PORTABLE OR AFMPC_SCALAR STREQUAL "float")
   target_compile_definitions(afmpc_core PRIVATE AFMPC_QP_PORTABLE)  # src/qp/lanes.hpp
 endif()
+target_compile_definitions(afmpc_core PRIVATE AFMPC_QP_FIXED_SIZE_KERNELS=$<BOOL:${AFMPC_QP_FIXED_SIZE_KERNELS}>)
 if(AFMPC_CORE_NO_EXCEPTIONS)
   target_compile_options(afmpc_core PRIVATE -fno-exceptions -fno-rtti)
 endif()

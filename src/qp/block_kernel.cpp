@@ -1,6 +1,7 @@
 // The kernel of one block solve: the parts of dual_iteration.hpp composed on the workspace of
 // one size. It is a template on the compile-time numbers of variables N and rows M (0: run-time),
-// so the default MPC size gets fully unrolled loops behind the same interface.
+// so the default MPC size gets fully unrolled loops behind the same interface. A build with
+// AFMPC_QP_FIXED_SIZE_KERNELS=0 (the firmware's, for flash) has the run-time kernel alone.
 #include "block_kernel.hpp"
 
 #include "active_set.hpp"
@@ -79,6 +80,7 @@ Status solve_block(KernelTask& task, KernelContext& ctx) noexcept {
   return dual.iterate();
 }
 
+#if AFMPC_QP_FIXED_SIZE_KERNELS
 bool has_fixed_size_kernel(int n, int m) noexcept { return n == 9 || (n == 3 && m == 3); }
 
 Status run_block_kernel(KernelTask& task, KernelContext& ctx) noexcept {
@@ -86,5 +88,14 @@ Status run_block_kernel(KernelTask& task, KernelContext& ctx) noexcept {
   if (task.qp.n == 3 && task.qp.m == 3) return solve_block<3, 3>(task, ctx);
   return solve_block<0, 0>(task, ctx);
 }
+#else
+// The run-time kernel alone (AFMPC_QP_FIXED_SIZE_KERNELS=OFF, the firmware): one copy of the
+// solver's code instead of four.
+bool has_fixed_size_kernel(int, int) noexcept { return false; }
+
+Status run_block_kernel(KernelTask& task, KernelContext& ctx) noexcept {
+  return solve_block<0, 0>(task, ctx);
+}
+#endif
 
 }  // namespace afmpc::qp::detail

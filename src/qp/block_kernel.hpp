@@ -7,7 +7,8 @@
 namespace afmpc::qp::detail {
 
 // Whether (n, m) has a compile-time kernel: the default MPC (Nc = 3: n = 9 with 9 rate rows, or
-// any m) and one axis of the hover-model MPC (a block of the split default QP: n = m = 3).
+// any m) and one axis of the hover-model MPC (a block of the split default QP: n = m = 3); none
+// in a build without them (AFMPC_QP_FIXED_SIZE_KERNELS=0).
 bool has_fixed_size_kernel(int n, int m) noexcept;
 
 // Solves task.qp into ctx.result (at the task's indices of the whole problem), factorising H into
