@@ -173,6 +173,10 @@ elseif(NOT AFMPC_CORE_ONLY)
   # Records the closed-loop runs the core-only builds replay (tests/data/embedded/README.md).
   add_executable(afmpc_record_trajectory firmware/tools/record_trajectory.cpp)
   target_link_libraries(afmpc_record_trajectory PRIVATE afmpc afmpc_warnings)
+  # Writes the firmware's design data, computed on the host (docs/embedded.md "Design data").
+  add_executable(afmpc_firmware_design firmware/tools/design_tables.cpp)
+  target_include_directories(afmpc_firmware_design PRIVATE firmware tests/data/embedded)
+  target_link_libraries(afmpc_firmware_design PRIVATE afmpc_core afmpc_warnings)
 endif()
 
 if(AFMPC_BUILD_TESTS)

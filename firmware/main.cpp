@@ -4,6 +4,7 @@
 // states and references in, commands out), compares the commands within the float tolerance and
 // exits 0 only when both match. Every step() runs between afmpc_count_begin() and
 // afmpc_count_end(), whose entries scripts/count-instructions.py finds in QEMU's execution log.
+#include "design.hpp"
 #include "firmware.hpp"
 #include "recordings.hpp"
 #include "semihosting.hpp"
@@ -51,8 +52,9 @@ extern "C" int afmpc_firmware_main() {
   const afmpc::embedded::Recording px4_run = afmpc::embedded::recorded::px4_cascade();
 
   const std::size_t before = afmpc::firmware::heap_live_bytes();
-  auto* do_afmpc = new afmpc::MpcController(params, static_cast<afmpc::Real>(do_afmpc_run.sample_time_s),
-                                            afmpc::embedded::do_afmpc_config(), "do-afmpc");
+  // From the design data computed on the host (firmware/design.hpp).
+  auto* do_afmpc = new afmpc::MpcController(afmpc::firmware::do_afmpc_design(),
+                                            afmpc::firmware::do_afmpc_policy(), "do-afmpc");
   const std::size_t do_afmpc_heap = afmpc::firmware::heap_live_bytes() - before;
   auto* px4 = new afmpc::Px4CascadeController(afmpc::Px4CascadeConfig{}, params,
                                               static_cast<afmpc::Real>(px4_run.sample_time_s));

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "afmpc/model/dynamics.hpp"
+#include "afmpc/model/error_policy.hpp"
+#include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
 
@@ -34,6 +37,27 @@ FuzzyModel FuzzyModel::hover(const QuadrotorParams& nominal, Real ts_s, Discreti
   config.theta_points_rad = {0.0};
   config.discretisation = method;
   return FuzzyModel(nominal, ts_s, config);
+}
+
+FuzzyModel FuzzyModel::from_rules(std::vector<OperatingPoint> points, std::vector<DiscreteAffineModel> models,
+                                  Real ts_s, Real sigma_rad, Discretisation method) {
+  const std::size_t rules = models.size();
+  if (rules < 1 || rules > static_cast<std::size_t>(kMaxFuzzyRules) || points.size() != rules) {
+    AFMPC_RAISE(ParameterError(
+        "rules", "1 .. " + std::to_string(kMaxFuzzyRules) + " models, one per point",
+        "got " + std::to_string(rules) + " models and " + std::to_string(points.size()) + " points"));
+  }
+  if (!std::isfinite(sigma_rad) || sigma_rad <= 0.0)
+    AFMPC_RAISE(ParameterError("sigma_rad", "> 0 and finite", "got " + format_number(sigma_rad)));
+  if (!std::isfinite(ts_s) || ts_s <= 0.0)
+    AFMPC_RAISE(ParameterError("ts", "> 0 and finite [s]", "got " + format_number(ts_s)));
+  FuzzyModel out;
+  out.points_ = std::move(points);
+  out.models_ = std::move(models);
+  out.ts_s_ = ts_s;
+  out.sigma_rad_ = sigma_rad;
+  out.method_ = method;
+  return out;
 }
 
 bool FuzzyModel::memberships(Real phi_rad, Real theta_rad, std::span<Real> out) const noexcept {

@@ -48,8 +48,12 @@ void CondenserConfig::validate() const {
 }
 
 CondenserConfig CondenserConfig::from(const MpcConfig& config) {
+  return from(config, config.horizon.capacity());
+}
+
+CondenserConfig CondenserConfig::from(const MpcConfig& config, int max_prediction_horizon) {
   CondenserConfig out;
-  out.max_prediction_horizon = config.horizon.capacity();
+  out.max_prediction_horizon = max_prediction_horizon;
   out.control_horizon = config.control_horizon;
   out.output_weight = config.output_weight;
   out.input_weight = config.input_weight;

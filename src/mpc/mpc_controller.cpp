@@ -3,51 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "afmpc/model/error_policy.hpp"
-#include "afmpc/mpc/unconstrained_feedback.hpp"
-
 namespace afmpc {
 namespace {
 
-FuzzyModel make_model(const QuadrotorParams& nominal, Real ts, const MpcConfig& config) {
-  return config.model == PredictionModel::hover ? FuzzyModel::hover(nominal, ts, config.fuzzy.discretisation)
-                                                : FuzzyModel(nominal, ts, config.fuzzy);
-}
-
-/// The sample-count configuration of `config` at ts (resolve_timing), validated.
-MpcConfig validated(const MpcConfig& config, const QuadrotorParams& nominal, Real ts) {
-  config.validate();
-  nominal.validate();
-  if (!std::isfinite(ts) || ts <= 0.0)
-    AFMPC_RAISE(ParameterError("sample_time_s", "> 0 and finite", "got " + format_number(ts)));
-  return resolve_timing(config, ts);
-}
-
-/// The model on the prediction step Tp = m ts, when it differs from the sample-rate model.
-std::optional<FuzzyModel> make_prediction_model(const QuadrotorParams& nominal, Real ts,
-                                                const MpcConfig& config) {
-  if (config.prediction_step_samples == 1) return std::nullopt;
-  return make_model(nominal, ts * config.prediction_step_samples, config);
-}
-
-/// The policy `config.horizon` names, on the controller's time base.
-std::unique_ptr<HorizonPolicy> named_policy(const MpcConfig& config, double ts) {
-  AFMPC_TRY { return make_horizon_policy(config.horizon, HorizonTiming{ts, config.prediction_step_samples}); }
-  AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("horizon")); }
-}
-
-/// A program's own policy, checked as make_horizon_policy() checks a registered rule's.
-std::unique_ptr<HorizonPolicy> checked_policy(std::unique_ptr<HorizonPolicy> policy) {  // not null
-  policy->reset();
-  require_policy_bounds(*policy, "horizon", "got ");
-  return policy;
-}
-
 /// The condenser of `config`, sized for the policy's largest Np.
 CondenserConfig condenser_config(const MpcConfig& config, const HorizonPolicy& policy) {
-  CondenserConfig out = CondenserConfig::from(config);
-  out.max_prediction_horizon = policy.capacity();
-  return out;
+  return CondenserConfig::from(config, policy.capacity());
 }
 
 SolveStatus to_solve_status(qp::Status status) {
@@ -84,27 +45,23 @@ MpcController::MpcController(const QuadrotorParams& nominal, Real sample_time_s,
 
 MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                              std::unique_ptr<HorizonPolicy> policy, std::string name)
-    : config_(validated(config, nominal, sample_time_s)),
+    : MpcController(design_mpc(nominal, sample_time_s, config, std::move(policy)), std::move(name)) {}
+
+MpcController::MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> policy, std::string name)
+    : config_(std::move(design.config)),
       name_(std::move(name)),
-      sample_time_s_(sample_time_s),
-      bounds_(input_bounds(nominal)),
+      sample_time_s_(design.sample_time_s),
+      bounds_(design.bounds),
       rate_limit_(config_.rate_limit_fraction * bounds_.upper),
-      model_(make_model(nominal, sample_time_s, config_)),
-      prediction_model_(make_prediction_model(nominal, sample_time_s, config_)),
-      horizon_(policy ? checked_policy(std::move(policy)) : named_policy(config_, sample_time_s)),
+      model_(std::move(design.model)),
+      prediction_model_(std::move(design.prediction_model)),
+      horizon_(checked_horizon_policy(std::move(policy))),
       latency_(config_.measurement_latency_samples),
       condenser_(condenser_config(config_, *horizon_)),
       solver_(kInputDim * config_.control_horizon, kInputDim * config_.control_horizon,
-              qp::Settings{.max_iterations = config_.max_qp_iterations}) {
+              qp::Settings{.max_iterations = config_.max_qp_iterations}),
+      compensation_gain_(design.compensation_gain) {
   if (config_.observer) observer_.emplace(*config_.observer);
-  // K_d from the steady-state condition of paper §2 with the unconstrained MPC law of the hover
-  // model (on the prediction step) as the stabilising feedback; G_z = B_z (matched), so this is
-  // -I (docs/paper-notes.md).
-  const Real tp = sample_time_s * config_.prediction_step_samples;
-  const FuzzyModel hover = FuzzyModel::hover(nominal, tp, config_.fuzzy.discretisation);
-  const DiscreteAffineModel& hover_model = hover.local_model(0);
-  const FeedbackGain feedback = unconstrained_feedback(condenser_, hover_model, horizon_->current());
-  compensation_gain_ = afmpc::compensation_gain(hover_model, hover_model.b, feedback);
   reset();
 }
 

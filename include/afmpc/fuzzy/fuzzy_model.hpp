@@ -42,6 +42,13 @@ class FuzzyModel {
   /// The single-rule hover model (phi = theta = 0) of plain MPC, through the same type.
   static FuzzyModel hover(const QuadrotorParams& nominal, Real ts_s, Discretisation method);
 
+  /// A model of local models computed elsewhere (the design data of a firmware, computed on the
+  /// host: docs/embedded.md "Design data"), rule i at points[i]; `method` is what they were
+  /// discretised with (reported only). Throws ParameterError: "rules" unless 1 .. kMaxFuzzyRules
+  /// models, one per point; "sigma_rad" and "ts" unless > 0 and finite.
+  static FuzzyModel from_rules(std::vector<OperatingPoint> points, std::vector<DiscreteAffineModel> models,
+                               Real ts_s, Real sigma_rad, Discretisation method);
+
   [[nodiscard]] int rule_count() const noexcept { return static_cast<int>(points_.size()); }
   [[nodiscard]] const OperatingPoint& operating_point(int rule) const { return points_.at(rule); }
   [[nodiscard]] const DiscreteAffineModel& local_model(int rule) const { return models_.at(rule); }
@@ -60,6 +67,8 @@ class FuzzyModel {
   bool blend(const State& x, DiscreteAffineModel& out, std::span<Real> memberships_out = {}) const noexcept;
 
  private:
+  FuzzyModel() = default;
+
   std::vector<OperatingPoint> points_;
   std::vector<DiscreteAffineModel> models_;
   Real ts_s_ = 0.0;

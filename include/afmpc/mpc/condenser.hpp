@@ -25,6 +25,8 @@ struct CondenserConfig {
   void validate() const;
   /// The condenser of an MPC configuration: its weights, Nc and Np capacity().
   static CondenserConfig from(const MpcConfig& config);
+  /// The same with the largest Np given (a policy's capacity(); from() builds config.horizon's).
+  static CondenserConfig from(const MpcConfig& config, int max_prediction_horizon);
 };
 
 /// What the QP of one step depends on besides the model: the measurement, the known additive

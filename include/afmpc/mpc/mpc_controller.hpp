@@ -12,6 +12,7 @@
 #include "afmpc/mpc/horizon_registry.hpp"
 #include "afmpc/mpc/latency_predictor.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/mpc/mpc_design.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/qp/solver.hpp"
 #include "afmpc/scalar.hpp"
@@ -71,6 +72,12 @@ class MpcController final : public Controller {
   /// config.horizon names (the constructor above).
   MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                 std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
+  /// From a design made elsewhere (design_mpc(), e.g. on the host for a firmware: docs/embedded.md
+  /// "Design data"), with `policy` (not null; checked as above): the same controller as the
+  /// constructors above with the design's settings. design.config is not validated again; this
+  /// constructor links neither the model's discretisation, the feedback design nor the horizon
+  /// registry. Throws ParameterError("horizon", ...) for the policy.
+  MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
@@ -99,6 +106,8 @@ class MpcController final : public Controller {
   Input fallback_first_move(const Input& lower, const Input& upper) const noexcept;
   /// d̂_k from the observer with the sample model blended_ (zero without an observer or estimate).
   Input estimate_disturbance(const State& x, StepDiagnostics& d) noexcept;
+  MpcController(DesignedMpc designed, std::string name)
+      : MpcController(std::move(designed.design), std::move(designed.policy), std::move(name)) {}
 
   MpcConfig config_;
   std::string name_;
