@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The controller core on a Cortex-M4F (docs/embedded.md): builds the firmware test program with
-# firmware/cortex-m4f.cmake (float core, no exceptions or RTTI, newlib-nano, no malloc), runs it
+# firmware/cortex-m4f.cmake (float core, no exceptions or RTTI, newlib-nano, no malloc; MinSizeRel
+# with the step's Eigen code -O2: firmware/CMakeLists.txt), runs it
 # under QEMU's mps2-an386 board (semihosting output and exit status), which replays the host
 # double build's recorded runs of DO-AFMPC and px4-cascade and fails on a command mismatch; then
 # runs it again with QEMU's execution log to count the instructions of every step exactly, and
@@ -21,7 +22,7 @@ for tool in arm-none-eabi-g++ arm-none-eabi-nm qemu-system-arm; do
 done
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$root/firmware/cortex-m4f.cmake" \
-  -DCMAKE_BUILD_TYPE=Release -DAFMPC_CORE_ONLY=ON -DAFMPC_SCALAR=float -DAFMPC_BUILD_TESTS=OFF \
+  -DCMAKE_BUILD_TYPE=MinSizeRel -DAFMPC_CORE_ONLY=ON -DAFMPC_SCALAR=float -DAFMPC_BUILD_TESTS=OFF \
   -DAFMPC_WERROR=ON >/dev/null
 cmake --build "$build"
 elf="$build/firmware/afmpc_firmware.elf"
