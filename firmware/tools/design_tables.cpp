@@ -31,6 +31,15 @@ void put_entries(std::ostream& out, const Matrix& m) {  // column-major, as Eige
   out << "}";
 }
 
+// One rule's initialiser: {phi, theta, A, B, R}.
+void put_rule(std::ostream& out, const afmpc::OperatingPoint& p, const afmpc::DiscreteAffineModel& m) {
+  out << "    {" << number(p.phi_rad) << ", " << number(p.theta_rad);
+  put_entries(out << ",\n     ", m.a);
+  put_entries(out << ",\n     ", m.b);
+  put_entries(out << ",\n     ", m.r);
+  out << "},\n";
+}
+
 // The table's settings are those firmware/design.hpp assumes (one rate, the registry's "adaptive"
 // rule, no timing to resolve): anything else is refused rather than written wrong.
 bool supported(const afmpc::MpcConfig& config) {
@@ -62,17 +71,8 @@ int main(int argc, char** argv) {
   out << "inline constexpr double kSampleTime_s = " << number(ts) << ";\n";
   out << "inline constexpr Real kSigma_rad = " << number(design.model.sigma_rad()) << ";\n";
   out << "inline constexpr RuleData kRules[] = {\n";
-  for (int i = 0; i < design.model.rule_count(); ++i) {
-    const OperatingPoint& p = design.model.operating_point(i);
-    const DiscreteAffineModel& m = design.model.local_model(i);
-    out << "    {" << number(p.phi_rad) << ", " << number(p.theta_rad) << ",\n     ";
-    put_entries(out, m.a);
-    out << ",\n     ";
-    put_entries(out, m.b);
-    out << ",\n     ";
-    put_entries(out, m.r);
-    out << "},\n";
-  }
+  for (int i = 0; i < design.model.rule_count(); ++i)
+    put_rule(out, design.model.operating_point(i), design.model.local_model(i));
   out << "};\n";
   out << "inline constexpr Real kCompensationGain[] = ";
   put_entries(out, design.compensation_gain);
