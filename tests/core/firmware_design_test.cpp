@@ -24,7 +24,7 @@ Real relative_difference(const Matrix& a, const Matrix& b) {
 
 // Double: the table's 17 digits read back exactly. Float: design_mpc() in float against the double
 // design rounded to float: a few units of float's roundoff (2^-24 = 6e-8) through the matrix
-// exponential of the discretisation; 1e-5 keeps a margin.
+// exponential of the discretisation (and the bounds' last bit); 1e-5 keeps a margin.
 constexpr Real kTableTolerance = scalar_tolerance(0.0, 1e-5);
 
 TEST(FirmwareDesign, TheCommittedTableIsTheDesignOfTheHostDesignCode) {
@@ -47,7 +47,7 @@ TEST(FirmwareDesign, TheCommittedTableIsTheDesignOfTheHostDesignCode) {
     EXPECT_LE(relative_difference(t.r, h.r), kTableTolerance) << "rule " << i;
   }
   EXPECT_LE(relative_difference(table.compensation_gain, host.design.compensation_gain), kTableTolerance);
-  EXPECT_EQ(table.bounds.upper, host.design.bounds.upper);
+  EXPECT_LE(relative_difference(table.bounds.upper, host.design.bounds.upper), kTableTolerance);
   EXPECT_FALSE(table.prediction_model.has_value());
   // and the directly built policy is the one config.horizon names
   EXPECT_EQ(firmware::do_afmpc_policy()->current(), host.policy->current());

@@ -106,7 +106,6 @@ class MpcController final : public Controller {
   Input fallback_first_move(const Input& lower, const Input& upper) const noexcept;
   /// d̂_k from the observer with the sample model blended_ (zero without an observer or estimate).
   Input estimate_disturbance(const State& x, StepDiagnostics& d) noexcept;
-  /// The constructors from the plant: design_mpc(), then the constructor from a design.
   MpcController(DesignedMpc designed, std::string name)
       : MpcController(std::move(designed.design), std::move(designed.policy), std::move(name)) {}
 
