@@ -14,6 +14,7 @@
 #include "afmpc/mpc/horizon_registry.hpp"
 #include "afmpc/mpc/latency_predictor.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/mpc/mpc_design.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/qp/solver.hpp"
 #include "afmpc/scalar.hpp"
@@ -78,6 +79,12 @@ class MpcController final : public Controller {
   /// config.horizon names (the constructor above).
   MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                 std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
+  /// From a design made elsewhere (design_mpc(), e.g. on the host for a firmware: docs/embedded.md
+  /// "Design data"), with `policy` (not null; checked as above): the same controller as the
+  /// constructors above with the design's settings. design.config is not validated again; this
+  /// constructor links neither the model's discretisation, the feedback design nor the horizon
+  /// registry. Throws ParameterError("horizon", ...) for the policy.
+  MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
@@ -109,6 +116,8 @@ class MpcController final : public Controller {
   /// The motor lag's terms of the QP's model at the premise of x̂_k (blended_lag_), or nullptr
   /// without a lag.
   const ActuatorLagTerms* blend_lag(const State& present) noexcept;
+  MpcController(DesignedMpc designed, std::string name)
+      : MpcController(std::move(designed.design), std::move(designed.policy), std::move(name)) {}
 
   MpcConfig config_;
   std::string name_;
