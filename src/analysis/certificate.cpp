@@ -16,6 +16,7 @@
 #include "afmpc/mpc/condenser.hpp"
 #include "afmpc/mpc/horizon_registry.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
+#include "afmpc/observer/observer_registry.hpp"
 
 namespace afmpc {
 namespace {
@@ -205,6 +206,17 @@ void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool 
                      format_near_one(loop.blend.max_spectral_radius), fmt_g(loop.blend.max_gain_mismatch))});
 }
 
+/// A law the observer analysis does not describe (ObserverLawDefinition::certifiable): the
+/// bounds above are the paper observer's, so the certificate says the law is not covered.
+void add_observer_law_claim(StabilityCertificate& c, const std::string& law) {
+  const std::shared_ptr<const ObserverLawDefinition> definition = find_observer_law(law);
+  if (definition && definition->certifiable) return;
+  c.claims.push_back({"the observer law is one the certificate analyses", false,
+                      "law '" + law +
+                          "': the observer claims and bounds are those of the paper's law "
+                          "(e_{k+1} = (I - K B) e_k); this law is not analysed"});
+}
+
 }  // namespace
 
 void CertificateOptions::validate() const {
@@ -351,6 +363,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         evaluate_loop("true plant", design, true_parts, options, c.has_observer, rho_true, c.fuzzy);
     add_loop_claims(c, c.true_plant, c.has_observer);
   }
+  if (c.has_observer) add_observer_law_claim(c, problem.mpc.observer->law);
   if ((problem.mpc.move_weight.array() > 0.0).any())
     c.claims.push_back({"the first move is a static state feedback", false,
                         "move_weight > 0: the law depends on u_prev, so A + B K does not describe the loop"});

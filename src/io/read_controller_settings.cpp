@@ -7,6 +7,7 @@
 
 #include "afmpc/mpc/horizon_registry.hpp"
 #include "afmpc/mpc/latency_predictor.hpp"
+#include "afmpc/observer/observer_registry.hpp"
 #include "setting_names.hpp"
 #include "value_readers.hpp"
 
@@ -58,9 +59,21 @@ void read_horizon(const Field& f, HorizonConfig& h, bool rule_allowed) {
   }
 }
 
+/// The keys of an `mpc.observer` block: the shared ones and every registered law's own.
+std::vector<std::string> observer_keys() {
+  std::vector<std::string> keys = {"law", "lambda", "time_constant_s", "compensation", "form"};
+  for (std::string& key : observer_parameter_keys()) keys.push_back(std::move(key));
+  return keys;
+}
+
 void read_observer(const Field& f, ObserverConfig& o) {
   if (!f.defined()) return;
-  f.expect_map({"lambda", "time_constant_s", "compensation", "form"});
+  f.expect_map(observer_keys());
+  if (const Field c = f.child("law"); c.defined()) o.law = c.as_choice(observer_law_names());
+  // A law's own settings: read here, their ranges checked against the law (validate_observer_law).
+  for (const std::string& key : observer_parameter_keys()) {
+    if (const Field c = f.child(key); c.defined()) o.set_parameter(key, c.as_number());
+  }
   if (const Field c = f.child("lambda"); c.defined()) o.lambda = read_vector3(c);
   read_optional_number(f, "time_constant_s", o.time_constant_s);
   f.read_enum("compensation", o.compensation, kCompensationNames);

@@ -116,6 +116,14 @@ void emit_timing(YAML::Emitter& out, const MpcTiming& t) {
   out << YAML::EndMap;
 }
 
+/// The own settings of a registered extension (a horizon rule, an observer law), as given.
+void emit_named_values(YAML::Emitter& out, const std::vector<NamedValue>& values) {
+  for (const NamedValue& v : values) {
+    out << YAML::Key << v.key;
+    emit_number(out, v.value);
+  }
+}
+
 void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   out << YAML::Key << "mpc" << YAML::Value << YAML::BeginMap;
   emit_vector3(out, "output_weight", m.output_weight);
@@ -147,14 +155,14 @@ void emit_mpc(YAML::Emitter& out, const MpcConfig& m) {
   emit_number(out, m.horizon.threshold_rad);
   out << YAML::Key << "alpha" << YAML::Value << m.horizon.alpha;
   out << YAML::Key << "allocation_cap" << YAML::Value << m.horizon.allocation_cap;
-  for (const HorizonParameter& p : m.horizon.parameters) {  // the rule's own settings that were given
-    out << YAML::Key << p.key;
-    emit_number(out, p.value);
-  }
+  emit_named_values(out, m.horizon.parameters);  // the rule's own settings that were given
   out << YAML::EndMap;
   emit_timing(out, m.timing);
   if (m.observer) {
     out << YAML::Key << "observer" << YAML::Value << YAML::BeginMap;
+    // The law only when it is not the default, so the output of a paper-law scenario is unchanged.
+    if (m.observer->law != ObserverConfig{}.law) out << YAML::Key << "law" << YAML::Value << m.observer->law;
+    emit_named_values(out, m.observer->parameters);  // the law's own settings that were given
     emit_vector3(out, "lambda", m.observer->lambda);
     if (m.observer->time_constant_s) {
       out << YAML::Key << "time_constant_s";

@@ -5,6 +5,7 @@
 
 #include "afmpc/model/error_policy.hpp"
 #include "afmpc/mpc/unconstrained_feedback.hpp"
+#include "afmpc/observer/observer_registry.hpp"
 
 namespace afmpc {
 namespace {
@@ -41,6 +42,14 @@ std::unique_ptr<HorizonPolicy> checked_policy(std::unique_ptr<HorizonPolicy> pol
   policy->reset();
   require_policy_bounds(*policy, "horizon", "got ");
   return policy;
+}
+
+/// The law `config.observer` names at ts (null without an observer), else a program's own.
+std::unique_ptr<ObserverLaw> chosen_observer(const MpcConfig& config, double ts,
+                                             std::unique_ptr<ObserverLaw> own) {
+  if (own || !config.observer) return own;
+  AFMPC_TRY { return make_observer_law(*config.observer, ts); }
+  AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("observer")); }
 }
 
 /// The condenser of `config`, sized for the policy's largest Np.
@@ -84,6 +93,11 @@ MpcController::MpcController(const QuadrotorParams& nominal, Real sample_time_s,
 
 MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                              std::unique_ptr<HorizonPolicy> policy, std::string name)
+    : MpcController(nominal, sample_time_s, config, std::move(policy), nullptr, std::move(name)) {}
+
+MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                             std::unique_ptr<HorizonPolicy> policy, std::unique_ptr<ObserverLaw> observer,
+                             std::string name)
     : config_(validated(config, nominal, sample_time_s)),
       name_(std::move(name)),
       sample_time_s_(sample_time_s),
@@ -96,7 +110,8 @@ MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_
       condenser_(condenser_config(config_, *horizon_)),
       solver_(kInputDim * config_.control_horizon, kInputDim * config_.control_horizon,
               qp::Settings{.max_iterations = config_.max_qp_iterations}) {
-  if (config_.observer) observer_.emplace(*config_.observer);
+  observer_ = chosen_observer(config_, sample_time_s, std::move(observer));
+  if (config_.observer) compensation_ = config_.observer->compensation;
   // K_d from the steady-state condition of paper §2 with the unconstrained MPC law of the hover
   // model (on the prediction step) as the stabilising feedback; G_z = B_z (matched), so this is
   // -I (docs/paper-notes.md).
@@ -208,7 +223,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   const int np = horizon_->update(d.tracking_error);
   if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
 
-  const bool integrated = observer_ && config_.observer->compensation == Compensation::integrated;
+  const bool integrated = observer_ && compensation_ == Compensation::integrated;
 
   // 4. Condensed QP.
   StepInputs inputs;
@@ -255,7 +270,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
 
   // 6. The observer and the latency history record the torque actually applied (observe_applied or
   // the next step).
-  applied_unrecorded_ = observer_.has_value() || late;
+  applied_unrecorded_ = observer_ != nullptr || late;
   previous_rate_reference_ = integrated || !observer_ ? command.torque : first_move;
   last_command_ = command.torque;
   d.flags = flags;

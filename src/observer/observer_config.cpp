@@ -5,6 +5,7 @@
 
 #include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
+#include "afmpc/observer/observer_registry.hpp"
 
 namespace afmpc {
 
@@ -25,6 +26,15 @@ void ObserverConfig::validate() const {
   if (form != ObserverForm::literal && form != ObserverForm::increment) {
     AFMPC_RAISE(ParameterError("form", "literal or increment", "got an unknown enumerator"));
   }
+  validate_observer_law(*this);
+}
+
+std::optional<double> ObserverConfig::parameter(std::string_view key) const {
+  return find_named_value(parameters, key);
+}
+
+void ObserverConfig::set_parameter(std::string_view key, double value) {
+  set_named_value(parameters, key, value);
 }
 
 }  // namespace afmpc

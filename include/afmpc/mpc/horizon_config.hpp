@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "afmpc/model/named_parameters.hpp"
+
 namespace afmpc {
 
 /// The time base a horizon policy works on (docs/flight-rates.md): update() is called once per
@@ -20,10 +22,7 @@ struct HorizonTiming {
 
 /// A setting of a registered rule beyond the shared ones below, as the scenario's `mpc.horizon`
 /// block gives it (the rule's HorizonRuleDefinition::parameters declare the key, range and default).
-struct HorizonParameter {
-  std::string key;
-  double value = 0.0;
-};
+using HorizonParameter = NamedValue;
 
 struct HorizonConfig {
   /// The registered rule (horizon_rule_names(): built in fixed, adaptive, adaptive_unbounded and

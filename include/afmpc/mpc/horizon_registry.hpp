@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "afmpc/model/named_parameters.hpp"
 #include "afmpc/mpc/horizon_config.hpp"
 #include "afmpc/mpc/horizon_policy.hpp"
 
@@ -17,14 +18,7 @@ namespace afmpc {
 
 /// A setting a rule reads beyond the shared ones of HorizonConfig (initial, minimum, maximum,
 /// threshold_rad, alpha, allocation_cap): its key in `mpc.horizon`, default and allowed range.
-struct HorizonParameterSpec {
-  std::string key;             ///< e.g. "dead_band_rad"; letters, digits and '_'
-  double default_value = 0.0;  ///< used when the scenario does not give the key
-  double lowest = 0.0;         ///< allowed range [lowest, highest], both inclusive
-  double highest = 0.0;
-  bool integer = false;     ///< the value must be a whole number
-  std::string description;  ///< one line with the unit, for docs and messages
-};
+using HorizonParameterSpec = ParameterSpec;
 
 /// What a factory receives: the configuration (shared settings already in prediction steps, after
 /// resolve_timing), its own parameters with defaults filled in, and the time base.

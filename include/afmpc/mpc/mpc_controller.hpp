@@ -13,6 +13,7 @@
 #include "afmpc/mpc/latency_predictor.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
+#include "afmpc/observer/observer_law.hpp"
 #include "afmpc/qp/solver.hpp"
 #include "afmpc/scalar.hpp"
 
@@ -71,6 +72,14 @@ class MpcController final : public Controller {
   /// config.horizon names (the constructor above).
   MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                 std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
+  /// The same with a program's own observer law instead of the one config.observer names
+  /// (docs/extending.md "Observer laws"): it is stepped as step() describes, at the sample time,
+  /// with the compensation mode of config.observer (`paper` when config.observer is empty).
+  /// A null observer: the law config.observer names (none when it is empty); a null policy: the
+  /// rule config.horizon names.
+  MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                std::unique_ptr<HorizonPolicy> policy, std::unique_ptr<ObserverLaw> observer,
+                std::string name = "mpc");
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
@@ -91,6 +100,8 @@ class MpcController final : public Controller {
   [[nodiscard]] const MpcConfig& config() const noexcept { return config_; }
   /// The horizon policy in use (its current() is the Np of the latest step).
   [[nodiscard]] const HorizonPolicy& horizon_policy() const noexcept { return *horizon_; }
+  /// The observer law in use, or nullptr without one.
+  [[nodiscard]] const ObserverLaw* observer_law() const noexcept { return observer_.get(); }
   /// Every solved QP goes to `sink` (nullptr: none). The sink must outlive the controller's use.
   void set_qp_sink(QpSink* sink) noexcept { qp_sink_ = sink; }
 
@@ -111,7 +122,8 @@ class MpcController final : public Controller {
   LatencyPredictor latency_;  // L = 0: the identity
   Condenser condenser_;
   qp::Solver solver_;
-  std::optional<DisturbanceObserver> observer_;
+  std::unique_ptr<ObserverLaw> observer_;  // null: no observer
+  Compensation compensation_ = Compensation::paper;
   Eigen::Matrix3<Real> compensation_gain_ = -Eigen::Matrix3<Real>::Identity();
   QpSink* qp_sink_ = nullptr;
 

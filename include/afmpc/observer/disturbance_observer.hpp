@@ -6,6 +6,7 @@
 #include "afmpc/fuzzy/discrete_affine_model.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/observer/observer_config.hpp"
+#include "afmpc/observer/observer_law.hpp"
 
 namespace afmpc {
 
@@ -23,27 +24,27 @@ bool observer_gain(const Input& lambda, const InputMatrix& g, ObserverGain& k) n
 /// Before it there is no estimate: current() is empty (never a plausible zero).
 /// Error law with plant = model and constant Lambda: d̂_{k+1} = Lambda d̂_k + (I - Lambda) d_k
 /// (exact for ObserverForm::increment; for literal only while G_k stays constant).
-/// All calls are noexcept and allocation-free.
-class DisturbanceObserver {
+/// All calls are noexcept and allocation-free. The law "paper" of the observer registry.
+class DisturbanceObserver final : public ObserverLaw {
  public:
   explicit DisturbanceObserver(const ObserverConfig& config);  ///< validates (throws ParameterError)
 
   /// d̂_k from x_k and the model of step k. Returns nullopt and changes nothing when x or the
   /// model is not finite, or G = B is rank-deficient. If the previous estimate() was not followed
   /// by record_applied_input() (a skipped step), the observer re-initialises (d̂_k = 0).
-  std::optional<Input> estimate(const State& x, const DiscreteAffineModel& model) noexcept;
+  std::optional<Input> estimate(const State& x, const DiscreteAffineModel& model) noexcept override;
 
   /// u_k actually applied (saturated) [N m], after estimate() of the same step. Returns false and
   /// ignores u when there is no pending estimate or u is not finite (the next estimate()
   /// then re-initialises).
-  bool record_applied_input(const Input& u_applied) noexcept;
+  bool record_applied_input(const Input& u_applied) noexcept override;
 
   /// Back to "not initialised".
-  void reset() noexcept;
+  void reset() noexcept override;
 
   [[nodiscard]] bool initialised() const noexcept { return initialised_; }
   /// d̂ of the last estimate(), or nullopt before the first one.
-  [[nodiscard]] std::optional<Input> current() const noexcept {
+  [[nodiscard]] std::optional<Input> current() const noexcept override {
     return initialised_ ? std::optional<Input>(d_hat_) : std::nullopt;
   }
   /// The gain K of the last estimate() (NaN before the first).

@@ -1,7 +1,11 @@
 #pragma once
 /// Settings of the disturbance observer (paper §2).
 #include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
+#include "afmpc/model/named_parameters.hpp"
 #include "afmpc/model/types.hpp"
 
 namespace afmpc {
@@ -25,6 +29,10 @@ enum class ObserverForm {
 };
 
 struct ObserverConfig {
+  /// The registered law that computes d̂ (observer_law_names(): built in "paper", the
+  /// DisturbanceObserver below, and "low_pass"; docs/extending.md). The settings below are shared
+  /// by every law; `parameters` holds the law's own.
+  std::string law = "paper";
   Input lambda = Input::Constant(0.5);  ///< Lambda = diag(lambda), |lambda_i| < 1 (docs/experiments.md 0.5)
   Compensation compensation = Compensation::paper;
   ObserverForm form = ObserverForm::increment;
@@ -32,8 +40,16 @@ struct ObserverConfig {
   /// uses lambda = exp(-ts / tau) on every axis at its sample time ts (resolve_timing), so the
   /// observer's bandwidth 1 / tau is the same at any rate (paper §2's Lambda is per sample).
   std::optional<Real> time_constant_s;
+  /// The law's own settings (absent keys take the law's defaults).
+  std::vector<NamedValue> parameters;
+
+  /// The value of a law's own setting, when given.
+  [[nodiscard]] std::optional<double> parameter(std::string_view key) const;
+  /// Sets (or replaces) a law's own setting.
+  void set_parameter(std::string_view key, double value);
   /// Throws ParameterError: "lambda[i]" unless finite with |lambda_i| < 1; "time_constant_s"
-  /// unless > 0 and finite; unknown enumerators.
+  /// unless > 0 and finite; unknown enumerators; "law" for a name not registered (the message
+  /// lists the registered names); "<key>" for a setting outside its range or not the law's.
   void validate() const;
 };
 
