@@ -56,7 +56,9 @@ double declared_value(const std::vector<NamedValue>& given, const std::vector<Pa
                       std::string_view key, const char* reader);
 
 /// The definitions of one kind, in registration order, the built-in ones first. `kind` names
-/// them in messages, e.g. "horizon rule"; D also has a factory `make`.
+/// them in messages, e.g. "horizon rule"; D also has a factory `make`. An owner keeps its
+/// registry on the heap for the program's life (NamedRegistry<D>& r = *new NamedRegistry<D>(..)
+/// in a function-local static): one pointer of static RAM on the firmware instead of the object.
 template <class D>
 class NamedRegistry {
  public:
@@ -68,13 +70,12 @@ class NamedRegistry {
   /// Throws std::invalid_argument as check_declaration(), for a missing factory, or for a name
   /// already registered.
   void add(D definition) {
-    const std::string owner = kind_ + " '" + definition.name + "'";
+    const std::string owner = std::string(kind_) + " '" + definition.name + "'";
     check_declaration(definition.name, definition.parameters, owner, shared_keys_);
     if (!definition.make) AFMPC_RAISE(std::invalid_argument(owner + ": no factory"));
     const RegistryLock lock(mutex_);
     for (const auto& d : definitions_) {
-      if (d->name == definition.name)
-        AFMPC_RAISE(std::invalid_argument(kind_ + (" '" + definition.name + "' is already registered")));
+      if (d->name == definition.name) AFMPC_RAISE(std::invalid_argument(owner + " is already registered"));
     }
     definitions_.push_back(std::make_shared<const D>(std::move(definition)));
   }
@@ -108,7 +109,7 @@ class NamedRegistry {
   }
 
  private:
-  std::string kind_;
+  const char* kind_;  // static storage
   std::span<const char* const> shared_keys_;
   mutable RegistryMutex mutex_;
   std::vector<std::shared_ptr<const D>> definitions_;

@@ -41,9 +41,10 @@ std::vector<HorizonRuleDefinition> builtin_rules() {
 }
 
 detail::NamedRegistry<HorizonRuleDefinition>& registry() {
-  // Built on first use: no static-initialisation order to rely on.
-  static detail::NamedRegistry<HorizonRuleDefinition> instance("horizon rule", kSharedKeys, builtin_rules());
-  return instance;
+  // Built on first use (no static-initialisation order to rely on), never destroyed.
+  static detail::NamedRegistry<HorizonRuleDefinition>* const instance =
+      new detail::NamedRegistry<HorizonRuleDefinition>("horizon rule", kSharedKeys, builtin_rules());
+  return *instance;
 }
 
 }  // namespace

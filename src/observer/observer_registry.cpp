@@ -35,9 +35,10 @@ std::vector<ObserverLawDefinition> builtin_laws() {
 }
 
 detail::NamedRegistry<ObserverLawDefinition>& registry() {
-  // Built on first use: no static-initialisation order to rely on.
-  static detail::NamedRegistry<ObserverLawDefinition> instance("observer law", kSharedKeys, builtin_laws());
-  return instance;
+  // Built on first use (no static-initialisation order to rely on), never destroyed.
+  static detail::NamedRegistry<ObserverLawDefinition>* const instance =
+      new detail::NamedRegistry<ObserverLawDefinition>("observer law", kSharedKeys, builtin_laws());
+  return *instance;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "afmpc/analysis/certificate.hpp"
 #include "afmpc/fuzzy/fuzzy_model.hpp"
+#include "afmpc/io/scenario_file.hpp"
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/observer/low_pass_observer.hpp"
@@ -193,6 +194,26 @@ TEST(ObserverLawCertificate, ALawTheAnalysisDoesNotDescribeIsReportedNotCertifie
   EXPECT_EQ(c.name, "the observer law is one the certificate analyses");
   EXPECT_FALSE(c.holds);
   EXPECT_NE(c.detail.find("law 'low_pass'"), std::string::npos);
+}
+
+TEST(ObserverLawScenario, TheLawAndItsSettingReadBackFromTheResolvedScenarioAndThePaperLawIsNotWritten) {
+  const std::string text =
+      "name: x\nduration_s: 1\nreference: {all: 0}\ncontrollers:\n  - do-afmpc\n"
+      "  - {type: do-afmpc, label: lp, mpc: {observer: {law: low_pass, filter_time_constant_s: 0.3}}}\n";
+  const Scenario first = io::parse_scenario(text, "x.yaml");
+  const std::string resolved = io::scenario_to_yaml(first);
+  const Scenario again = io::parse_scenario(resolved, "resolved.yaml");
+  const ObserverConfig& paper = *again.controllers[0].mpc.observer;
+  const ObserverConfig& lp = *again.controllers[1].mpc.observer;
+  EXPECT_EQ(paper.law, "paper");
+  EXPECT_TRUE(paper.parameters.empty());
+  EXPECT_EQ(lp.law, "low_pass");
+  EXPECT_EQ(lp.parameter("filter_time_constant_s"), 0.3);
+  // Written once, for the one entry whose law is not the paper's.
+  const std::size_t at = resolved.find("law: low_pass");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(resolved.find("law:", at + 1), std::string::npos);
+  EXPECT_EQ(resolved.find("law: paper"), std::string::npos);
 }
 
 }  // namespace
