@@ -53,8 +53,9 @@ extern "C" int afmpc_firmware_main() {
 
   const std::size_t before = afmpc::firmware::heap_live_bytes();
   // From the design data computed on the host (firmware/design.hpp).
-  auto* do_afmpc = new afmpc::MpcController(afmpc::firmware::do_afmpc_design(),
-                                            afmpc::firmware::do_afmpc_policy(), "do-afmpc");
+  auto* do_afmpc =
+      new afmpc::MpcController(afmpc::firmware::do_afmpc_design(), afmpc::firmware::do_afmpc_policy(),
+                               afmpc::firmware::do_afmpc_observer(), "do-afmpc");
   const std::size_t do_afmpc_heap = afmpc::firmware::heap_live_bytes() - before;
   auto* px4 = new afmpc::Px4CascadeController(afmpc::Px4CascadeConfig{}, params,
                                               static_cast<afmpc::Real>(px4_run.sample_time_s));

@@ -45,9 +45,16 @@ MpcController::MpcController(const QuadrotorParams& nominal, Real sample_time_s,
 
 MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                              std::unique_ptr<HorizonPolicy> policy, std::string name)
-    : MpcController(design_mpc(nominal, sample_time_s, config, std::move(policy)), std::move(name)) {}
+    : MpcController(nominal, sample_time_s, config, std::move(policy), nullptr, std::move(name)) {}
 
-MpcController::MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> policy, std::string name)
+MpcController::MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                             std::unique_ptr<HorizonPolicy> policy, std::unique_ptr<ObserverLaw> observer,
+                             std::string name)
+    : MpcController(design_mpc(nominal, sample_time_s, config, std::move(policy), std::move(observer)),
+                    std::move(name)) {}
+
+MpcController::MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> policy,
+                             std::unique_ptr<ObserverLaw> observer, std::string name)
     : config_(std::move(design.config)),
       name_(std::move(name)),
       sample_time_s_(design.sample_time_s),
@@ -60,8 +67,9 @@ MpcController::MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> po
       condenser_(condenser_config(config_, *horizon_)),
       solver_(kInputDim * config_.control_horizon, kInputDim * config_.control_horizon,
               qp::Settings{.max_iterations = config_.max_qp_iterations}),
+      observer_(std::move(observer)),
       compensation_gain_(design.compensation_gain) {
-  if (config_.observer) observer_.emplace(*config_.observer);
+  if (config_.observer) compensation_ = config_.observer->compensation;
   if (design.lag_model) {
     lag_model_.emplace(std::move(*design.lag_model));
     lag_state_ = ActuatorLagState(config_.actuator_time_constant_s, sample_time_s_);
@@ -186,7 +194,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   const int np = horizon_->update(d.tracking_error);
   if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
 
-  const bool integrated = observer_ && config_.observer->compensation == Compensation::integrated;
+  const bool integrated = observer_ && compensation_ == Compensation::integrated;
 
   // 4. Condensed QP.
   StepInputs inputs;
@@ -240,7 +248,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
 
   // 6. The observer and the latency history record the torque actually applied (observe_applied or
   // the next step).
-  applied_unrecorded_ = observer_.has_value() || late || lag_model_.has_value();
+  applied_unrecorded_ = observer_ != nullptr || late || lag_model_.has_value();
   previous_rate_reference_ = integrated || !observer_ ? command.torque : first_move;
   last_command_ = command.torque;
   d.flags = flags;

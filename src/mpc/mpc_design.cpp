@@ -7,6 +7,7 @@
 #include "afmpc/mpc/horizon_registry.hpp"
 #include "afmpc/mpc/unconstrained_feedback.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
+#include "afmpc/observer/observer_registry.hpp"
 
 namespace afmpc {
 namespace {
@@ -59,6 +60,14 @@ Eigen::Matrix3<Real> design_compensation_gain(const QuadrotorParams& nominal, do
   return compensation_gain(hover_model, hover_model.b, feedback);
 }
 
+/// The law `config.observer` names at ts (null without an observer), else a program's own.
+std::unique_ptr<ObserverLaw> chosen_observer(const MpcConfig& config, double ts,
+                                             std::unique_ptr<ObserverLaw> own) {
+  if (own || !config.observer) return own;
+  AFMPC_TRY { return make_observer_law(*config.observer, ts); }
+  AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("observer")); }
+}
+
 }  // namespace
 
 std::unique_ptr<HorizonPolicy> checked_horizon_policy(std::unique_ptr<HorizonPolicy> policy) {
@@ -69,7 +78,7 @@ std::unique_ptr<HorizonPolicy> checked_horizon_policy(std::unique_ptr<HorizonPol
 }
 
 DesignedMpc design_mpc(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
-                       std::unique_ptr<HorizonPolicy> policy) {
+                       std::unique_ptr<HorizonPolicy> policy, std::unique_ptr<ObserverLaw> observer) {
   const auto ts = static_cast<Real>(sample_time_s);
   MpcConfig resolved = validated(config, nominal, ts);
   FuzzyModel model = make_model(nominal, ts, resolved);
@@ -78,6 +87,7 @@ DesignedMpc design_mpc(const QuadrotorParams& nominal, double sample_time_s, con
   const Eigen::Matrix3<Real> gain = design_compensation_gain(nominal, sample_time_s, resolved, *policy);
   std::optional<ActuatorLagModel> lag =
       make_lag_model(nominal, resolved, prediction_model ? *prediction_model : model);
+  observer = chosen_observer(resolved, sample_time_s, std::move(observer));
   return DesignedMpc{.design = MpcDesign{.config = std::move(resolved),
                                          .sample_time_s = ts,
                                          .bounds = input_bounds(nominal),
@@ -85,7 +95,8 @@ DesignedMpc design_mpc(const QuadrotorParams& nominal, double sample_time_s, con
                                          .prediction_model = std::move(prediction_model),
                                          .lag_model = std::move(lag),
                                          .compensation_gain = gain},
-                     .policy = std::move(policy)};
+                     .policy = std::move(policy),
+                     .observer = std::move(observer)};
 }
 
 }  // namespace afmpc

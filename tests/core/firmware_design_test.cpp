@@ -59,7 +59,8 @@ TEST(FirmwareDesign, TheControllerFromTheTableGivesTheCommandsOfTheOneFromThePla
   const Recording run = recorded::do_afmpc();
   MpcController from_plant(QuadrotorParams::paper(), static_cast<Real>(run.sample_time_s), do_afmpc_config(),
                            "do-afmpc");
-  MpcController from_table(firmware::do_afmpc_design(), firmware::do_afmpc_policy(), "do-afmpc");
+  MpcController from_table(firmware::do_afmpc_design(), firmware::do_afmpc_policy(),
+                           firmware::do_afmpc_observer(), "do-afmpc");
   EXPECT_EQ(from_table.preview_length(), from_plant.preview_length());
   EXPECT_EQ(from_table.compensation_gain(), from_plant.compensation_gain());
   // Both replay the host's recording within the scalar's tolerance ...
@@ -78,7 +79,7 @@ TEST(FirmwareDesign, TheControllerFromTheTableGivesTheCommandsOfTheOneFromThePla
 
 TEST(FirmwareDesign, ADesignWithoutAPolicyIsRefusedNamingTheHorizon) {
   try {
-    MpcController controller(firmware::do_afmpc_design(), nullptr);
+    MpcController controller(firmware::do_afmpc_design(), nullptr, nullptr);
     FAIL() << "constructed";
   } catch (const ParameterError& e) {
     EXPECT_EQ(std::string(e.what()), "horizon: got none (allowed: a policy)");

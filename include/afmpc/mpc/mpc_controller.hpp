@@ -16,6 +16,7 @@
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/mpc/mpc_design.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
+#include "afmpc/observer/observer_law.hpp"
 #include "afmpc/qp/solver.hpp"
 #include "afmpc/scalar.hpp"
 
@@ -79,12 +80,22 @@ class MpcController final : public Controller {
   /// config.horizon names (the constructor above).
   MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
                 std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
+  /// The same with a program's own observer law instead of the one config.observer names
+  /// (docs/extending.md "Observer laws"): it is stepped as step() describes, at the sample time,
+  /// with the compensation mode of config.observer (`paper` when config.observer is empty).
+  /// A null observer: the law config.observer names (none when it is empty); a null policy: the
+  /// rule config.horizon names.
+  MpcController(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
+                std::unique_ptr<HorizonPolicy> policy, std::unique_ptr<ObserverLaw> observer,
+                std::string name = "mpc");
   /// From a design made elsewhere (design_mpc(), e.g. on the host for a firmware: docs/embedded.md
-  /// "Design data"), with `policy` (not null; checked as above): the same controller as the
-  /// constructors above with the design's settings. design.config is not validated again; this
-  /// constructor links neither the model's discretisation, the feedback design nor the horizon
-  /// registry. Throws ParameterError("horizon", ...) for the policy.
-  MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> policy, std::string name = "mpc");
+  /// "Design data"), with `policy` (not null; checked as above) and the observer law (null: none;
+  /// a firmware passes the paper's DisturbanceObserver of design.config.observer): the same
+  /// controller as the constructors above with the design's settings. design.config is not
+  /// validated again; this constructor links neither the model's discretisation, the feedback
+  /// design nor the registries. Throws ParameterError("horizon", ...) for the policy.
+  MpcController(MpcDesign design, std::unique_ptr<HorizonPolicy> policy,
+                std::unique_ptr<ObserverLaw> observer, std::string name = "mpc");
 
   Command step(const State& x, const ReferencePreview& reference) noexcept override;
   void reset() noexcept override;
@@ -105,6 +116,8 @@ class MpcController final : public Controller {
   [[nodiscard]] const MpcConfig& config() const noexcept { return config_; }
   /// The horizon policy in use (its current() is the Np of the latest step).
   [[nodiscard]] const HorizonPolicy& horizon_policy() const noexcept { return *horizon_; }
+  /// The observer law in use, or nullptr without one.
+  [[nodiscard]] const ObserverLaw* observer_law() const noexcept { return observer_.get(); }
   /// Every solved QP goes to `sink` (nullptr: none). The sink must outlive the controller's use.
   void set_qp_sink(QpSink* sink) noexcept { qp_sink_ = sink; }
 
@@ -117,7 +130,8 @@ class MpcController final : public Controller {
   /// without a lag.
   const ActuatorLagTerms* blend_lag(const State& present) noexcept;
   MpcController(DesignedMpc designed, std::string name)
-      : MpcController(std::move(designed.design), std::move(designed.policy), std::move(name)) {}
+      : MpcController(std::move(designed.design), std::move(designed.policy), std::move(designed.observer),
+                      std::move(name)) {}
 
   MpcConfig config_;
   std::string name_;
@@ -132,7 +146,8 @@ class MpcController final : public Controller {
   ActuatorLagState lag_state_;                 // tau_k, at ts
   Condenser condenser_;
   qp::Solver solver_;
-  std::optional<DisturbanceObserver> observer_;
+  std::unique_ptr<ObserverLaw> observer_;  // null: no observer
+  Compensation compensation_ = Compensation::paper;
   Eigen::Matrix3<Real> compensation_gain_ = -Eigen::Matrix3<Real>::Identity();
   QpSink* qp_sink_ = nullptr;
 

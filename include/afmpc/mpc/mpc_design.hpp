@@ -13,6 +13,7 @@
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/mpc/horizon_policy.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/observer/observer_law.hpp"
 #include "afmpc/scalar.hpp"
 
 namespace afmpc {
@@ -32,18 +33,21 @@ struct MpcDesign {
   Eigen::Matrix3<Real> compensation_gain = -Eigen::Matrix3<Real>::Identity();
 };
 
-/// A design and the horizon policy it was made for.
+/// A design, the horizon policy it was made for and its observer law.
 struct DesignedMpc {
   MpcDesign design;
   std::unique_ptr<HorizonPolicy> policy;  ///< not null
+  std::unique_ptr<ObserverLaw> observer;  ///< null: no observer
 };
 
-/// What MpcController(nominal, ts, config, policy) computes at construction, in its order:
-/// config validated and resolved at ts (ParameterError as that constructor), the policy (null:
-/// the one config.horizon names; a program's own is checked as there), the models and K_d.
+/// What MpcController(nominal, ts, config, policy, observer) computes at construction, in its
+/// order: config validated and resolved at ts (ParameterError as that constructor), the policy
+/// (null: the one config.horizon names; a program's own is checked as there), the models, K_d and
+/// the observer law (null: the one config.observer names, none without config.observer).
 /// Design-time (allocates).
 DesignedMpc design_mpc(const QuadrotorParams& nominal, double sample_time_s, const MpcConfig& config,
-                       std::unique_ptr<HorizonPolicy> policy = nullptr);
+                       std::unique_ptr<HorizonPolicy> policy = nullptr,
+                       std::unique_ptr<ObserverLaw> observer = nullptr);
 
 /// A program's own policy, reset and checked as make_horizon_policy() checks a registered rule's:
 /// ParameterError("horizon", ...) for a null policy or one outside
