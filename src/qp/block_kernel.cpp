@@ -44,8 +44,7 @@ Status solve_block(KernelTask& task, KernelContext& ctx) noexcept {
   const Workspace w = storage.bind(ctx.heap);
   Constraints<N, M> cons(w.constraints, n, m, qp.a);
   ActiveSet<N, M> as(w.active_set, cons, st.dependency_tolerance);
-  const InverseFactors<N> factors{
-      .j0 = task.factors.j0, .linv = task.factors.linv, .bound_norm2 = task.factors.bound_norm2, .n = n};
+  const InverseFactors<N> factors{.j0 = task.factors.j0, .bound_norm2 = task.factors.bound_norm2, .n = n};
   BlockOutput<N, M> out{.res = ctx.result,
                         .warm = ctx.warm,
                         .gvar = task.variable,

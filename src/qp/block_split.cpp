@@ -64,7 +64,6 @@ void BlockSplit::size(int max_n, int max_m) {
   local_index_.assign(n + m_sz, 0);
   block_h_.assign(n * n, 0.0);
   block_j0_.assign(n * n, 0.0);
-  block_linv_.assign(n * n, 0.0);
   block_bound_norm2_.assign(n, 0.0);
   split_a_.assign(m_sz * n, 0.0);
   split_index_.assign(2 * m_sz + 2, 0);
@@ -93,18 +92,15 @@ void BlockSplit::assemble_factors(FactorStore& factors, int n) noexcept {
   // variables keep their relative order, and the other components' zeros add nothing to its
   // entries.
   std::fill_n(factors.j0.begin(), static_cast<std::ptrdiff_t>(n) * n, 0.0);
-  std::fill_n(factors.linv.begin(), static_cast<std::ptrdiff_t>(n) * n, 0.0);
   std::size_t factor_offset = 0;
   for (int b = 0; b < factors.blocks; ++b) {
     const auto [nb, mb, vars, rows] = extent(b);
     const Real* bj0 = block_j0_.data() + factor_offset;
-    const Real* blinv = block_linv_.data() + factor_offset;
     const Real* bnorm2 = block_bound_norm2_.data() + var_start_[static_cast<std::size_t>(b)];
     for (int k = 0; k < nb; ++k) {
       const std::ptrdiff_t column = static_cast<std::ptrdiff_t>(vars[k]) * n;
       for (int i = 0; i < nb; ++i) {
         factors.j0[static_cast<std::size_t>(column + vars[i])] = bj0[i + k * nb];
-        factors.linv[static_cast<std::size_t>(column + vars[i])] = blinv[i + k * nb];
       }
       factors.bound_norm2[static_cast<std::size_t>(vars[k])] = bnorm2[k];
     }
@@ -123,10 +119,9 @@ void BlockSplit::unconstrained_minimiser(const FactorStore& factors, const Real*
     const Real* j0 = block_j0_.data() + factor_offset;
     for (int k = 0; k < nb; ++k) fb[k] = f[vars[k]];
     if (nb == 3) {
-      InverseFactors<3>{.j0 = j0, .linv = nullptr, .bound_norm2 = nullptr, .n = 3}.minimiser(fb, scratch, xb);
+      InverseFactors<3>{.j0 = j0, .bound_norm2 = nullptr, .n = 3}.minimiser(fb, scratch, xb);
     } else {
-      InverseFactors<0>{.j0 = j0, .linv = nullptr, .bound_norm2 = nullptr, .n = nb}.minimiser(fb, scratch,
-                                                                                              xb);
+      InverseFactors<0>{.j0 = j0, .bound_norm2 = nullptr, .n = nb}.minimiser(fb, scratch, xb);
     }
     for (int k = 0; k < nb; ++k) x0[vars[k]] = xb[k];
     factor_offset += static_cast<std::size_t>(nb) * static_cast<std::size_t>(nb);
@@ -343,8 +338,7 @@ Status BlockSplit::solve(const Problem& problem, int blocks, int cap, KernelCont
     task.variable = e.variables;
     task.row = e.rows;
     task.total_n = n;
-    task.factors = FactorView{block_j0_.data() + factor_offset, block_linv_.data() + factor_offset,
-                              block_bound_norm2_.data() + var_start_[bs]};
+    task.factors = FactorView{block_j0_.data() + factor_offset, block_bound_norm2_.data() + var_start_[bs]};
     task.refactor = true;
     task.warm_constraint = block_warm_constraint_.data();
     task.warm_side = block_warm_side_.data();

@@ -23,10 +23,10 @@ namespace afmpc::qp::detail {
 // The factorisation the solver keeps for Hessian::unchanged: of the whole H (blocks == 1), or
 // of the blocks of the last split solve (blocks > 1, in BlockSplit).
 struct FactorStore {
-  std::vector<Scalar> j0, linv, bound_norm2;
+  std::vector<Scalar> j0, bound_norm2;
   int n = -1;  // n of the H factorised, -1: none kept
   int blocks = 0;
-  [[nodiscard]] FactorView view() noexcept { return {j0.data(), linv.data(), bound_norm2.data()}; }
+  [[nodiscard]] FactorView view() noexcept { return {j0.data(), bound_norm2.data()}; }
 };
 
 class BlockSplit {
@@ -94,7 +94,7 @@ class BlockSplit {
   std::vector<Real> split_value_;
   std::vector<Real> split_norm1_;
   // The blocks' factorisations of the last split solve, block after block (nb x nb each).
-  std::vector<Real> block_j0_, block_linv_, block_bound_norm2_;
+  std::vector<Real> block_j0_, block_bound_norm2_;
   // One block's H, f, sides and warm-start set, copied out of the problem.
   std::vector<Real> block_h_, block_f_, block_lb_, block_ub_, block_la_, block_ua_;
   std::vector<int> block_warm_constraint_;

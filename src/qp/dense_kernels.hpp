@@ -30,24 +30,71 @@ inline Scalar dot(const Scalar* a, const Scalar* b, int n_rt) {
   return s0 + s1;
 }
 
-// ||c0 p0 + c1 p1||^2 for two vectors of length n: the products, sums and two-accumulator order of
-// dot<N>(v, v) applied to v = c0 p0 + c1 p1, so the same value as forming v first.
+// The kernels below read x (and the second vector) with a stride: entry i at x[i ld]. They read
+// a column of L^-1 as the row of the stored J0 = (L^-1)' (factorization.hpp), with the operations
+// and the order of their contiguous counterparts above, so the same values.
+
+// ||a||^2 for a with stride ld: dot<N>(a, a)'s two accumulators (even and odd terms).
 template <int N>
-inline Scalar combined_norm2(const Scalar* c0, Scalar p0, const Scalar* c1, Scalar p1, int n_rt) {
+inline Scalar strided_norm2(const Scalar* a, int ld, int n_rt) {
   const int n = size_of<N>(n_rt);
-  Lanes2 acc = splat(0.0);
+  Scalar s0 = 0.0;
+  Scalar s1 = 0.0;
   int i = 0;
   for (; i + 1 < n; i += 2) {
-    const Lanes2 t = load2(c0 + i) * p0 + load2(c1 + i) * p1;
-    acc += t * t;
+    s0 += a[i * ld] * a[i * ld];
+    s1 += a[(i + 1) * ld] * a[(i + 1) * ld];
   }
-  Scalar s0 = lane0(acc);
-  const Scalar s1 = lane1(acc);
+  if (i < n) s0 += a[i * ld] * a[i * ld];
+  return s0 + s1;
+}
+
+// ||c0 p0 + c1 p1||^2 for two vectors with stride ld: the products, sums and two-accumulator
+// order of dot<N>(v, v) applied to v = c0 p0 + c1 p1, so the same value as forming v first.
+template <int N>
+inline Scalar strided_combined_norm2(const Scalar* c0, Scalar p0, const Scalar* c1, Scalar p1, int ld,
+                                     int n_rt) {
+  const int n = size_of<N>(n_rt);
+  Scalar s0 = 0.0;
+  Scalar s1 = 0.0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    const Scalar t0 = c0[i * ld] * p0 + c1[i * ld] * p1;
+    const Scalar t1 = c0[(i + 1) * ld] * p0 + c1[(i + 1) * ld] * p1;
+    s0 += t0 * t0;
+    s1 += t1 * t1;
+  }
   if (i < n) {
-    const Scalar t = c0[i] * p0 + c1[i] * p1;
+    const Scalar t = c0[i * ld] * p0 + c1[i * ld] * p1;
     s0 += t * t;
   }
   return s0 + s1;
+}
+
+// y = alpha x for x with stride ld.
+template <int N>
+inline void strided_scale_copy(Scalar alpha, const Scalar* __restrict x, int ld, Scalar* __restrict y,
+                               int n_rt) {
+  const int n = size_of<N>(n_rt);
+  for (int i = 0; i < n; ++i) y[i] = alpha * x[i * ld];
+}
+
+// y = a p + b r for a and b with stride ld.
+template <int N>
+inline void strided_combine(const Scalar* __restrict a, Scalar p, const Scalar* __restrict b, Scalar r,
+                            int ld, Scalar* __restrict y, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  for (int i = 0; i < n; ++i) y[i] = a[i * ld] * p + b[i * ld] * r;
+}
+
+// a'b summed in index order from zero with one accumulator: the value the loop
+// `y = 0; for k: y += a_k x_k` (axpy sweeps over k) gives each entry of y.
+template <int N>
+inline Scalar ordered_dot(const Scalar* a, const Scalar* b, int n_rt) {
+  const int n = size_of<N>(n_rt);
+  Scalar s = 0.0;
+  for (int i = 0; i < n; ++i) s += a[i] * b[i];
+  return s;
 }
 
 // y += alpha x (x and y distinct: packed).

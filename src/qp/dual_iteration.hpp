@@ -207,13 +207,13 @@ struct DualIteration : IterationArrays {
   }
 
   // ||L^-1 a_j||^2 of every row, once per solve (a warm solve with nothing to add forms none).
-  // A sparse row's comes from its two columns of L^-1, with the value of the dense dot(mw, mw).
+  // A sparse row's comes from its two columns of L^-1 (rows of J0), with the value of the dense
+  // dot(mw, mw).
   void form_row_norms() noexcept {
-    const Scalar* Xl = factors.linv;
     for (int j = 0; j < m; ++j) {
       if (cons.sparse_rows) {
-        row_norm2[j] = combined_norm2<N>(Xl + cons.sp_idx[j][0] * n, cons.sp_val[j][0],
-                                         Xl + cons.sp_idx[j][1] * n, cons.sp_val[j][1], n);
+        row_norm2[j] =
+            factors.sparse_norm2(cons.sp_idx[j][0], cons.sp_val[j][0], cons.sp_idx[j][1], cons.sp_val[j][1]);
       } else {
         factors.to_w_space(cons.normal(n + j, 1), mw);
         row_norm2[j] = dot<N>(mw, mw, n);

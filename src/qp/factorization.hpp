@@ -1,10 +1,12 @@
 #pragma once
 // Factorisation of the Hessian, H = L L', and the products with its inverse factors.
 //
-// The solver never uses L itself: it keeps J0 = L^-T (upper triangular), its transpose L^-1 and
-// ||L^-1 e_i||^2 = (H^-1)_ii (FactorView). With w = L'x the Hessian becomes I, a constraint
-// normal n becomes m = L^-1 n (to_w_space) and a w-space vector v maps back as L^-T v
-// (to_x_space).
+// The solver never uses L itself: it keeps J0 = L^-T (upper triangular) and ||L^-1 e_i||^2 =
+// (H^-1)_ii (FactorView). With w = L'x the Hessian becomes I, a constraint normal n becomes
+// m = L^-1 n (to_w_space) and a w-space vector v maps back as L^-T v (to_x_space). L^-1 = J0' is
+// not stored a second time: its column p is row p of J0, read with stride n (the same numbers, and
+// the same operations in the same order, as a stored copy gave), so a solve writes and reads one
+// n x n factor instead of two.
 //  - Compile-time n: the square-root-free H = U D U' (U unit lower), L = U D^1/2, so that no
 //    square root sits on the column-to-column dependency chain (only 1 / D_j does).
 //  - Run-time n: a left-looking column Cholesky.
@@ -20,23 +22,14 @@
 
 namespace afmpc::qp::detail {
 
-// X = L^-1 = J0' (column-major, full: the zeros above the diagonal are stored too), so that the
-// w-space normal  m = L^-1 e_p  of a bound is the contiguous column X(:, p).
-template <int N>
-inline void transpose_into(const Scalar* j0, Scalar* x, int n_rt) {
-  const int n = size_of<N>(n_rt);
-  for (int c = 0; c < n; ++c)
-    for (int r = 0; r < n; ++r) x[r + c * n] = j0[c + r * n];
-}
-
 // The U D U' factorisation's arrays (compile-time order N). Entries outside the triangles of U,
-// UD and Y are never read and are left unset.
+// UD and Y are never read and are left unset. Y = U^-1 is formed after the last column of UD is
+// read, so it takes UD's place (one n x n array fewer to write).
 template <int N>
 struct UduFactors {
   alignas(64) Scalar U[N * N];
-  alignas(64) Scalar UD[N * N];  // U(:, k) D_k
+  alignas(64) Scalar UD[N * N];  // U(:, k) D_k, then Y = U^-1 (unit lower), row i at UD + i N
   alignas(64) Scalar inv_sqrt_d[N];
-  alignas(64) Scalar Y[N * N];  // U^-1 (unit lower)
   alignas(64) Scalar col_norm2[N] = {};
 };
 
@@ -74,10 +67,10 @@ inline void udu_inverse_row(UduFactors<N>& f, Scalar* j0) noexcept {
   for (int c = 0; c < len; ++c) t[c] = c == i ? 1.0 : 0.0;
   for (int k = 0; k < i; ++k) {
     const Scalar a = -f.U[i + k * N];
-    const Scalar* yk = f.Y + k * N;
+    const Scalar* yk = f.UD + k * N;
     for (int c = 0; c < len; ++c) t[c] += a * yk[c];
   }
-  Scalar* yi = f.Y + i * N;
+  Scalar* yi = f.UD + i * N;
   for (int c = 0; c < len; ++c) yi[c] = t[c];
   for (int c = len; c < N; ++c) yi[c] = 0.0;
   const Scalar sc = f.inv_sqrt_d[i];
@@ -101,7 +94,6 @@ bool factorize_udu(const Scalar* h, Scalar threshold, const FactorView& out) noe
   if (!ok) return false;
   [&]<int... Is>(std::integer_sequence<int, Is...>) { (udu_inverse_row<N, Is>(f, out.j0), ...); }
   (std::make_integer_sequence<int, N>{});
-  transpose_into<N>(out.j0, out.linv, N);
   std::copy(f.col_norm2, f.col_norm2 + N, out.bound_norm2);
   return true;
 }
@@ -140,8 +132,7 @@ inline bool factorize_cholesky(const Scalar* h, int n, Scalar threshold, const F
     const Scalar inv = inv_diag[i];
     for (int c = 0; c < n; ++c) ji[c] = t[c] * inv;
   }
-  transpose_into<0>(J0, out.linv, n);
-  for (int c = 0; c < n; ++c) out.bound_norm2[c] = dot<0>(out.linv + c * n, out.linv + c * n, n);
+  for (int c = 0; c < n; ++c) out.bound_norm2[c] = strided_norm2<0>(J0 + c, n, n);
   return true;
 }
 
@@ -163,24 +154,30 @@ bool factorize(const Scalar* h, int n_rt, Scalar pivot_tolerance, const FactorVi
 // Products with the inverse factors of one H (compile-time order N, 0: run-time n).
 template <int N>
 struct InverseFactors {
-  const Scalar* j0;    // J0 = L^-T
-  const Scalar* linv;  // L^-1
+  const Scalar* j0;  // J0 = L^-T; column p of L^-1 is row p of J0, j0 + p with stride n
   const Scalar* bound_norm2;
   int n;
 
-  // out = L^-1 n = J0' n, from the columns of L^-1 (the dense case sums them in index order
-  // from zero).
+  [[nodiscard]] int ld() const noexcept { return size_of<N>(n); }
+
+  // out = L^-1 n = J0' n. A bound's and a sparse row's from the rows of J0 (columns of L^-1); a
+  // dense one as out_i = (J0 e_i)' n summed in index order from zero, the value of the axpy sweep
+  // over the columns of L^-1.
   void to_w_space(const Normal& nr, Scalar* out) const noexcept {
     if (nr.kind == Normal::bound) {
-      scale_copy<N>(nr.p0, linv + nr.i0 * n, out, n);
+      strided_scale_copy<N>(nr.p0, j0 + nr.i0, ld(), out, n);
       return;
     }
     if (nr.kind == Normal::sparse) {
-      combine<N>(linv + nr.i0 * n, nr.p0, linv + nr.i1 * n, nr.p1, out, n);
+      strided_combine<N>(j0 + nr.i0, nr.p0, j0 + nr.i1, nr.p1, ld(), out, n);
       return;
     }
-    for (int i = 0; i < n; ++i) out[i] = 0.0;
-    for (int k = 0; k < n; ++k) axpy<N>(nr.values[k], linv + k * n, out, n);
+    for (int i = 0; i < n; ++i) out[i] = ordered_dot<N>(nr.values, j0 + i * ld(), n);
+  }
+
+  // ||L^-1 (p0 e_i0 + p1 e_i1)||^2 of a sparse row, the value of dot<N>(m, m) for its m.
+  [[nodiscard]] Scalar sparse_norm2(int i0, Scalar p0, int i1, Scalar p1) const noexcept {
+    return strided_combined_norm2<N>(j0 + i0, p0, j0 + i1, p1, ld(), n);
   }
 
   // out = L^-T v = J0 v (x-space image of a w-space vector): the columns of J0 in decreasing

@@ -28,11 +28,11 @@ struct ProblemView {
   const Scalar* ua = nullptr;
 };
 
-// Where the factors of one H live: J0 = L^-T (upper), its transpose L^-1, both column-major with
-// leading dimension n, and ||L^-1 e_i||^2 = (H^-1)_ii. L itself lives only in factorize().
+// Where the factors of one H live: J0 = L^-T (upper, column-major with leading dimension n, the
+// zeros below the diagonal stored; L^-1 is its transpose, read from it) and ||L^-1 e_i||^2 =
+// (H^-1)_ii. L itself lives only in factorize().
 struct FactorView {
   Scalar* j0 = nullptr;
-  Scalar* linv = nullptr;
   Scalar* bound_norm2 = nullptr;
 };
 

@@ -44,7 +44,6 @@ Solver::State::State(int max_n, int max_m) {
   const auto n = static_cast<std::size_t>(max_n);
   row_cache.size(max_n, max_m);
   factors.j0.assign(n * n, 0.0);
-  factors.linv.assign(n * n, 0.0);
   factors.bound_norm2.assign(n, 0.0);
   heap.size(max_n, max_m);
   warm.size(max_n, max_m);

@@ -8,12 +8,10 @@ namespace afmpc::qp::detail {
 void unconstrained_minimiser(const FactorView& factors, int n, const Scalar* f, Scalar* x0) noexcept {
   Scalar lf[kMaxVariables];
   if (n == 9) {
-    const InverseFactors<9> inverse{
-        .j0 = factors.j0, .linv = factors.linv, .bound_norm2 = factors.bound_norm2, .n = 9};
+    const InverseFactors<9> inverse{.j0 = factors.j0, .bound_norm2 = factors.bound_norm2, .n = 9};
     inverse.minimiser(f, lf, x0);
   } else {
-    const InverseFactors<0> inverse{
-        .j0 = factors.j0, .linv = factors.linv, .bound_norm2 = factors.bound_norm2, .n = n};
+    const InverseFactors<0> inverse{.j0 = factors.j0, .bound_norm2 = factors.bound_norm2, .n = n};
     inverse.minimiser(f, lf, x0);
   }
 }
