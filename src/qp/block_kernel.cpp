@@ -41,7 +41,7 @@ Status solve_block(KernelTask& task, KernelContext& ctx) noexcept {
   const Settings& st = ctx.settings;
   if (task.clear_result) clear_result<N, M>(ctx.result, ctx.warm, n, m);
   KernelStorage<N, M> storage;
-  const Workspace w = storage.bind(ctx.heap);
+  const Workspace w = storage.bind(ctx.heap, n, m);
   Constraints<N, M> cons(w.constraints, n, m, qp.a);
   ActiveSet<N, M> as(w.active_set, cons, st.dependency_tolerance);
   const InverseFactors<N> factors{.j0 = task.factors.j0, .bound_norm2 = task.factors.bound_norm2, .n = n};

@@ -5,6 +5,26 @@
 
 namespace afmpc::qp::detail {
 
+namespace {
+
+// Consecutive pieces of one buffer.
+template <class T>
+struct Pieces {
+  T* next;
+  T* take(int count) noexcept {
+    T* p = next;
+    next += count;
+    return p;
+  }
+};
+
+// The buffers' lengths for n variables and m rows (the pieces cut() takes).
+constexpr int reals_for(int n, int m) {
+  return 3 * n * n + Vec::count * (n + 1) + 3 * (m + 1) + 4 * (n + m) + 2 * (m + 1) + 2 * (n + 1);
+}
+
+}  // namespace
+
 void RowAnalysisCache::size(int max_n, int max_m) {
   const auto m = static_cast<std::size_t>(max_m);
   a.assign(m * static_cast<std::size_t>(max_n), 0.0);
@@ -14,26 +34,32 @@ void RowAnalysisCache::size(int max_n, int max_m) {
 }
 
 void RuntimeWorkspace::size(int max_n, int max_m) {
-  const auto n = static_cast<std::size_t>(max_n);
-  const auto m = static_cast<std::size_t>(max_m);
-  const std::size_t nc = n + m;
-  j1.assign(n * n, 0.0);
-  q1.assign(n * n, 0.0);
-  r.assign(n * n, 0.0);
-  for (auto* v : {&d1, &z, &dual_step, &u, &dense_normal, &x, &q1_f, &rinv, &mw, &zw, &b})
-    v->assign(n + 1, 0.0);
-  for (auto* v : {&ax, &abs_ax, &norm1}) v->assign(m + 1, 0.0);
-  lower.assign(nc, 0.0);
-  j1_rowdot2.assign(m + 1, 0.0);
-  j1_row2.assign(n + 1, 0.0);
-  dense_row.assign(n + 1, 0.0);
-  row_norm2.assign(m + 1, 0.0);
-  score.assign(nc, 0.0);
-  penalty.assign(nc, 0.0);
-  upper.assign(nc, 0.0);
-  active.assign(n + 1, 0);
-  side.assign(n + 1, 0);
-  position.assign(nc, -1);
+  reals.assign(static_cast<std::size_t>(reals_for(max_n, max_m)), 0.0);
+  ints.assign(static_cast<std::size_t>(2 * max_n + max_m + 1), -1);
+  bytes.assign(static_cast<std::size_t>(max_n + 1), 0);
+}
+
+RuntimeWorkspace::Cut RuntimeWorkspace::cut(int n, int m) noexcept {
+  Pieces<Scalar> s{reals.data()};
+  Pieces<int> i{ints.data()};
+  Cut c{};
+  c.q1 = s.take(n * n);
+  c.j1 = s.take(n * n);
+  c.r = s.take(n * n);
+  c.vectors = s.take(Vec::count * (n + 1));
+  c.row_vectors = s.take(3 * (m + 1));
+  c.lower = s.take(n + m);
+  c.upper = s.take(n + m);
+  c.score = s.take(n + m);
+  c.penalty = s.take(n + m);
+  c.row_norm2 = s.take(m + 1);
+  c.j1_rowdot2 = s.take(m + 1);
+  c.j1_row2 = s.take(n + 1);
+  c.dense_row = s.take(n + 1);
+  c.position = i.take(n + m);
+  c.active = i.take(n + 1);
+  c.side = bytes.data();
+  return c;
 }
 
 void WarmStartMemory::size(int max_n, int max_m) {
