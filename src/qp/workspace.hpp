@@ -85,12 +85,25 @@ struct KernelStorage {
   // The workspace of this kernel for n variables and m rows: the stack arrays where they are
   // sized, the heap's otherwise.
   Workspace bind(RuntimeWorkspace& heap, int n, int m) noexcept {
-    const RuntimeWorkspace::Cut h = heap.cut(n, m);
+    // A kernel with every array on the stack cuts nothing (the heap's arrays are not touched).
+    const RuntimeWorkspace::Cut h = local_c ? RuntimeWorkspace::Cut{} : heap.cut(n, m);
     const auto by_n = [](auto* stack, auto* in_heap) { return local_n ? stack : in_heap; };
     const auto by_c = [](auto* stack, auto* in_heap) { return local_c ? stack : in_heap; };
-    // vector k: stack row k, or the heap's k-th block of n + 1
-    const auto vec = [&](int k) { return by_n(vectors[k], h.vectors + k * (n + 1)); };
-    const auto row_vec = [&](int k) { return by_c(row_vectors[k], h.row_vectors + k * (m + 1)); };
+    // vector k: stack row k, or the heap's k-th block of n + 1 (and the rows' vectors of m + 1)
+    const auto vec = [&](int k) -> Scalar* {
+      if constexpr (local_n) {
+        return vectors[k];
+      } else {
+        return h.vectors + k * (n + 1);
+      }
+    };
+    const auto row_vec = [&](int k) -> Scalar* {
+      if constexpr (local_c) {
+        return row_vectors[k];
+      } else {
+        return h.row_vectors + k * (m + 1);
+      }
+    };
     Workspace w{};
     w.constraints = {by_c(sides[0], h.lower),
                      by_c(sides[1], h.upper),
