@@ -8,6 +8,7 @@
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/condenser.hpp"
 #include "afmpc/mpc/latency_predictor.hpp"
+#include "afmpc/observer/observer_registry.hpp"
 
 namespace afmpc {
 namespace {
@@ -50,7 +51,10 @@ void MpcConfig::validate() const {
                                "got " + format_number(horizon.threshold_rad)));
   }
   if (observer) {
-    AFMPC_TRY { observer->validate(); }
+    AFMPC_TRY {
+      observer->validate();
+      validate_observer_law(*observer);
+    }
     AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("observer")); }
   }
   validate_weights("output_weight", output_weight, false);

@@ -5,7 +5,6 @@
 
 #include "afmpc/model/error_policy.hpp"
 #include "afmpc/model/parameter_error.hpp"
-#include "afmpc/observer/observer_registry.hpp"
 
 namespace afmpc {
 
@@ -26,7 +25,6 @@ void ObserverConfig::validate() const {
   if (form != ObserverForm::literal && form != ObserverForm::increment) {
     AFMPC_RAISE(ParameterError("form", "literal or increment", "got an unknown enumerator"));
   }
-  validate_observer_law(*this);
 }
 
 std::optional<double> ObserverConfig::parameter(std::string_view key) const {

@@ -67,6 +67,7 @@ void validate_observer_law(const ObserverConfig& config) {
 
 std::unique_ptr<ObserverLaw> make_observer_law(const ObserverConfig& config, double sample_time_s) {
   config.validate();
+  validate_observer_law(config);
   const std::shared_ptr<const ObserverLawDefinition> law = find_observer_law(config.law);
   std::unique_ptr<ObserverLaw> built = law->make(ObserverLawArgs(config, law->parameters, sample_time_s));
   if (!built)

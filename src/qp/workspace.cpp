@@ -35,8 +35,8 @@ void RowAnalysisCache::size(int max_n, int max_m) {
 
 void RuntimeWorkspace::size(int max_n, int max_m) {
   reals.assign(static_cast<std::size_t>(reals_for(max_n, max_m)), 0.0);
-  ints.assign(static_cast<std::size_t>(2 * max_n + max_m + 1), -1);
-  bytes.assign(static_cast<std::size_t>(max_n + 1), 0);
+  ints.assign(2 * static_cast<std::size_t>(max_n) + static_cast<std::size_t>(max_m) + 1, -1);
+  bytes.assign(static_cast<std::size_t>(max_n) + 1, 0);
 }
 
 RuntimeWorkspace::Cut RuntimeWorkspace::cut(int n, int m) noexcept {

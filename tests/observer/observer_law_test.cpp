@@ -65,7 +65,7 @@ TEST(ObserverRegistry, AnUnknownLawListsTheRegisteredOnesAndASettingIsCheckedAga
   ObserverConfig c;
   c.law = "lowpass";
   try {
-    c.validate();
+    validate_observer_law(c);
     FAIL() << "an unknown law is refused";
   } catch (const ParameterError& e) {
     EXPECT_EQ(e.field(), "law");
@@ -73,7 +73,7 @@ TEST(ObserverRegistry, AnUnknownLawListsTheRegisteredOnesAndASettingIsCheckedAga
         << e.what();
   }
   try {
-    low_pass_config(0.0).validate();
+    validate_observer_law(low_pass_config(0.0));
     FAIL() << "tau_f = 0 is refused";
   } catch (const ParameterError& e) {
     EXPECT_STREQ(
@@ -84,7 +84,7 @@ TEST(ObserverRegistry, AnUnknownLawListsTheRegisteredOnesAndASettingIsCheckedAga
   ObserverConfig paper;
   paper.set_parameter("filter_time_constant_s", 0.1);
   try {
-    paper.validate();
+    validate_observer_law(paper);
     FAIL() << "a setting of another law is refused";
   } catch (const ParameterError& e) {
     EXPECT_STREQ(

@@ -2,7 +2,7 @@
 /// The design-time part of an MPC controller (docs/embedded.md "Design data"): what
 /// MpcController's construction computes from the plant and the settings before the first step.
 /// A firmware builds its controller from a design computed on the host (MpcController(MpcDesign,
-/// ...)), so that the discretisation, the feedback design and the horizon registry are not linked.
+/// ...)), so that the discretisation, the feedback design and the registries are not linked.
 #include <Eigen/Core>
 #include <memory>
 #include <optional>

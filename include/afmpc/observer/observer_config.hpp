@@ -47,9 +47,11 @@ struct ObserverConfig {
   [[nodiscard]] std::optional<double> parameter(std::string_view key) const;
   /// Sets (or replaces) a law's own setting.
   void set_parameter(std::string_view key, double value);
-  /// Throws ParameterError: "lambda[i]" unless finite with |lambda_i| < 1; "time_constant_s"
-  /// unless > 0 and finite; unknown enumerators; "law" for a name not registered (the message
-  /// lists the registered names); "<key>" for a setting outside its range or not the law's.
+  /// The settings every law shares. Throws ParameterError: "lambda[i]" unless finite with
+  /// |lambda_i| < 1; "time_constant_s" unless > 0 and finite; unknown enumerators. The law's name
+  /// and its own settings are checked against the registry by validate_observer_law()
+  /// (observer_registry.hpp; MpcConfig::validate() calls both), so that a controller built without
+  /// the registry (a firmware's DisturbanceObserver) does not link it.
   void validate() const;
 };
 
