@@ -145,13 +145,12 @@ Input MpcController::estimate_disturbance(const State& x, StepDiagnostics& d) no
   return *estimate;
 }
 
-const ActuatorLagTerms* MpcController::blend_lag(const State& present) noexcept {
+// The step's memberships hold every rule (StepDiagnostics::memberships), as the lag's blend needs.
+static_assert(kMaxRules >= kMaxFuzzyRules);
+
+const ActuatorLagTerms* MpcController::blend_lag(std::span<const Real> memberships) noexcept {
   if (!lag_model_) return nullptr;
-  const FuzzyModel& model = prediction_model_ ? *prediction_model_ : model_;
-  const std::span<Real> mu(lag_memberships_.data(), static_cast<std::size_t>(model.rule_count()));
-  // The premise was usable for the blend of the same model at `present`, so are its memberships.
-  model.memberships(present(state_index::kPhi), present(state_index::kTheta), mu);
-  lag_model_->blend(mu, blended_lag_);
+  lag_model_->blend(memberships, blended_lag_);
   return &blended_lag_;
 }
 
@@ -205,7 +204,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   inputs.rate_limit = rate_limit_;
   inputs.step_samples = config_.prediction_step_samples;
   if (integrated) inputs.offset = predict_model.b * d_hat;  // G_z d̂ with G_z = B_z, over Tp
-  const ActuatorLagTerms* lag = blend_lag(present);
+  const ActuatorLagTerms* lag = blend_lag(memberships);
   if (lag != nullptr) {
     inputs.actuator_torque = observer_ && !integrated
                                  ? Input(lag_state_.torque() - compensation_gain_ * d_hat)

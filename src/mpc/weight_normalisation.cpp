@@ -21,8 +21,6 @@ void WeightNormalisation::validate() const {
 
 MpcConfig resolve_weights(const MpcConfig& config, const InputBounds& bounds) {
   if (!config.normalised_weights) return config;
-  AFMPC_TRY { config.normalised_weights->validate(); }
-  AFMPC_CATCH(const ParameterError& e) { AFMPC_RAISE_CAUGHT(e.nested_in("normalised_weights")); }
   MpcConfig out = config;
   const Output& s = config.normalised_weights->reference_scale_rad;
   const Input torque_scale = bounds.upper.cwiseProduct(bounds.upper);

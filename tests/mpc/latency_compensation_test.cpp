@@ -148,16 +148,7 @@ TEST(LatencyCompensation, WithAnObserverTheEstimateConvergesAndTheLoopsAgree) {
 
 TEST(LatencyCompensation, StepIsAllocationFree) {
   MpcController controller(QuadrotorParams::paper(), kTs, hover_mpc(8, true));
-  const std::vector<Output> reference(200, Output(0.2, -0.1, 0.3));
-  State x = State::Zero();
-  (void)controller.step(x, ReferencePreview(reference));
-  const test::AllocationCounter scope;
-  for (int k = 0; k < 20; ++k) {
-    x(0) = 0.01 * k;
-    const Command c = controller.step(x, ReferencePreview(reference));
-    controller.observe_applied(c.torque);
-  }
-  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_EQ(test::allocations_of_steps(controller), 0U);
 }
 
 // GIVEN the latency in seconds THEN it resolves to whole samples of ts (not of Tp), 0 allowed,

@@ -187,16 +187,7 @@ TEST(MotorLagPrediction, StepIsAllocationFree) {
   MpcConfig c = hover_mpc(kLag, true);
   c.model = PredictionModel::fuzzy;
   MpcController controller(QuadrotorParams::paper(), kTs, c);
-  const std::vector<Output> reference(400, Output(0.2, -0.1, 0.3));
-  State x = State::Zero();
-  (void)controller.step(x, ReferencePreview(reference));
-  const test::AllocationCounter scope;
-  for (int k = 0; k < 20; ++k) {
-    x(0) = 0.01 * k;
-    const Command command = controller.step(x, ReferencePreview(reference));
-    controller.observe_applied(command.torque);
-  }
-  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_EQ(test::allocations_of_steps(controller), 0U);
 }
 
 TEST(MotorLagPrediction, RefusesALagWithTheEulerModel) {

@@ -1,7 +1,6 @@
 #pragma once
 /// The MPC family of paper §3 as one controller composed of small parts (docs/architecture.md):
 /// model source (hover or T-S fuzzy) + horizon policy + condenser + QP solver + optional observer.
-#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -127,8 +126,9 @@ class MpcController final : public Controller {
   /// d̂_k from the observer with the sample model blended_ (zero without an observer or estimate).
   Input estimate_disturbance(const State& x, StepDiagnostics& d) noexcept;
   /// The motor lag's terms of the QP's model at the premise of x̂_k (blended_lag_), or nullptr
-  /// without a lag.
-  const ActuatorLagTerms* blend_lag(const State& present) noexcept;
+  /// without a lag. `memberships`: those of the step's blend at x̂_k (the prediction model on Tp
+  /// has the sample model's rules, so they are its memberships too).
+  const ActuatorLagTerms* blend_lag(std::span<const Real> memberships) noexcept;
   MpcController(DesignedMpc designed, std::string name)
       : MpcController(std::move(designed.design), std::move(designed.policy), std::move(designed.observer),
                       std::move(name)) {}
@@ -152,10 +152,9 @@ class MpcController final : public Controller {
   QpSink* qp_sink_ = nullptr;
 
   // Per-run state.
-  DiscreteAffineModel blended_;             // at ts
-  DiscreteAffineModel blended_prediction_;  // at Tp (m > 1)
-  ActuatorLagTerms blended_lag_;            // at Tp, with lag_model_
-  std::array<Real, kMaxFuzzyRules> lag_memberships_{};
+  DiscreteAffineModel blended_;                    // at ts
+  DiscreteAffineModel blended_prediction_;         // at Tp (m > 1)
+  ActuatorLagTerms blended_lag_;                   // at Tp, with lag_model_
   Input previous_rate_reference_ = Input::Zero();  // u_prev of the rate limit (u_c or total by mode)
   Input last_command_ = Input::Zero();             // last total command returned
   bool applied_unrecorded_ = false;                // the observer has not yet recorded last_command_'s torque

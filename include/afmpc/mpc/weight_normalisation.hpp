@@ -24,8 +24,8 @@ struct WeightNormalisation {
 };
 
 /// `config` with Q, W, W_d in absolute units: the normalisation above applied with `bounds` and
-/// normalised_weights reset; `config` itself when it has no normalisation. Throws ParameterError
-/// ("normalised_weights.reference_scale_rad[i]") for an invalid scale.
+/// normalised_weights reset; `config` itself when it has no normalisation. Precondition:
+/// config.validate() passed (it checks the scales, "normalised_weights.reference_scale_rad[i]").
 MpcConfig resolve_weights(const MpcConfig& config, const InputBounds& bounds);
 
 }  // namespace afmpc
