@@ -70,10 +70,10 @@ struct StepInputs {
 /// The QP has n = m = 3 Nu; one qp::Problem per Nu in 1..Nc is preallocated (so the solver's
 /// warm start sees a constant size while Nu is constant), its constraint matrix filled once.
 ///
-/// Cost of a step: prepare() O(Np (108 + 27 (2 Nu - 1))) multiply-adds — Markov parameters by the
-/// recursion T_{l+1} = A T_l (6x6 by 6x3, no powers), M_l the angle rows of T_l; Q is diagonal, and
-/// the blocks of E along one block diagonal share their sums, so E takes 2 Nu - 1 stacked column
-/// products plus O(Nu^2) 3x3 terms. prepare() returns at once when A, B and Np are exactly those of
+/// Cost of a step: prepare() O(Np (108 + 27 (2 Nu - 1))) multiply-adds (18 Np more with a lag) — Markov
+/// parameters by the recursion T_{l+1} = A T_l (6x6 by 6x3, no powers), M_l the angle rows of T_l; Q is
+/// diagonal, and the blocks of E along one block diagonal share their sums, so E takes 2 Nu - 1 stacked
+/// column products plus O(Nu^2) 3x3 terms. prepare() returns at once when A, B and Np are exactly those of
 /// the last prepare() (e.g. the hover model at a fixed horizon; R is still taken). update()
 /// O(Np (36 + 9 Nu)). Both are noexcept and allocation-free for Np <= max_prediction_horizon.
 class Condenser {
