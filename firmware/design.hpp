@@ -5,7 +5,6 @@
 /// MpcController(MpcDesign, policy, observer), so the firmware links no discretisation, feedback
 /// design or registry. The firmware (main.cpp) and tests/core use it.
 #include <memory>
-#include <vector>
 
 #include "afmpc/mpc/horizon_policy.hpp"
 #include "afmpc/mpc/mpc_design.hpp"
@@ -15,40 +14,25 @@
 namespace afmpc::firmware {
 namespace design_data {
 
-/// One rule of the table (column-major matrices, as Eigen stores them).
-struct RuleData {
-  Real phi_rad, theta_rad;
-  Real a[kStateDim * kStateDim];
-  Real b[kStateDim * kInputDim];
-  Real r[kStateDim];
-};
+/// One rule of the table (column-major matrices, as Eigen stores them): read in place.
+using RuleData = FuzzyRuleData;
 
 #include "do_afmpc_design.inc"
 
 }  // namespace design_data
 
 /// DO-AFMPC's design: embedded::do_afmpc_config() (its resolved form: nothing to resolve, as
-/// afmpc_firmware_design checks) with the table's models, K_d and bounds. Allocates (the models).
+/// afmpc_firmware_design checks) with the table's models, K_d and bounds. The model reads the
+/// table where it is (flash on the MCU): nothing of it is copied to RAM.
 inline MpcDesign do_afmpc_design() {
-  std::vector<OperatingPoint> points;
-  std::vector<DiscreteAffineModel> models;
-  points.reserve(std::size(design_data::kRules));
-  models.reserve(std::size(design_data::kRules));
-  for (const design_data::RuleData& rule : design_data::kRules) {
-    points.push_back({rule.phi_rad, rule.theta_rad});
-    DiscreteAffineModel& m = models.emplace_back();
-    m.a = Eigen::Map<const StateMatrix>(rule.a);
-    m.b = Eigen::Map<const InputMatrix>(rule.b);
-    m.r = Eigen::Map<const State>(rule.r);
-  }
   const MpcConfig config = embedded::do_afmpc_config();
   const auto ts = static_cast<Real>(design_data::kSampleTime_s);
   return MpcDesign{
       .config = config,
       .sample_time_s = ts,
       .bounds = InputBounds{.upper = Eigen::Map<const Input>(design_data::kTorqueBound_nm)},
-      .model = FuzzyModel::from_rules(std::move(points), std::move(models), ts, design_data::kSigma_rad,
-                                      config.fuzzy.discretisation),
+      .model = FuzzyModel::referencing(design_data::kRules, ts, design_data::kSigma_rad,
+                                       config.fuzzy.discretisation),
       .prediction_model = std::nullopt,
       .lag_model = std::nullopt,  // the paper's DO-AFMPC has no motor lag in its model
       .compensation_gain = Eigen::Map<const Eigen::Matrix3<Real>>(design_data::kCompensationGain)};

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "afmpc/model/dynamics.hpp"
@@ -11,6 +12,17 @@
 #include "afmpc/model/parameter_error.hpp"
 
 namespace afmpc {
+namespace {
+
+std::size_t checked_rule(int rule, int rule_count) {
+  if (rule < 0 || rule >= rule_count) {
+    AFMPC_RAISE(
+        std::out_of_range("FuzzyModel: rule " + std::to_string(rule) + " of " + std::to_string(rule_count)));
+  }
+  return static_cast<std::size_t>(rule);
+}
+
+}  // namespace
 
 FuzzyModel::FuzzyModel(const QuadrotorParams& nominal, Real ts_s, const FuzzyModelConfig& config) {
   nominal.validate();
@@ -18,15 +30,20 @@ FuzzyModel::FuzzyModel(const QuadrotorParams& nominal, Real ts_s, const FuzzyMod
   ts_s_ = ts_s;
   sigma_rad_ = config.sigma_rad;
   method_ = config.discretisation;
-  points_.reserve(config.phi_points_rad.size() * config.theta_points_rad.size());
-  models_.reserve(points_.capacity());
+  owned_.reserve(config.phi_points_rad.size() * config.theta_points_rad.size());
   for (const Real phi : config.phi_points_rad) {
     for (const Real theta : config.theta_points_rad) {
       State x0 = State::Zero();
       x0(state_index::kPhi) = phi;
       x0(state_index::kTheta) = theta;
-      points_.push_back({phi, theta});
-      models_.push_back(discretise(linearise(nominal, x0, Input::Zero()), ts_s, config.discretisation));
+      const DiscreteAffineModel m =
+          discretise(linearise(nominal, x0, Input::Zero()), ts_s, config.discretisation);
+      FuzzyRuleData& rule = owned_.emplace_back();
+      rule.phi_rad = phi;
+      rule.theta_rad = theta;
+      Eigen::Map<StateMatrix>(rule.a) = m.a;
+      Eigen::Map<InputMatrix>(rule.b) = m.b;
+      Eigen::Map<State>(rule.r) = m.r;
     }
   }
 }
@@ -39,25 +56,36 @@ FuzzyModel FuzzyModel::hover(const QuadrotorParams& nominal, Real ts_s, Discreti
   return FuzzyModel(nominal, ts_s, config);
 }
 
-FuzzyModel FuzzyModel::from_rules(std::vector<OperatingPoint> points, std::vector<DiscreteAffineModel> models,
-                                  Real ts_s, Real sigma_rad, Discretisation method) {
-  const std::size_t rules = models.size();
-  if (rules < 1 || rules > static_cast<std::size_t>(kMaxFuzzyRules) || points.size() != rules) {
-    AFMPC_RAISE(ParameterError(
-        "rules", "1 .. " + std::to_string(kMaxFuzzyRules) + " models, one per point",
-        "got " + std::to_string(rules) + " models and " + std::to_string(points.size()) + " points"));
+FuzzyModel FuzzyModel::referencing(std::span<const FuzzyRuleData> rules, Real ts_s, Real sigma_rad,
+                                   Discretisation method) {
+  if (rules.empty() || rules.size() > static_cast<std::size_t>(kMaxFuzzyRules)) {
+    AFMPC_RAISE(ParameterError("rules", "1 .. " + std::to_string(kMaxFuzzyRules),
+                               "got " + std::to_string(rules.size())));
   }
   if (!std::isfinite(sigma_rad) || sigma_rad <= 0.0)
     AFMPC_RAISE(ParameterError("sigma_rad", "> 0 and finite", "got " + format_number(sigma_rad)));
   if (!std::isfinite(ts_s) || ts_s <= 0.0)
     AFMPC_RAISE(ParameterError("ts", "> 0 and finite [s]", "got " + format_number(ts_s)));
   FuzzyModel out;
-  out.points_ = std::move(points);
-  out.models_ = std::move(models);
+  out.referenced_ = rules;
   out.ts_s_ = ts_s;
   out.sigma_rad_ = sigma_rad;
   out.method_ = method;
   return out;
+}
+
+OperatingPoint FuzzyModel::operating_point(int rule) const {
+  const FuzzyRuleData& r = rules()[checked_rule(rule, rule_count())];
+  return {r.phi_rad, r.theta_rad};
+}
+
+DiscreteAffineModel FuzzyModel::local_model(int rule) const {
+  const FuzzyRuleData& r = rules()[checked_rule(rule, rule_count())];
+  DiscreteAffineModel m;
+  m.a = Eigen::Map<const StateMatrix>(r.a);
+  m.b = Eigen::Map<const InputMatrix>(r.b);
+  m.r = Eigen::Map<const State>(r.r);
+  return m;
 }
 
 bool FuzzyModel::memberships(Real phi_rad, Real theta_rad, std::span<Real> out) const noexcept {
@@ -66,9 +94,10 @@ bool FuzzyModel::memberships(Real phi_rad, Real theta_rad, std::span<Real> out) 
   std::array<Real, kMaxFuzzyRules> exponent{};
   Real largest = -std::numeric_limits<Real>::infinity();
   const Real scale = 1.0 / (2.0 * sigma_rad_ * sigma_rad_);
+  const std::span<const FuzzyRuleData> rule = this->rules();
   for (int i = 0; i < rules; ++i) {
-    const Real dp = phi_rad - points_[i].phi_rad;
-    const Real dt = theta_rad - points_[i].theta_rad;
+    const Real dp = phi_rad - rule[i].phi_rad;
+    const Real dt = theta_rad - rule[i].theta_rad;
     exponent[i] = -(dp * dp + dt * dt) * scale;
     largest = std::max(largest, exponent[i]);
   }
@@ -105,11 +134,12 @@ bool FuzzyModel::blend(const State& x, DiscreteAffineModel& out,
   out.a.setZero();
   out.b.setZero();
   out.r.setZero();
+  const std::span<const FuzzyRuleData> rule = this->rules();
   for (int i = 0; i < rules; ++i) {
     if (mu[i] == 0.0) continue;  // underflowed rules contribute exactly nothing
-    out.a += mu[i] * models_[i].a;
-    out.b += mu[i] * models_[i].b;
-    out.r += mu[i] * models_[i].r;
+    out.a += mu[i] * Eigen::Map<const StateMatrix>(rule[i].a);
+    out.b += mu[i] * Eigen::Map<const InputMatrix>(rule[i].b);
+    out.r += mu[i] * Eigen::Map<const State>(rule[i].r);
   }
   return true;
 }

@@ -11,6 +11,7 @@
 #include "afmpc/model/parameter_error.hpp"
 #include "design.hpp"
 #include "recordings.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace afmpc::embedded {
 namespace {
@@ -55,6 +56,24 @@ TEST(FirmwareDesign, TheCommittedTableIsTheDesignOfTheHostDesignCode) {
   EXPECT_EQ(firmware::do_afmpc_policy()->capacity(), host.policy->capacity());
 }
 
+TEST(FirmwareDesign, TheModelReadsTheTableInPlace) {
+  // GIVEN the firmware's table of 9 rules (2 232 B of constants)
+  // WHEN a model is made of it
+  const test::AllocationCounter count;
+  const FuzzyModel model =
+      FuzzyModel::referencing(firmware::design_data::kRules, 0.2, 0.25, Discretisation::zoh);
+  // THEN nothing is allocated (the rules are not copied) and it reads the table's entries
+  EXPECT_EQ(count.allocations(), 0U);
+  ASSERT_EQ(model.rule_count(), static_cast<int>(std::size(firmware::design_data::kRules)));
+  const FuzzyRuleData& last = firmware::design_data::kRules[std::size(firmware::design_data::kRules) - 1];
+  EXPECT_EQ(model.operating_point(model.rule_count() - 1).phi_rad, last.phi_rad);
+  const DiscreteAffineModel m = model.local_model(model.rule_count() - 1);
+  EXPECT_EQ(m.a(0, 1), last.a[kStateDim]);  // column-major: a(0, 1) = ts
+  EXPECT_NE(m.a(0, 1), 0.0);
+  EXPECT_EQ(m.b(1, 0), last.b[1]);
+  EXPECT_NE(m.b(1, 0), 0.0);
+}
+
 TEST(FirmwareDesign, TheControllerFromTheTableGivesTheCommandsOfTheOneFromThePlant) {
   const Recording run = recorded::do_afmpc();
   MpcController from_plant(QuadrotorParams::paper(), static_cast<Real>(run.sample_time_s), do_afmpc_config(),
@@ -86,14 +105,12 @@ TEST(FirmwareDesign, ADesignWithoutAPolicyIsRefusedNamingTheHorizon) {
   }
 }
 
-TEST(FirmwareDesign, RulesWithoutOnePointEachAreRefusedNamingTheRules) {
+TEST(FirmwareDesign, AnEmptyTableIsRefusedNamingTheRules) {
   try {
-    FuzzyModel::from_rules({{0.0, 0.0}}, {DiscreteAffineModel{}, DiscreteAffineModel{}}, 0.2, 0.25,
-                           Discretisation::zoh);
+    (void)FuzzyModel::referencing({}, 0.2, 0.25, Discretisation::zoh);
     FAIL() << "constructed";
   } catch (const ParameterError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "rules: got 2 models and 1 points (allowed: 1 .. 49 models, one per point)");
+    EXPECT_EQ(std::string(e.what()), "rules: got 0 (allowed: 1 .. 49)");
   }
 }
 

@@ -20,6 +20,17 @@ struct OperatingPoint {
   Real theta_rad = 0.0;
 };
 
+/// One rule as plain data: its operating point and its local model's A (6 x 6), B (6 x 3) and
+/// R (6), column-major as Eigen stores them. A table of these can be a constant in read-only
+/// memory (a firmware's design data, docs/embedded.md), which FuzzyModel::referencing() reads in
+/// place.
+struct FuzzyRuleData {
+  Real phi_rad, theta_rad;
+  Real a[kStateDim * kStateDim];
+  Real b[kStateDim * kInputDim];
+  Real r[kStateDim];
+};
+
 /// T-S model x_{k+1} = sum_i mu_i(z_k) (A_i x_k + B_i u_k + R_i), z = (phi, theta) (paper §3).
 ///
 /// Rule i linearises the nonlinear dynamics of paper §1 at x0 = [phi_i, 0, theta_i, 0, 0, 0],
@@ -42,16 +53,19 @@ class FuzzyModel {
   /// The single-rule hover model (phi = theta = 0) of plain MPC, through the same type.
   static FuzzyModel hover(const QuadrotorParams& nominal, Real ts_s, Discretisation method);
 
-  /// A model of local models computed elsewhere (the design data of a firmware, computed on the
-  /// host: docs/embedded.md "Design data"), rule i at points[i]; `method` is what they were
-  /// discretised with (reported only). Throws ParameterError: "rules" unless 1 .. kMaxFuzzyRules
-  /// models, one per point; "sigma_rad" and "ts" unless > 0 and finite.
-  static FuzzyModel from_rules(std::vector<OperatingPoint> points, std::vector<DiscreteAffineModel> models,
-                               Real ts_s, Real sigma_rad, Discretisation method);
+  /// A model of rules computed elsewhere (the design data of a firmware, computed on the host:
+  /// docs/embedded.md "Design data"), read in place: `rules` must outlive the model and its
+  /// copies (a table of static storage). `method` is what the rules were discretised with
+  /// (reported only). Throws ParameterError: "rules" unless 1 .. kMaxFuzzyRules rules;
+  /// "sigma_rad" and "ts" unless > 0 and finite.
+  static FuzzyModel referencing(std::span<const FuzzyRuleData> rules, Real ts_s, Real sigma_rad,
+                                Discretisation method);
 
-  [[nodiscard]] int rule_count() const noexcept { return static_cast<int>(points_.size()); }
-  [[nodiscard]] const OperatingPoint& operating_point(int rule) const { return points_.at(rule); }
-  [[nodiscard]] const DiscreteAffineModel& local_model(int rule) const { return models_.at(rule); }
+  [[nodiscard]] int rule_count() const noexcept { return static_cast<int>(rules().size()); }
+  /// Rule `rule`'s operating point and local model (copies). Throws std::out_of_range unless
+  /// 0 <= rule < rule_count().
+  [[nodiscard]] OperatingPoint operating_point(int rule) const;
+  [[nodiscard]] DiscreteAffineModel local_model(int rule) const;
   [[nodiscard]] Real sample_time_s() const noexcept { return ts_s_; }
   [[nodiscard]] Real sigma_rad() const noexcept { return sigma_rad_; }
   [[nodiscard]] Discretisation discretisation() const noexcept { return method_; }
@@ -68,9 +82,13 @@ class FuzzyModel {
 
  private:
   FuzzyModel() = default;
+  /// The rules: referenced_ when set (referencing()), else owned_.
+  [[nodiscard]] std::span<const FuzzyRuleData> rules() const noexcept {
+    return referenced_.empty() ? std::span<const FuzzyRuleData>(owned_) : referenced_;
+  }
 
-  std::vector<OperatingPoint> points_;
-  std::vector<DiscreteAffineModel> models_;
+  std::vector<FuzzyRuleData> owned_;
+  std::span<const FuzzyRuleData> referenced_;
   Real ts_s_ = 0.0;
   Real sigma_rad_ = 1.0;
   Discretisation method_ = Discretisation::zoh;
