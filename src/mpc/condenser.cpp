@@ -35,6 +35,11 @@ void CondenserConfig::validate() const {
     AFMPC_RAISE(ParameterError("control_horizon", "1 .. " + std::to_string(kLargestControlHorizon),
                                "got " + std::to_string(control_horizon)));
   }
+  if (min_prediction_horizon < 1 || min_prediction_horizon > max_prediction_horizon) {
+    AFMPC_RAISE(ParameterError("min_prediction_horizon",
+                               "1 .. max_prediction_horizon (" + std::to_string(max_prediction_horizon) + ")",
+                               "got " + std::to_string(min_prediction_horizon)));
+  }
   require_non_negative("output_weight", output_weight);
   require_non_negative("input_weight", input_weight);
   require_non_negative("move_weight", move_weight);
@@ -51,9 +56,11 @@ CondenserConfig CondenserConfig::from(const MpcConfig& config) {
   return from(config, config.horizon.capacity());
 }
 
-CondenserConfig CondenserConfig::from(const MpcConfig& config, int max_prediction_horizon) {
+CondenserConfig CondenserConfig::from(const MpcConfig& config, int max_prediction_horizon,
+                                      int min_prediction_horizon) {
   CondenserConfig out;
   out.max_prediction_horizon = max_prediction_horizon;
+  out.min_prediction_horizon = min_prediction_horizon;
   out.control_horizon = config.control_horizon;
   out.output_weight = config.output_weight;
   out.input_weight = config.input_weight;
@@ -65,8 +72,11 @@ Condenser::Condenser(const CondenserConfig& config) : config_(config) {
   config_.validate();
   const int np = config_.max_prediction_horizon;
   const int nc = config_.control_horizon;
-  problems_.reserve(nc);
-  for (int nu = 1; nu <= nc; ++nu) {
+  smallest_nu_ = std::min(nc, config_.min_prediction_horizon);
+  prediction_horizon_ = config_.min_prediction_horizon;  // problem() is the smallest one until prepare()
+  control_horizon_ = smallest_nu_;
+  problems_.reserve(nc - smallest_nu_ + 1);
+  for (int nu = smallest_nu_; nu <= nc; ++nu) {
     qp::Problem p = qp::Problem::sized(kInputDim * nu, kInputDim * nu);
     // Rate rows: block 0 is U_0 (bounds shifted by u_prev), block i is U_i - U_{i-1}.
     for (int i = 0; i < nu; ++i) {
@@ -139,7 +149,8 @@ void Condenser::write_markov_parameters(const DiscreteAffineModel& model,
 
 void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon,
                         const ActuatorLagTerms* lag) noexcept {
-  prediction_horizon_ = std::clamp(prediction_horizon, 1, config_.max_prediction_horizon);
+  prediction_horizon_ =
+      std::clamp(prediction_horizon, config_.min_prediction_horizon, config_.max_prediction_horizon);
   control_horizon_ = std::min(config_.control_horizon, prediction_horizon_);
   r_ = model.r;  // enters update() only
   // Markov parameters and E depend on (A, B, the lag, Np) only: nothing to do when they are those of the
@@ -168,7 +179,7 @@ void Condenser::prepare(const DiscreteAffineModel& model, int prediction_horizon
   // Each is one product of stacked columns (3 x 3L times 3L x 3); blocks of the same d differ by
   // their last terms, so block (a, b) is block (a+1, b+1) plus one 3x3 product.
   const int nu = control_horizon_;
-  qp::Problem& p = problems_[nu - 1];
+  qp::Problem& p = problems_[nu - smallest_nu_];
   const auto write = [&](int a, int b, Eigen::Matrix3<Real> block) {
     if (a == b) {
       block = (0.5 * (block + block.transpose())).eval();  // exactly symmetric, not to rounding
@@ -210,7 +221,7 @@ const qp::Problem& Condenser::update(const StepInputs& inputs, const ReferencePr
   assert(!reference.empty());
   const int np = prediction_horizon_;
   const int nu = control_horizon_;
-  qp::Problem& p = problems_[nu - 1];
+  qp::Problem& p = problems_[nu - smallest_nu_];
   previous_input_ = inputs.previous_input;
 
   // Free response: x_j = A x_{j-1} + c with U = 0, c = R + offset (with the lag, + B_tau tau_{j-1},

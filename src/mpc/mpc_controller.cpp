@@ -6,9 +6,9 @@
 namespace afmpc {
 namespace {
 
-/// The condenser of `config`, sized for the policy's largest Np.
+/// The condenser of `config`, sized for the policy's range of Np.
 CondenserConfig condenser_config(const MpcConfig& config, const HorizonPolicy& policy) {
-  return CondenserConfig::from(config, policy.capacity());
+  return CondenserConfig::from(config, policy.capacity(), policy.minimum());
 }
 
 SolveStatus to_solve_status(qp::Status status) {
@@ -155,23 +155,29 @@ const ActuatorLagTerms* MpcController::blend_lag(std::span<const Real> membershi
 }
 
 Command MpcController::step(const State& x, const ReferencePreview& reference) noexcept {
+  // Every path returns `command`, so it is built in the caller's frame (no copy of its diagnostics
+  // on this frame, which is on the deepest path of the step: the QP solve is below it).
+  Command command;
   observe_applied(last_command_);  // no feedback arrived for the previous step: its own command
   if (!x.allFinite() || !finite_preview(reference, preview_length(), config_.prediction_step_samples)) {
-    return fault_command(StepFlag::non_finite_measurement);
+    command = fault_command(StepFlag::non_finite_measurement);
+    return command;
   }
   StepFlag flags = StepFlag::none;
   if (faulted_) {  // measurements are valid again: start afresh rather than from poisoned state
     reset();
     flags |= StepFlag::recovered;
   }
-  Command command;
   StepDiagnostics& d = command.diagnostics;
 
   // 1. Blended model at the measured premise (phi, theta) on the sample step, and the disturbance
   // estimate d̂_k from the measurement and that model (before the QP).
   const std::span<Real> memberships(d.memberships.data(),
                                     static_cast<std::size_t>(std::min(model_.rule_count(), kMaxRules)));
-  if (!model_.blend(x, blended_, memberships)) return fault_command(StepFlag::non_finite_measurement);
+  if (!model_.blend(x, blended_, memberships)) {
+    command = fault_command(StepFlag::non_finite_measurement);
+    return command;
+  }
   d.rule_count = static_cast<int>(memberships.size());
   const Input d_hat = estimate_disturbance(x, d);
 
@@ -180,11 +186,10 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   // model when Tp = ts).
   const bool late = latency_.latency_samples() > 0;
   const State present = late ? latency_.predict(x, blended_, d_hat) : x;
-  if (late && !(present.allFinite() && model_.blend(present, blended_, memberships))) {
-    return fault_command(StepFlag::non_finite_measurement);
-  }
-  if (prediction_model_ && !prediction_model_->blend(present, blended_prediction_)) {
-    return fault_command(StepFlag::non_finite_measurement);
+  if ((late && !(present.allFinite() && model_.blend(present, blended_, memberships))) ||
+      (prediction_model_ && !prediction_model_->blend(present, blended_prediction_))) {
+    command = fault_command(StepFlag::non_finite_measurement);
+    return command;
   }
   const DiscreteAffineModel& predict_model = prediction_model_ ? blended_prediction_ : blended_;
 

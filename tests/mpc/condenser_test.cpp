@@ -217,6 +217,34 @@ TEST(Condenser, ShortHorizonShrinksTheEffectiveControlHorizonAndTheQp) {
   EXPECT_EQ(condenser.prediction_horizon(), 1);
 }
 
+TEST(Condenser, ASmallestHorizonKeepsOnlyTheProblemsItCanReachAndGivesTheSameProblems) {
+  // GIVEN a condenser for every Np from 1 and one told that Np >= 2 (a policy's minimum)
+  Condenser every(config_for({0, 3, true}));
+  CondenserConfig from_two = config_for({0, 3, true});
+  from_two.min_prediction_horizon = 2;
+  Condenser reachable(from_two);
+  EXPECT_EQ(reachable.problem().num_variables(), 6);  // before any prepare(): the smallest it keeps
+  std::mt19937_64 g(5);
+  const std::vector<Output> ref = random_reference(g, 30);
+  const DiscreteAffineModel m = test_model();
+  // WHEN both condense the same QPs for Np in [2, 6]
+  for (int np = 2; np <= 6; ++np) {
+    const StepInputs in = random_inputs(g);
+    const qp::Problem& a = every.condense(m, np, in, ReferencePreview(ref));
+    const qp::Problem& b = reachable.condense(m, np, in, ReferencePreview(ref));
+    // THEN the problems are the same, bit for bit
+    EXPECT_EQ(b.hessian, a.hessian) << np;
+    EXPECT_EQ(b.gradient, a.gradient) << np;
+    EXPECT_EQ(b.constraint_matrix, a.constraint_matrix) << np;
+    EXPECT_EQ(b.constraint_lower, a.constraint_lower) << np;
+    EXPECT_EQ(b.variable_upper, a.variable_upper) << np;
+  }
+  // and an Np below the smallest is clamped to it (Nu = 2: the smallest problem it keeps)
+  reachable.condense(m, 1, random_inputs(g), ReferencePreview(ref));
+  EXPECT_EQ(reachable.prediction_horizon(), 2);
+  EXPECT_EQ(reachable.problem().num_variables(), 6);
+}
+
 TEST(Condenser, OffsetEntersThePredictionLikeTheAffineTerm) {
   const DiscreteAffineModel m = test_model();
   std::mt19937_64 g(13);
@@ -317,6 +345,17 @@ TEST(CondenserConfig, ValidateNamesTheOffendingField) {
   c = {};
   c.max_prediction_horizon = 0;
   EXPECT_EQ(field_of(c), "max_prediction_horizon");
+  c = {};
+  c.min_prediction_horizon = 0;
+  EXPECT_EQ(field_of(c), "min_prediction_horizon");
+  c.min_prediction_horizon = c.max_prediction_horizon + 1;
+  EXPECT_EQ(field_of(c), "min_prediction_horizon");
+  try {
+    c.validate();
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "min_prediction_horizon: got 21 (allowed: 1 .. max_prediction_horizon (20))");
+  }
   c = {};
   c.output_weight(1) = -1.0;
   EXPECT_EQ(field_of(c), "output_weight[1]");

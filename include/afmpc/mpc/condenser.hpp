@@ -16,8 +16,11 @@ namespace afmpc {
 
 /// Sizes and weights of the condensed problem; everything fixed at construction.
 struct CondenserConfig {
-  int max_prediction_horizon = 20;            ///< largest Np (HorizonConfig::capacity()), 1 .. 10000
-  int control_horizon = 3;                    ///< Nc, 1 .. 50
+  int max_prediction_horizon = 20;  ///< largest Np (HorizonConfig::capacity()), 1 .. 10000
+  int control_horizon = 3;          ///< Nc, 1 .. 50
+  /// Smallest Np that prepare() is given (a policy's minimum()), 1 .. max_prediction_horizon:
+  /// problems are kept for Nu = min(Nc, this) .. Nc only (prepare() clamps Np to the range).
+  int min_prediction_horizon = 1;
   Output output_weight = Output::Ones();      ///< Q = diag(output_weight) >= 0, on every predicted output
   Input input_weight = Input::Constant(0.1);  ///< W = diag >= 0, on every decision move (paper's U'WU)
   Input move_weight = Input::Zero();          ///< W_d = diag >= 0, on the moves dU (0: off)
@@ -27,8 +30,10 @@ struct CondenserConfig {
   void validate() const;
   /// The condenser of an MPC configuration: its weights, Nc and Np capacity().
   static CondenserConfig from(const MpcConfig& config);
-  /// The same with the largest Np given (a policy's capacity(); from() builds config.horizon's).
-  static CondenserConfig from(const MpcConfig& config, int max_prediction_horizon);
+  /// The same with the range of Np given (a policy's minimum() and capacity(); from() builds
+  /// config.horizon's capacity, with every Np from 1).
+  static CondenserConfig from(const MpcConfig& config, int max_prediction_horizon,
+                              int min_prediction_horizon = 1);
 };
 
 /// What the QP of one step depends on besides the model: the measurement, the known additive
@@ -81,8 +86,8 @@ class Condenser {
   explicit Condenser(const CondenserConfig& config);  ///< validates; allocates all workspace
 
   /// The part that depends on the model and Np only: Markov parameters and the Hessian E of the
-  /// problem for Nu = min(Nc, Np). Np is clamped to [1, max_prediction_horizon]. `lag`: the model's
-  /// motor lag over its step (nullptr: none, the paper's model).
+  /// problem for Nu = min(Nc, Np). Np is clamped to [min_prediction_horizon, max_prediction_horizon]. `lag`:
+  /// the model's motor lag over its step (nullptr: none, the paper's model).
   void prepare(const DiscreteAffineModel& model, int prediction_horizon,
                const ActuatorLagTerms* lag = nullptr) noexcept;
 
@@ -99,7 +104,9 @@ class Condenser {
   }
 
   /// The problem of the last update() (n = m = 3 control_horizon()).
-  [[nodiscard]] const qp::Problem& problem() const noexcept { return problems_[control_horizon_ - 1]; }
+  [[nodiscard]] const qp::Problem& problem() const noexcept {
+    return problems_[control_horizon_ - smallest_nu_];
+  }
   [[nodiscard]] int prediction_horizon() const noexcept { return prediction_horizon_; }  ///< Np in use
   [[nodiscard]] int control_horizon() const noexcept { return control_horizon_; }        ///< Nu = min(Nc, Np)
   [[nodiscard]] int max_prediction_horizon() const noexcept { return config_.max_prediction_horizon; }
@@ -125,7 +132,8 @@ class Condenser {
   void write_markov_parameters(const DiscreteAffineModel& model, const ActuatorLagTerms* lag) noexcept;
 
   CondenserConfig config_;
-  std::vector<qp::Problem> problems_;  // index Nu - 1
+  std::vector<qp::Problem> problems_;  // index Nu - smallest_nu_
+  int smallest_nu_ = 1;                // min(Nc, min_prediction_horizon)
   // Markov parameters stacked by rows (3 Np x 3): block l is M_l = C A^l B, and the cumulative
   // sums S_l = sum_{s<=l} M_s; q_markov_ / q_markov_sum_ are the same scaled by Q (diagonal).
   using Stack = Eigen::Matrix<Real, Eigen::Dynamic, kInputDim>;
