@@ -27,6 +27,28 @@ else()
 endif()
 option(AFMPC_QP_FIXED_SIZE_KERNELS "QP solver: compile-time kernels for the default MPC sizes (OFF: the run-time kernel alone, less code)"
        ${afmpc_fixed_kernels_default})
+# The QP's independent-block split (qp::Settings::decompose): it pays for QPs that fall apart
+# (the hover-model MPC's three axes), not for the fuzzy model's coupled one; the firmware runs
+# DO-AFMPC without it (its buffers are 1.8 KB of RAM: docs/embedded.md "RAM").
+option(AFMPC_QP_BLOCK_SPLIT "QP solver: split independent blocks (OFF: always one QP, less code and RAM)"
+       ${afmpc_fixed_kernels_default})
+# The QP solver's capacity (include/afmpc/qp/types.hpp): every buffer of the solver, its result
+# and the stack of a solve are sized for these maxima, so a firmware sets them to its own QP's size
+# (docs/embedded.md "RAM"); MPC's control horizon is at most min(both) / 3.
+set(AFMPC_QP_MAX_VARIABLES 48 CACHE STRING "QP solver capacity: most variables of a QP, 1 .. 64")
+set(AFMPC_QP_MAX_CONSTRAINTS 192 CACHE STRING "QP solver capacity: most constraint rows of a QP, 1 .. 1024")
+if(NOT AFMPC_QP_MAX_VARIABLES MATCHES "^[0-9]+$" OR AFMPC_QP_MAX_VARIABLES LESS 1 OR AFMPC_QP_MAX_VARIABLES GREATER 64)
+  message(FATAL_ERROR "AFMPC_QP_MAX_VARIABLES is '${AFMPC_QP_MAX_VARIABLES}': expected an integer in 1 .. 64 "
+                      "(the solver's masks hold 64 variables)")
+endif()
+if(NOT AFMPC_QP_MAX_CONSTRAINTS MATCHES "^[0-9]+$" OR AFMPC_QP_MAX_CONSTRAINTS LESS 1 OR AFMPC_QP_MAX_CONSTRAINTS GREATER 1024)
+  message(FATAL_ERROR "AFMPC_QP_MAX_CONSTRAINTS is '${AFMPC_QP_MAX_CONSTRAINTS}': expected an integer in 1 .. 1024")
+endif()
+if(AFMPC_QP_FIXED_SIZE_KERNELS AND (AFMPC_QP_MAX_VARIABLES LESS 9 OR AFMPC_QP_MAX_CONSTRAINTS LESS 9))
+  message(FATAL_ERROR "AFMPC_QP_FIXED_SIZE_KERNELS needs AFMPC_QP_MAX_VARIABLES and AFMPC_QP_MAX_CONSTRAINTS >= 9 "
+                      "(its kernels are for n = 9 and n = m = 3); got ${AFMPC_QP_MAX_VARIABLES} and "
+                      "${AFMPC_QP_MAX_CONSTRAINTS}")
+endif()
 # The core alone (docs/embedded.md): afmpc::core and the tests that apply to it, Eigen the only
 # dependency; the float host build and the firmware are such builds.
 option(AFMPC_CORE_ONLY "Build only the core (afmpc::core) and the tests that apply to it (Eigen only)" OFF)
@@ -109,6 +131,11 @@ if(AFMPC_QP_PORTABLE OR AFMPC_SCALAR STREQUAL "float")
   target_compile_definitions(afmpc_core PRIVATE AFMPC_QP_PORTABLE)  # src/qp/lanes.hpp
 endif()
 target_compile_definitions(afmpc_core PRIVATE AFMPC_QP_FIXED_SIZE_KERNELS=$<BOOL:${AFMPC_QP_FIXED_SIZE_KERNELS}>)
+# PUBLIC: the capacity sizes types of the public headers (qp::Result), and the split is the default of
+# qp::Settings::decompose, which a consumer must see alike.
+target_compile_definitions(afmpc_core PUBLIC AFMPC_QP_MAX_VARIABLES=${AFMPC_QP_MAX_VARIABLES}
+                                             AFMPC_QP_MAX_CONSTRAINTS=${AFMPC_QP_MAX_CONSTRAINTS}
+                                             AFMPC_QP_BLOCK_SPLIT=$<BOOL:${AFMPC_QP_BLOCK_SPLIT}>)
 if(AFMPC_CORE_NO_EXCEPTIONS)
   target_compile_options(afmpc_core PRIVATE -fno-exceptions -fno-rtti)
 endif()

@@ -7,9 +7,13 @@
   the next entry of afmpc_count_end are one step (step() and its call, a few instructions more);
 - flash and static RAM of the controller core as linked: the input sections that came from
   libafmpc_core.a in the link map (text and constants; .data and .bss);
-- the largest stack frame of the core's functions (-fstack-usage, the .su files).
+- the largest stack frame of the core's functions (-fstack-usage, the .su files);
+- with --program-output (the test program's report): each controller's RAM, the core's static
+  RAM + its construction memory (the arena's bytes live after building it) + the stack its
+  replay reached.
 
-Usage: firmware-figures.py LOG ELF MAP SU_DIR STEPS_PER_RUN... [--baseline FILE --margin F]
+Usage: firmware-figures.py LOG ELF MAP SU_DIR STEPS_PER_RUN... [--program-output FILE]
+       [--baseline FILE --margin F]
 STEPS_PER_RUN: name=count for each replay in order (e.g. do-afmpc=101 px4-cascade=501).
 Prints `name value` lines; with --baseline, exits 1 when a figure exceeds its baseline by more
 than the margin (a regression), and says which.
@@ -116,6 +120,19 @@ def largest_frame(su_dir):
     return best
 
 
+def controller_memory(report):
+    """{name: (arena bytes, stack bytes)} from the test program's report (firmware/main.cpp)."""
+    text = pathlib.Path(report).read_text()
+    heap = re.search(r"^heap after construction: (.*)$", text, re.M)
+    if not heap:
+        sys.exit(f"firmware-figures: {report}: no 'heap after construction' line")
+    arena = {m[1]: int(m[2]) for m in re.finditer(r"([a-z0-9-]+) (\d+) B \(object", heap[1])}
+    stack = {m[1]: int(m[2]) for m in re.finditer(r"^replay ([a-z0-9-]+):.*, stack (\d+) B", text, re.M)}
+    if not arena or set(arena) != set(stack):
+        sys.exit(f"firmware-figures: {report}: controllers with heap {sorted(arena)}, with stack {sorted(stack)}")
+    return {name: (arena[name], stack[name]) for name in arena}
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("log")
@@ -123,6 +140,7 @@ def main():
     p.add_argument("map")
     p.add_argument("su_dir")
     p.add_argument("runs", nargs="+")
+    p.add_argument("--program-output")
     p.add_argument("--baseline")
     p.add_argument("--margin", type=float, default=0.05)
     a = p.parse_args()
@@ -146,6 +164,9 @@ def main():
     flash, ram = core_sections(a.map)
     figures["core.flash_bytes"] = flash
     figures["core.static_ram_bytes"] = ram
+    if a.program_output:
+        for name, (arena, stack) in controller_memory(a.program_output).items():
+            figures[f"{name}.ram_bytes"] = ram + arena + stack
     frame, where = largest_frame(a.su_dir)
     figures["core.largest_stack_frame_bytes"] = frame
     for key, value in figures.items():

@@ -32,11 +32,13 @@ const char* to_string(Status status) noexcept {
 
 detail::WarmStartJudgement Solver::State::judge_warm_start(const Problem& problem) noexcept {
   Real* x0 = start_point.data();
+#if AFMPC_QP_BLOCK_SPLIT
   if (factors.blocks > 1) {
     split.unconstrained_minimiser(factors, problem.gradient.data(), x0);
-  } else {
-    detail::unconstrained_minimiser(factors.view(), problem.num_variables(), problem.gradient.data(), x0);
+    return detail::judge_warm_set(problem, warm, x0);
   }
+#endif
+  detail::unconstrained_minimiser(factors.view(), problem.num_variables(), problem.gradient.data(), x0);
   return detail::judge_warm_set(problem, warm, x0);
 }
 
@@ -47,7 +49,9 @@ Solver::State::State(int max_n, int max_m) {
   factors.bound_norm2.assign(n, 0.0);
   heap.size(max_n, max_m);
   warm.size(max_n, max_m);
+#if AFMPC_QP_BLOCK_SPLIT
   split.size(max_n, max_m);
+#endif
   identity.resize(std::max(n, static_cast<std::size_t>(max_m)) + 1);
   for (std::size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<int>(i);
   start_point.assign(n, 0.0);
@@ -100,6 +104,10 @@ Solver::Solver(int max_variables, int max_constraints, Settings settings)
   if (max_constraints < 0 || max_constraints > kMaxConstraints) {
     AFMPC_RAISE(std::invalid_argument("qp::Solver: max_constraints = " + std::to_string(max_constraints) +
                                       " must be in [0, " + std::to_string(kMaxConstraints) + "]"));
+  }
+  if (settings.decompose && !kHasBlockSplit) {
+    AFMPC_RAISE(std::invalid_argument(
+        "qp::Settings::decompose: this build has no block split (AFMPC_QP_BLOCK_SPLIT=OFF)"));
   }
   if (settings.max_iterations < 0) {
     AFMPC_RAISE(std::invalid_argument("qp::Settings::max_iterations must be >= 0"));
@@ -170,7 +178,6 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
                        : settled   ? WarmStartOutcome::kept
                                    : WarmStartOutcome::unsettled;
   result_.warm_start_met = 0;
-  detail::KernelContext ctx{settings_, result_, warm, s.row_cache, s.heap};
   if (warm.start_size > 0 && !factorise) {
     const detail::WarmStartJudgement judgement = s.judge_warm_start(problem);
     result_.warm_start = judgement.verdict == detail::WarmStartVerdict::keep ? WarmStartOutcome::kept
@@ -183,9 +190,11 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
   // solve: that is where the split pays (three 3 x 3 factorisations instead of one 9 x 9, and
   // active-set steps of length 3). A warm solve that reuses the factorisation has little
   // active-set work left, and the fixed cost of each block's solve would outweigh it.
+#if AFMPC_QP_BLOCK_SPLIT
   if (settings_.decompose && (factorise || declined_warm_start(result_.warm_start))) {
     const int blocks = s.split.find_blocks(problem);
     if (blocks > 1 && s.split.split_pays(n, m, blocks)) {
+      detail::KernelContext ctx{settings_, result_, warm, s.row_cache, s.heap};
       Status status = s.split.solve(problem, blocks, iteration_cap(settings_, n, m), ctx, s.factors);
       status = end_solve(status, n, m, result_, warm);
       // Faults (a bad entry, an H that is not positive definite) are reported by the whole
@@ -193,6 +202,7 @@ Status Solver::solve(const Problem& problem, Start start, Hessian hessian) noexc
       if (status != Status::invalid_problem && status != Status::not_positive_definite) return status;
     }
   }
+#endif
   return solve_whole(problem, hessian);
 }
 
@@ -217,8 +227,10 @@ Status Solver::solve_whole(const Problem& problem, Hessian hessian) noexcept {
   task.total_n = n;
   task.factors = s.factors.view();
   task.refactor = hessian == Hessian::changed || s.factors.n != n;
+#if AFMPC_QP_BLOCK_SPLIT
   if (!task.refactor && s.factors.blocks > 1)
     s.split.assemble_factors(s.factors, n);  // the blocks' factors, kept
+#endif
   task.warm_constraint = s.warm.start_constraint.data();
   task.warm_side = s.warm.start_side.data();
   task.warm_size = s.warm.start_size;

@@ -15,9 +15,11 @@ struct Solver::State {
   detail::FactorStore factors;         // the factorisation kept for Hessian::unchanged
   detail::RuntimeWorkspace heap;       // the run-time-size kernel's arrays
   detail::WarmStartMemory warm;        // the last final active set
-  detail::BlockSplit split;            // the independent-block split and its kept layout
-  std::vector<int> identity;           // 0, 1, 2, ...: the index maps of an unsplit solve
-  std::vector<Real> start_point;       // x0 = -H^-1 f of the poor-start test
+#if AFMPC_QP_BLOCK_SPLIT
+  detail::BlockSplit split;  // the independent-block split and its kept layout
+#endif
+  std::vector<int> identity;      // 0, 1, 2, ...: the index maps of an unsplit solve
+  std::vector<Real> start_point;  // x0 = -H^-1 f of the poor-start test
 
   // Sized for max_n variables and max_m rows (in the order of the solver's first layout of its
   // heap arrays).

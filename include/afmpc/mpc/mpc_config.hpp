@@ -1,5 +1,6 @@
 #pragma once
 /// Settings shared by the MPC family (docs/experiments.md "Controllers (shared settings)").
+#include <algorithm>
 #include <optional>
 
 #include "afmpc/fuzzy/fuzzy_config.hpp"
@@ -8,6 +9,7 @@
 #include "afmpc/mpc/mpc_timing.hpp"
 #include "afmpc/mpc/weight_normalisation.hpp"
 #include "afmpc/observer/observer_config.hpp"
+#include "afmpc/qp/types.hpp"
 
 namespace afmpc {
 
@@ -17,8 +19,10 @@ enum class PredictionModel {
   fuzzy,  ///< the T-S blend at the current state, frozen over the horizon
 };
 
-/// Largest Nc: the QP solver holds at most 48 variables (3 Nc).
-inline constexpr int kMaxControlHorizon = 16;
+/// Largest Nc: the QP has 3 Nc variables and 3 Nc rate rows, within the solver's capacity
+/// (16 with the default 48 variables and 192 rows; CMake AFMPC_QP_MAX_VARIABLES).
+inline constexpr int kMaxControlHorizon = std::min(qp::kMaxVariables, qp::kMaxConstraints) / kInputDim;
+static_assert(kMaxControlHorizon >= 1, "the QP solver's capacity holds no MPC move (3 variables, 3 rows)");
 /// Largest prediction step in samples (Tp = m ts).
 inline constexpr int kMaxPredictionStepSamples = 1000;
 

@@ -9,9 +9,28 @@
 
 namespace afmpc::qp {
 
-/// Capacity of the fixed-size result vectors (and upper limit of Solver's max sizes).
-inline constexpr int kMaxVariables = 48;
-inline constexpr int kMaxConstraints = 192;
+// The solver's capacity, set when the core is configured (CMake AFMPC_QP_MAX_VARIABLES and
+// AFMPC_QP_MAX_CONSTRAINTS, defaults 48 and 192; a consumer gets them from the afmpc::core target).
+#ifndef AFMPC_QP_MAX_VARIABLES
+#define AFMPC_QP_MAX_VARIABLES 48
+#endif
+#ifndef AFMPC_QP_MAX_CONSTRAINTS
+#define AFMPC_QP_MAX_CONSTRAINTS 192
+#endif
+
+/// Capacity of the fixed-size result vectors, of every buffer of the solver and of a solve's
+/// stack (and upper limit of Solver's max sizes). A firmware sets it to its QP (docs/embedded.md).
+inline constexpr int kMaxVariables = AFMPC_QP_MAX_VARIABLES;
+inline constexpr int kMaxConstraints = AFMPC_QP_MAX_CONSTRAINTS;
+static_assert(kMaxVariables >= 1 && kMaxVariables <= 64, "the solver's masks hold 64 variables");
+static_assert(kMaxConstraints >= 1 && kMaxConstraints <= 1024, "AFMPC_QP_MAX_CONSTRAINTS: 1 .. 1024");
+
+#ifndef AFMPC_QP_BLOCK_SPLIT
+#define AFMPC_QP_BLOCK_SPLIT 1
+#endif
+/// Whether the solver has the independent-block split (Settings::decompose; CMake
+/// AFMPC_QP_BLOCK_SPLIT, off in the firmware build).
+inline constexpr bool kHasBlockSplit = AFMPC_QP_BLOCK_SPLIT != 0;
 
 /// Dynamic-size vectors with fixed capacity: resizing them never touches the heap.
 using VariableVector = Eigen::Matrix<Real, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxVariables, 1>;
@@ -67,8 +86,9 @@ struct Settings {
   /// axes; the fuzzy model's H couples them (at rest it may split off yaw, and then stays whole).
   /// A solve with Hessian::unchanged is always one QP: it reuses the factorisation (after a split
   /// solve, the blocks' factors put in place), and the split's fixed cost per block would not pay.
-  /// false: always one QP.
-  bool decompose = true;
+  /// false: always one QP. A build without the split (kHasBlockSplit false) defaults to false and
+  /// refuses true.
+  bool decompose = kHasBlockSplit;
 };
 
 /// Per-constraint activity in the final active set.
