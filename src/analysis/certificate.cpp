@@ -15,13 +15,12 @@
 #include "afmpc/model/dynamics.hpp"
 #include "afmpc/mpc/condenser.hpp"
 #include "afmpc/mpc/horizon_registry.hpp"
+#include "afmpc/mpc/mpc_timing.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/observer/observer_registry.hpp"
 
 namespace afmpc {
 namespace {
-
-constexpr double kResidualLimit = 1e-10;
 
 double norm2(const Eigen::MatrixXd& m) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
@@ -36,15 +35,17 @@ bool same_params(const QuadrotorParams& a, const QuadrotorParams& b) {
   return tie(a) == tie(b);
 }
 
-/// Every Np the configuration's policy can return: [minimum(), capacity()] (HorizonPolicy).
-std::vector<int> horizons_of(const HorizonConfig& h, double sample_time_s) {
-  const std::unique_ptr<HorizonPolicy> policy = make_horizon_policy(h, HorizonTiming{sample_time_s, 1});
+/// Every Np the configuration's policy can return: [minimum(), capacity()] (HorizonPolicy), in
+/// prediction steps Tp = m ts.
+std::vector<int> horizons_of(const HorizonConfig& h, double sample_time_s, int step_samples) {
+  const std::unique_ptr<HorizonPolicy> policy =
+      make_horizon_policy(h, HorizonTiming{sample_time_s, step_samples});
   std::vector<int> out;
   for (int np = policy->minimum(); np <= policy->capacity(); ++np) out.push_back(np);
   return out;
 }
 
-/// One plant's linear parts for rule i: A, B.
+/// One plant's linear parts for rule i at ts: A, B.
 struct LinearPart {
   StateMatrix a;
   InputMatrix b;
@@ -57,10 +58,31 @@ State operating_state(const OperatingPoint& p) {
   return x;
 }
 
+/// The error input E = [B; 0] and the paper's literal one [B K_x; K_x] of the loop z = [x; u_prev].
+Eigen::MatrixXd augmented_error(const InputMatrix& b, const FeedbackGain* k) {
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(kStateDim + kInputDim, kInputDim);
+  if (k == nullptr) {
+    e.topRows<kStateDim>() = b;
+  } else {
+    e.topRows<kStateDim>() = b * *k;
+    e.bottomRows<kInputDim>() = *k;
+  }
+  return e;
+}
+
+/// Paper §4 for v's gains on `plant`: the 6-state loop z = x, or z = [x; u_prev] with a move weight.
 void evaluate_vertex(VertexCertificate& v, const LinearPart& plant, const CertificateOptions& o,
-                     bool observer, double rho_obs) {
-  VertexCertificate out =
-      certify_vertex(plant.a, plant.b, v.k, o, observer ? std::optional<double>(rho_obs) : std::nullopt);
+                     bool observer, double rho_obs, bool previous_input_state) {
+  const std::optional<double> rho = observer ? std::optional<double>(rho_obs) : std::nullopt;
+  VertexCertificate out;
+  if (previous_input_state) {
+    out = certify_loop_vertex(certificate_loop_matrix(plant.a, plant.b, {v.k, v.k_previous}, true),
+                              augmented_error(plant.b, nullptr), augmented_error(plant.b, &v.k), o, rho);
+    out.k = v.k;
+    out.k_previous = v.k_previous;
+  } else {
+    out = certify_vertex(plant.a, plant.b, v.k, o, rho);
+  }
   out.rule = v.rule;
   out.point = v.point;
   out.prediction_horizon = v.prediction_horizon;
@@ -68,12 +90,54 @@ void evaluate_vertex(VertexCertificate& v, const LinearPart& plant, const Certif
 }
 
 struct Design {
-  const FuzzyModel* model;
+  const FuzzyModel* model;  ///< the prediction model, on Tp = m ts (its rules are those at ts)
   Condenser* condenser;
   const std::vector<int>* horizons;
-  /// gains[h][i]: K of rule i at horizons[h].
-  std::vector<std::vector<FeedbackGain>> gains;
+  int step_samples = 1;               ///< m
+  bool previous_input_state = false;  ///< z = [x; u_prev] (a move weight)
+  /// gains[h][i]: K_x, K_u of rule i at horizons[h].
+  std::vector<std::vector<MoveFeedback>> gains;
 };
+
+/// The sampled blended law at one premise point and every Np (see BlendCheck).
+void check_blend_point(BlendCheck& b, const Design& design, const std::vector<LinearPart>& parts,
+                       const OperatingPoint& op, const Eigen::MatrixXd& p) {
+  const int rules = design.model->rule_count();
+  const std::vector<int>& horizons = *design.horizons;
+  std::vector<double> mu(static_cast<std::size_t>(rules));
+  DiscreteAffineModel blended;
+  design.model->blend(operating_state(op), blended, mu);
+  LinearPart plant{StateMatrix::Zero(), InputMatrix::Zero()};
+  for (int i = 0; i < rules; ++i) {
+    plant.a += mu[static_cast<std::size_t>(i)] * parts[static_cast<std::size_t>(i)].a;
+    plant.b += mu[static_cast<std::size_t>(i)] * parts[static_cast<std::size_t>(i)].b;
+  }
+  for (std::size_t h = 0; h < horizons.size(); ++h) {
+    const MoveFeedback k =
+        unconstrained_move_feedback(*design.condenser, blended, horizons[h], design.step_samples);
+    MoveFeedback pdc;
+    for (int j = 0; j < rules; ++j) {
+      pdc.state += mu[static_cast<std::size_t>(j)] * design.gains[h][static_cast<std::size_t>(j)].state;
+      pdc.previous += mu[static_cast<std::size_t>(j)] * design.gains[h][static_cast<std::size_t>(j)].previous;
+    }
+    if (design.previous_input_state) {
+      const Eigen::MatrixXd m = certificate_loop_matrix(plant.a, plant.b, k, true);
+      Eigen::MatrixXd mismatch(kInputDim, kStateDim + kInputDim);
+      mismatch << k.state - pdc.state, k.previous - pdc.previous;
+      b.max_gain_mismatch = std::max(b.max_gain_mismatch, norm2(mismatch));
+      b.max_spectral_radius = std::max(b.max_spectral_radius, spectral_radius(m));
+      b.max_decrease_eigenvalue =
+          std::max(b.max_decrease_eigenvalue, max_symmetric_eigenvalue(m.transpose() * p * m - p));
+    } else {
+      const StateMatrix m = plant.a + plant.b * k.state;
+      b.max_gain_mismatch = std::max(b.max_gain_mismatch, norm2(k.state - pdc.state));
+      b.max_spectral_radius = std::max(b.max_spectral_radius, spectral_radius(m));
+      b.max_decrease_eigenvalue =
+          std::max(b.max_decrease_eigenvalue, max_symmetric_eigenvalue(m.transpose() * p * m - p));
+    }
+    ++b.samples;
+  }
+}
 
 LoopCertificate evaluate_loop(const std::string& name, const Design& design,
                               const std::vector<LinearPart>& parts, const CertificateOptions& o,
@@ -90,8 +154,10 @@ LoopCertificate evaluate_loop(const std::string& name, const Design& design,
       v.rule = i;
       v.point = design.model->operating_point(i);
       v.prediction_horizon = horizons[h];
-      v.k = design.gains[h][static_cast<std::size_t>(i)];
-      evaluate_vertex(v, parts[static_cast<std::size_t>(i)], o, observer, rho_obs);
+      v.k = design.gains[h][static_cast<std::size_t>(i)].state;
+      v.k_previous = design.gains[h][static_cast<std::size_t>(i)].previous;
+      evaluate_vertex(v, parts[static_cast<std::size_t>(i)], o, observer, rho_obs,
+                      design.previous_input_state);
       all.emplace_back(v.closed_loop);
       loop.vertices.push_back(std::move(v));
     }
@@ -104,9 +170,9 @@ LoopCertificate evaluate_loop(const std::string& name, const Design& design,
       std::vector<std::vector<Eigen::MatrixXd>> g(static_cast<std::size_t>(rules));
       for (int i = 0; i < rules; ++i)
         for (int j = 0; j < rules; ++j)
-          g[static_cast<std::size_t>(i)].emplace_back(parts[static_cast<std::size_t>(i)].a +
-                                                      parts[static_cast<std::size_t>(i)].b *
-                                                          design.gains[h][static_cast<std::size_t>(j)]);
+          g[static_cast<std::size_t>(i)].emplace_back(certificate_loop_matrix(
+              parts[static_cast<std::size_t>(i)].a, parts[static_cast<std::size_t>(i)].b,
+              design.gains[h][static_cast<std::size_t>(j)], design.previous_input_state));
       for (Eigen::MatrixXd& m : pairwise_vertices(g)) pairs.push_back(std::move(m));
     }
     loop.pairwise = common_lyapunov(pairs, o.lmi);
@@ -125,31 +191,12 @@ LoopCertificate evaluate_loop(const std::string& name, const Design& design,
     BlendCheck& b = loop.blend;
     b.max_decrease_eigenvalue = -std::numeric_limits<double>::infinity();
     const int n = o.blend_samples_per_axis;
-    std::vector<double> mu(static_cast<std::size_t>(rules));
-    for (int ia = 0; ia < n; ++ia) {
-      for (int ib = 0; ib < n; ++ib) {
-        OperatingPoint op{phi_lo + (phi_hi - phi_lo) * ia / (n - 1), th_lo + (th_hi - th_lo) * ib / (n - 1)};
-        DiscreteAffineModel blended;
-        design.model->blend(operating_state(op), blended, mu);
-        LinearPart plant{StateMatrix::Zero(), InputMatrix::Zero()};
-        for (int i = 0; i < rules; ++i) {
-          plant.a += mu[static_cast<std::size_t>(i)] * parts[static_cast<std::size_t>(i)].a;
-          plant.b += mu[static_cast<std::size_t>(i)] * parts[static_cast<std::size_t>(i)].b;
-        }
-        for (std::size_t h = 0; h < horizons.size(); ++h) {
-          const FeedbackGain k = unconstrained_feedback(*design.condenser, blended, horizons[h]);
-          FeedbackGain pdc = FeedbackGain::Zero();
-          for (int j = 0; j < rules; ++j)
-            pdc += mu[static_cast<std::size_t>(j)] * design.gains[h][static_cast<std::size_t>(j)];
-          const StateMatrix m = plant.a + plant.b * k;
-          b.max_gain_mismatch = std::max(b.max_gain_mismatch, norm2(k - pdc));
-          b.max_spectral_radius = std::max(b.max_spectral_radius, spectral_radius(m));
-          b.max_decrease_eigenvalue =
-              std::max(b.max_decrease_eigenvalue, max_symmetric_eigenvalue(m.transpose() * p * m - p));
-          ++b.samples;
-        }
-      }
-    }
+    for (int ia = 0; ia < n; ++ia)
+      for (int ib = 0; ib < n; ++ib)
+        check_blend_point(
+            b, design, parts,
+            OperatingPoint{phi_lo + (phi_hi - phi_lo) * ia / (n - 1), th_lo + (th_hi - th_lo) * ib / (n - 1)},
+            p);
     b.holds = (loop.pairwise.feasible() || loop.common.feasible()) && b.max_decrease_eigenvalue < 0.0;
   }
   return loop;
@@ -217,82 +264,27 @@ void add_observer_law_claim(StabilityCertificate& c, const std::string& law) {
                           "(e_{k+1} = (I - K B) e_k); this law is not analysed"});
 }
 
+/// The loops' model of the controller's kind (T-S or hover) at a step of dt [s].
+FuzzyModel model_at(const QuadrotorParams& nominal, double dt, const MpcConfig& mpc) {
+  return mpc.model == PredictionModel::fuzzy ? FuzzyModel(nominal, dt, mpc.fuzzy)
+                                             : FuzzyModel::hover(nominal, dt, mpc.fuzzy.discretisation);
+}
+
+/// What the loops of a multi-rate prediction or a move weight contain, and what they leave out.
+void add_multi_rate_notes(StabilityCertificate& c) {
+  if (c.prediction_step_samples > 1)
+    c.not_covered.emplace_back(fmt::format(
+        "multi-rate prediction (Tp = {} ts): nothing is left out; the gains are the QP's on the model "
+        "at Tp and the loops are the model at ts under them (re-solved every ts, u held over one ts), so "
+        "the prediction model's mismatch with the ts loop is part of the loops, not lumped into d",
+        c.prediction_step_samples));
+  if (c.previous_input_state)
+    c.not_covered.emplace_back(
+        "with the move weight the loops are z = [x; u_prev] (9 states) and the bound is on ||z|| >= ||x|| "
+        "(rad, rad/s and N m mixed): conservative for x");
+}
+
 }  // namespace
-
-void CertificateOptions::validate() const {
-  if (!(q_weight > 0.0) || !std::isfinite(q_weight))
-    throw std::invalid_argument("--q-weight: must be finite and > 0, got " + fmt_g(q_weight));
-  if (!(disturbance_rate >= 0.0) || !std::isfinite(disturbance_rate))
-    throw std::invalid_argument("--disturbance-rate: must be finite and >= 0, got " +
-                                fmt_g(disturbance_rate));
-  if (!(disturbance_bound >= 0.0) || !std::isfinite(disturbance_bound))
-    throw std::invalid_argument("disturbance_bound: must be finite and >= 0, got " +
-                                fmt_g(disturbance_bound));
-  if (blend_samples_per_axis < 2) throw std::invalid_argument("blend_samples_per_axis: must be >= 2");
-}
-
-VertexCertificate certify_vertex(const StateMatrix& a, const InputMatrix& b, const FeedbackGain& k,
-                                 const CertificateOptions& o, std::optional<double> observer_rho) {
-  o.validate();
-  VertexCertificate v;
-  v.k = k;
-  v.closed_loop = a + b * k;
-  v.spectral_radius = spectral_radius(v.closed_loop);
-  const Eigen::MatrixXd q = o.q_weight * Eigen::MatrixXd::Identity(kStateDim, kStateDim);
-  if (!(v.spectral_radius < 1.0)) return v;
-  try {
-    v.p = solve_discrete_lyapunov(v.closed_loop, q);
-  } catch (const std::invalid_argument&) {
-    return v;
-  }
-  v.lyapunov_residual = discrete_lyapunov_residual(v.closed_loop, v.p, q);
-  v.p_min_eigenvalue = min_symmetric_eigenvalue(v.p);
-  v.p_max_eigenvalue = max_symmetric_eigenvalue(v.p);
-  v.lyapunov_solved = v.p_min_eigenvalue > 0.0 && v.lyapunov_residual < kResidualLimit;
-  if (!v.lyapunov_solved) return v;
-  const StateMatrix& m = v.closed_loop;
-  const InputMatrix& e = b;  // matched reading: x+ = M x + B e
-  v.eta = 2.0 / o.q_weight;
-  const double c_x = o.q_weight - 1.0 / v.eta;  // lambda_min(Q) - 1/eta > 0
-  v.cross_norm = norm2(m.transpose() * v.p * e);
-  v.error_norm = norm2(e.transpose() * v.p * e);
-  const double coupling = v.eta * v.cross_norm * v.cross_norm + v.error_norm;
-  const StateMatrix bk = b * v.k;
-  const double literal_cross = norm2(m.transpose() * v.p * bk);
-  const double literal_coupling = v.eta * literal_cross * literal_cross + norm2(bk.transpose() * v.p * bk);
-  if (observer_rho.has_value()) {
-    const double rho_obs = *observer_rho;
-    if (!(rho_obs < 1.0)) return v;
-    const double one_minus = 1.0 - rho_obs * rho_obs;
-    v.gamma_min = coupling / one_minus;
-    v.gamma_min_paper_literal = literal_coupling / one_minus;
-    // dV <= -c_x |x|^2 - c_e |e|^2 + 2 gamma rho dbar |e| + gamma dbar^2, c_e = gamma(1-rho^2) - coupling
-    // > 0 for gamma > gamma_min. Outside S = {c_x |x|^2 + c_e (|e| - s)^2 <= R^2} (s = gamma rho dbar / c_e,
-    // R^2 = gamma dbar^2 + c_e s^2) dV < 0, and dV <= R^2 on S, so {V <= max_S V + R^2} is invariant and
-    // attracts. gamma = f gamma_min, with the f of a small grid that gives the smallest bound.
-    const double d = o.disturbance_rate;
-    v.ultimate_bound = std::numeric_limits<double>::infinity();
-    for (const double f : {1.05, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0}) {
-      const double gamma = f * v.gamma_min;
-      const double c_e = gamma * one_minus - coupling;
-      const double shift = gamma * rho_obs * d / c_e;
-      const double r2 = gamma * d * d + c_e * shift * shift;
-      const double e_max = shift + std::sqrt(r2 / c_e);
-      const double v_max = v.p_max_eigenvalue * r2 / c_x + gamma * e_max * e_max;
-      const double bound = std::sqrt((v_max + r2) / v.p_min_eigenvalue);
-      if (bound < v.ultimate_bound) {
-        v.ultimate_bound = bound;
-        v.gamma = gamma;
-      }
-    }
-  } else {
-    // No estimate: e = d itself, dV <= -c_x |x|^2 + coupling |d|^2.
-    const double r2 = coupling * o.disturbance_bound * o.disturbance_bound;
-    v.ultimate_bound = std::sqrt((v.p_max_eigenvalue * r2 / c_x + r2) / v.p_min_eigenvalue);
-  }
-  v.certified = std::isfinite(v.ultimate_bound);
-  return v;
-}
 
 bool StabilityCertificate::certified() const {
   return std::all_of(claims.begin(), claims.end(), [](const Claim& c) { return c.holds; });
@@ -303,25 +295,32 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
   problem.nominal.validate();
   problem.plant.validate();
   problem.mpc.validate();
+  const MpcConfig mpc = resolve_timing(problem.mpc, problem.sample_time_s);  // unchanged without timing
+  const int m = mpc.prediction_step_samples;
   StabilityCertificate c;
   c.label = problem.label;
-  c.fuzzy = problem.mpc.model == PredictionModel::fuzzy;
-  c.has_observer = problem.mpc.observer.has_value();
-  c.horizons = horizons_of(problem.mpc.horizon, problem.sample_time_s);
+  c.fuzzy = mpc.model == PredictionModel::fuzzy;
+  c.has_observer = mpc.observer.has_value();
+  c.horizons = horizons_of(mpc.horizon, problem.sample_time_s, m);
+  c.prediction_step_samples = m;
+  c.previous_input_state = (mpc.move_weight.array() > 0.0).any();
   c.q_weight = options.q_weight;
   c.disturbance_rate = options.disturbance_rate;
   c.disturbance_bound = options.disturbance_bound;
 
-  const FuzzyModel model =
-      c.fuzzy ? FuzzyModel(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy)
-              : FuzzyModel::hover(problem.nominal, problem.sample_time_s, problem.mpc.fuzzy.discretisation);
-  Condenser condenser(CondenserConfig::from(resolve_weights(problem.mpc, input_bounds(problem.nominal))));
-  Design design{&model, &condenser, &c.horizons, {}};
+  // The loop's model at ts (the observer's and the plant's sample), and the QP's on Tp = m ts.
+  const FuzzyModel model = model_at(problem.nominal, problem.sample_time_s, mpc);
+  const std::optional<FuzzyModel> on_tp =
+      m == 1 ? std::nullopt
+             : std::optional<FuzzyModel>(model_at(problem.nominal, problem.sample_time_s * m, mpc));
+  const FuzzyModel& prediction = on_tp ? *on_tp : model;
+  Condenser condenser(CondenserConfig::from(resolve_weights(mpc, input_bounds(problem.nominal))));
+  Design design{&prediction, &condenser, &c.horizons, m, c.previous_input_state, {}};
   for (const int np : c.horizons) {
-    std::vector<FeedbackGain> row;
-    row.reserve(static_cast<std::size_t>(model.rule_count()));
-    for (int i = 0; i < model.rule_count(); ++i)
-      row.push_back(unconstrained_feedback(condenser, model.local_model(i), np));
+    std::vector<MoveFeedback> row;
+    row.reserve(static_cast<std::size_t>(prediction.rule_count()));
+    for (int i = 0; i < prediction.rule_count(); ++i)
+      row.push_back(unconstrained_move_feedback(condenser, prediction.local_model(i), np, m));
     design.gains.push_back(std::move(row));
   }
   std::vector<LinearPart> nominal_parts, true_parts;
@@ -339,7 +338,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
 
   double rho_true = 0.0;
   if (c.has_observer) {
-    const Input& lambda = problem.mpc.observer->lambda;
+    const Input& lambda = mpc.observer->lambda;
     c.observer_rho = lambda.cwiseAbs().maxCoeff();
     for (int i = 0; i < model.rule_count(); ++i) {
       ObserverGain k;
@@ -363,10 +362,11 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         evaluate_loop("true plant", design, true_parts, options, c.has_observer, rho_true, c.fuzzy);
     add_loop_claims(c, c.true_plant, c.has_observer);
   }
-  if (c.has_observer) add_observer_law_claim(c, problem.mpc.observer->law);
-  if ((problem.mpc.move_weight.array() > 0.0).any())
-    c.claims.push_back({"the first move is a static state feedback", false,
-                        "move_weight > 0: the law depends on u_prev, so A + B K does not describe the loop"});
+  if (c.has_observer) add_observer_law_claim(c, mpc.observer->law);
+  if (mpc.actuator_time_constant_s > 0.0)
+    c.claims.push_back({"the prediction model has no motor lag", false,
+                        "actuator_time_constant_s > 0: the first move also depends on the controller's "
+                        "torque state tau_k, which these loops do not contain; not analysed"});
 
   c.not_covered = {
       "active constraints: amplitude and rate limits (the certificate is for the unconstrained law; "
@@ -376,12 +376,12 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
       "the nonlinear plant beyond the T-S model: approximation error between and beyond the operating points",
       "time variation of the blend beyond the pairwise PDC condition: the real law K(mu) is only sampled",
   };
-  if (c.has_observer && problem.mpc.observer->compensation == Compensation::integrated)
+  if (c.has_observer && mpc.observer->compensation == Compensation::integrated)
     c.not_covered.emplace_back(
         "integrated compensation: the error is read as entering through B (u = u_c - d̂ of "
         "the paper's mode); with d̂ inside the prediction the unconstrained law's gain on d̂ is "
         "the QP's, not exactly -I");
-  if (c.has_observer && problem.mpc.observer->form == ObserverForm::literal && c.fuzzy)
+  if (c.has_observer && mpc.observer->form == ObserverForm::literal && c.fuzzy)
     c.not_covered.emplace_back(
         "the literal observer form with a changing blended G: its error law has an extra "
         "(K_{k+1} - K_k) x term");
@@ -395,6 +395,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         "the ultimate bound ||x|| <= {} exceeds the model's range ({} rad): the paper's bound proves "
         "boundedness but is vacuous as a precision statement here",
         fmt_g(worst), fmt_g(std::max(range, 0.5))));
+  add_multi_rate_notes(c);
   if (c.has_true_plant)
     c.not_covered.emplace_back(
         "true plant (exact ZOH of the plant's parameters): the model mismatch terms (A_true - A) x + (B_true "

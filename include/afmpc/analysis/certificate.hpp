@@ -36,17 +36,21 @@ struct CertificateOptions {
   void validate() const;
 };
 
-/// Paper §4 for one frozen closed loop M = A_i + B_i K (rule i, horizon Np), with the estimation
-/// error entering as x_{k+1} = M x_k + E e_k (matched reading E = B, see docs/stability.md).
+/// Paper §4 for one frozen closed loop (rule i, horizon Np) z_{k+1} = M z_k + E e_k, with the
+/// estimation error entering through B (matched reading, see docs/stability.md). Without a move
+/// weight z = x, M = A_i + B_i K_x, E = B_i (6 states); with one ("Multi-rate and move weights")
+/// z = [x; u_prev], M = [A_i + B_i K_x, B_i K_u; K_x, K_u], E = [B_i; 0] (9 states). A_i, B_i are
+/// the rule's model at ts; K_x, K_u the first move of the MPC condensed on the model at Tp.
 struct VertexCertificate {
   int rule = 0;
   OperatingPoint point;
   int prediction_horizon = 0;
-  FeedbackGain k = FeedbackGain::Zero();
-  StateMatrix closed_loop = StateMatrix::Zero();
-  double spectral_radius = 0.0;  ///< rho(M), < 1 required
-  bool lyapunov_solved = false;  ///< P exists, P > 0 and residual < 1e-10
-  StateMatrix p = StateMatrix::Zero();
+  FeedbackGain k = FeedbackGain::Zero();                     ///< K_x
+  PreviousInputGain k_previous = PreviousInputGain::Zero();  ///< K_u (0 without a move weight)
+  Eigen::MatrixXd closed_loop;                               ///< M (6 x 6 or 9 x 9)
+  double spectral_radius = 0.0;                              ///< rho(M), < 1 required
+  bool lyapunov_solved = false;                              ///< P exists, P > 0 and residual < 1e-10
+  Eigen::MatrixXd p;                                         ///< P of M'PM - P = -Q (empty when not solved)
   double p_min_eigenvalue = 0.0, p_max_eigenvalue = 0.0;
   double lyapunov_residual = 0.0;
   double eta = 0.0;                      ///< Young's parameter, eta = 2 / lambda_min(Q)
@@ -55,7 +59,8 @@ struct VertexCertificate {
   double gamma_min = 0.0;                ///< (eta ||M'PE||^2 + ||E'PE||) / (1 - rho_obs^2) (observer case)
   double gamma = 0.0;                    ///< the gamma used (> gamma_min, chosen for the smallest bound)
   double gamma_min_paper_literal = 0.0;  ///< the same with E = B K, as printed in the paper
-  double ultimate_bound = 0.0;  ///< bound on lim sup ||x_k|| [rad, rad/s] for the configured d̄ / d_max
+  /// bound on lim sup ||z_k|| >= lim sup ||x_k|| [rad, rad/s (, N m)] for the configured d̄ / d_max
+  double ultimate_bound = 0.0;
   bool certified = false;
 };
 
@@ -92,7 +97,9 @@ struct StabilityCertificate {
   std::string label;
   bool fuzzy = false;
   bool has_observer = false;
-  std::vector<int> horizons;  ///< the Np values covered
+  std::vector<int> horizons;          ///< the Np values covered (in prediction steps Tp)
+  int prediction_step_samples = 1;    ///< m of Tp = m ts
+  bool previous_input_state = false;  ///< z = [x; u_prev]: a move weight makes u_prev a state
   double q_weight = 1.0;
   double disturbance_rate = 0.0;
   double disturbance_bound = 0.0;
@@ -136,6 +143,18 @@ std::string format_near_one(double v);
 /// bounded by options.disturbance_bound). rule, point and prediction_horizon are left 0.
 VertexCertificate certify_vertex(const StateMatrix& a, const InputMatrix& b, const FeedbackGain& k,
                                  const CertificateOptions& options, std::optional<double> observer_rho);
+
+/// The same for any loop z+ = M z + E e (M n x n, E n x 3): `e_literal` (n x 3) is the paper's
+/// literal error input (B K for z = x), used for gamma_min_paper_literal only. k and k_previous
+/// are left 0. Throws std::invalid_argument when the shapes disagree.
+VertexCertificate certify_loop_vertex(const Eigen::MatrixXd& m, const Eigen::MatrixXd& e,
+                                      const Eigen::MatrixXd& e_literal, const CertificateOptions& options,
+                                      std::optional<double> observer_rho);
+
+/// The loop matrix of one rule and gain at ts (see VertexCertificate): A + B K_x when
+/// `previous_input_state` is false, else [A + B K_x, B K_u; K_x, K_u].
+Eigen::MatrixXd certificate_loop_matrix(const StateMatrix& a, const InputMatrix& b, const MoveFeedback& k,
+                                        bool previous_input_state);
 
 /// Evaluates the certificate (design-time; allocates; SDPA solves).
 /// Throws ParameterError for an invalid problem, std::invalid_argument for invalid options.
