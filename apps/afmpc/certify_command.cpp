@@ -74,6 +74,7 @@ nlohmann::json loop_json(const LoopCertificate& loop) {
                         {"ultimate_bound", v.ultimate_bound},
                         {"certified", v.certified},
                         {"k", matrix_json(v.k)}});
+    if (v.closed_loop.rows() > kStateDim) vertices.back()["k_previous"] = matrix_json(v.k_previous);
   }
   j["vertices"] = vertices;
   j["common_lyapunov"] = lmi_json(loop.common);
@@ -99,6 +100,10 @@ nlohmann::json certificate_json(const StabilityCertificate& c) {
   j["observer"] = c.has_observer;
   j["true_plant_checked"] = c.has_true_plant;
   j["prediction_horizons"] = c.horizons;
+  if (c.prediction_step_samples > 1 || c.previous_input_state) {  // absent: Tp = ts, z = x
+    j["prediction_step_samples"] = c.prediction_step_samples;
+    j["previous_input_state"] = c.previous_input_state;
+  }
   j["q_weight"] = c.q_weight;
   j["disturbance_rate"] = c.disturbance_rate;
   j["disturbance_bound"] = c.disturbance_bound;
@@ -121,6 +126,8 @@ void print_certificate(const StabilityCertificate& c) {
   std::cout << fmt::format("  model {}, {} vertex loops per plant (Np {}..{}), Q = {} I",
                            c.fuzzy ? "T-S" : "hover", c.nominal.vertices.size(), c.horizons.front(),
                            c.horizons.back(), c.q_weight);
+  if (c.prediction_step_samples > 1) std::cout << fmt::format(", Tp = {} ts", c.prediction_step_samples);
+  if (c.previous_input_state) std::cout << ", z = [x; u_prev]";
   if (c.has_observer)
     std::cout << fmt::format(
         ", observer rho = max|lambda| = {} (paper's |1 - alpha C B| read as "
@@ -140,16 +147,9 @@ int certify_scenario(const CertifyOptions& options) {
   for (const std::string& s : options.sets) overrides.push_back(io::parse_override(s));
   const Scenario scenario = io::load_scenario(options.scenario, overrides);
   std::vector<std::pair<const ControllerSpec*, MpcConfig>> specs;
-  std::vector<std::string> skipped;  // multi-rate MPCs of an implicit selection
   if (options.controllers.empty()) {
-    for (const ControllerSpec& s : scenario.controllers) {
-      if (!is_mpc_kind(s.kind)) continue;
-      try {
-        specs.emplace_back(&s, certifiable_mpc(s, scenario.sample_time_s));
-      } catch (const io::ConfigError& e) {
-        skipped.push_back(e.what());
-      }
-    }
+    for (const ControllerSpec& s : scenario.controllers)
+      if (is_mpc_kind(s.kind)) specs.emplace_back(&s, certifiable_mpc(s, scenario.sample_time_s));
     if (specs.empty())
       throw io::ConfigError(options.scenario +
                             ": no MPC controller to certify (certify applies to the MPC family)");
@@ -169,11 +169,14 @@ int certify_scenario(const CertifyOptions& options) {
   out["certificates"] = nlohmann::json::array();
   bool all = true;
   std::vector<std::string> vacuous;
-  for (const std::string& note : skipped) std::cout << "skipped " << note.substr(note.find('\'')) << "\n\n";
   for (const auto& [spec, mpc] : specs) {
     const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
                                      mpc};
-    const StabilityCertificate c = certify(problem, copt);
+    StabilityCertificate c = certify(problem, copt);
+    if (scenario.flight.vehicle)
+      c.not_covered.emplace_back(
+          "the vehicle's motor lag (rotor spin-up/down time constants, vehicle.motor): the loops apply each "
+          "torque at once over ts, as the controller's prediction model does");
     print_certificate(c);
     std::cout << "\n";
     out["certificates"].push_back(certificate_json(c));

@@ -1,7 +1,6 @@
 #include "afmpc/report/scenario_certificate.hpp"
 
 #include <stdexcept>
-#include <string>
 
 #include "afmpc/io/config_error.hpp"
 
@@ -16,14 +15,7 @@ void require_certifiable(const ControllerSpec& spec) {
 
 MpcConfig certifiable_mpc(const ControllerSpec& spec, double sample_time_s) {
   require_certifiable(spec);
-  MpcConfig resolved = resolve_timing(spec.mpc, sample_time_s);
-  if (resolved.prediction_step_samples != 1) {
-    const std::string m = std::to_string(resolved.prediction_step_samples);
-    throw io::ConfigError("--controller: '" + spec.label + "' predicts on Tp = " + m +
-                          " ts (a prediction step of " + m +
-                          " samples); certify covers single-rate MPC (Tp = ts) only");
-  }
-  return resolved;
+  return resolve_timing(spec.mpc, sample_time_s);
 }
 
 CertificateOptions scenario_certificate_options(const Scenario& scenario, double q_weight,

@@ -12,10 +12,10 @@ namespace afmpc {
 /// MPC family" (or "is a px4-cascade controller") unless `spec` is of the MPC family.
 void require_certifiable(const ControllerSpec& spec);
 
-/// The sample-count settings of a certifiable spec at the scenario's ts (resolve_timing). Throws
-/// io::ConfigError "--controller: '<label>' predicts on Tp = <m> ts (a prediction step of m
-/// samples); certify covers single-rate MPC (Tp = ts) only" for a multi-rate prediction: the
-/// certificate's closed loop is the model at ts under the feedback on that same step.
+/// The sample-count settings of a certifiable spec at the scenario's ts (resolve_timing), after
+/// require_certifiable(). A multi-rate prediction (Tp = m ts) is certified as the controller runs
+/// it: the QP's gains on the model at Tp close the loop of the model at ts (docs/stability.md
+/// "Multi-rate and move weights").
 MpcConfig certifiable_mpc(const ControllerSpec& spec, double sample_time_s);
 
 /// Q = q_weight I; d̄ = disturbance_rate, or when not given disturbance_rate_bound of the
