@@ -118,6 +118,7 @@ nlohmann::json certificate_json(const StabilityCertificate& c) {
   j["not_covered"] = c.not_covered;
   j["nominal"] = loop_json(c.nominal);
   if (c.has_true_plant) j["true_plant"] = loop_json(c.true_plant);
+  if (c.has_motor_lag) j["motor_lag"] = loop_json(c.motor_lag);
   return j;
 }
 
@@ -140,6 +141,17 @@ void print_certificate(const StabilityCertificate& c) {
                              claim.detail);
   std::cout << "  not covered:\n";
   for (const std::string& s : c.not_covered) std::cout << "    - " << s << "\n";
+}
+
+/// The flight vehicle's motor time constants (spin-up, and spin-down when it differs); none for
+/// the paper's plant, whose torques act at once.
+std::vector<double> motor_time_constants(const Scenario& scenario) {
+  if (!scenario.flight.vehicle) return {};
+  const MotorConfig& motor = scenario.flight.vehicle->motor;
+  std::vector<double> out{motor.spin_up_time_constant_s};
+  if (motor.spin_down_time_constant_s != motor.spin_up_time_constant_s)
+    out.push_back(motor.spin_down_time_constant_s);
+  return out;
 }
 
 int certify_scenario(const CertifyOptions& options) {
@@ -170,13 +182,13 @@ int certify_scenario(const CertifyOptions& options) {
   bool all = true;
   std::vector<std::string> vacuous;
   for (const auto& [spec, mpc] : specs) {
-    const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
-                                     mpc};
-    StabilityCertificate c = certify(problem, copt);
-    if (scenario.flight.vehicle)
-      c.not_covered.emplace_back(
-          "the vehicle's motor lag (rotor spin-up/down time constants, vehicle.motor): the loops apply each "
-          "torque at once over ts, as the controller's prediction model does");
+    const CertificateProblem problem{spec->label,
+                                     scenario.nominal,
+                                     scenario.plant,
+                                     scenario.sample_time_s,
+                                     mpc,
+                                     motor_time_constants(scenario)};
+    const StabilityCertificate c = certify(problem, copt);
     print_certificate(c);
     std::cout << "\n";
     out["certificates"].push_back(certificate_json(c));

@@ -18,6 +18,7 @@
 #include "afmpc/mpc/mpc_timing.hpp"
 #include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/observer/observer_registry.hpp"
+#include "certificate_motor_lag.hpp"
 
 namespace afmpc {
 namespace {
@@ -221,11 +222,18 @@ void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool 
   c.claims.push_back(
       {"every frozen closed loop A_i + B_i K is Schur stable" + on, stable == n,
        fmt::format("{}/{} vertices, max spectral radius {}", stable, n, format_near_one(worst_rho))});
-  if (observer)
+  if (observer && !loop.motor_lag)
     c.claims.push_back({"observer error contracts (rho < 1)" + on, loop.observer_contraction < 1.0,
                         fmt::format("rho = {}", format_near_one(loop.observer_contraction))});
   std::string bound_detail = fmt::format("{}/{} vertices", certified, n);
-  if (certified > 0)
+  if (certified > 0 && loop.motor_lag)
+    bound_detail += observer ? fmt::format(
+                                   ", ultimate bound ||z|| <= {} for d_rate = {} (the observer error is a "
+                                   "state of z = [x; tau + d; u_prev; d - d̂])",
+                                   fmt_g(worst_bound), fmt_g(c.disturbance_rate))
+                             : fmt::format(", ultimate bound ||z|| <= {} for ||d|| <= {}", fmt_g(worst_bound),
+                                           fmt_g(c.disturbance_bound));
+  else if (certified > 0)
     bound_detail += observer ? fmt::format(", max gamma_min {}, ultimate bound ||x|| <= {} for d_rate = {}",
                                            fmt_g(worst_gamma), fmt_g(worst_bound), fmt_g(c.disturbance_rate))
                              : fmt::format(", ultimate bound ||x|| <= {} for ||d|| <= {}", fmt_g(worst_bound),
@@ -282,6 +290,24 @@ void add_multi_rate_notes(StabilityCertificate& c) {
     c.not_covered.emplace_back(
         "with the move weight the loops are z = [x; u_prev] (9 states) and the bound is on ||z|| >= ||x|| "
         "(rad, rad/s and N m mixed): conservative for x");
+}
+
+/// What the motor-lag loops leave out.
+void add_motor_lag_notes(StabilityCertificate& c, const CertificateProblem& problem, bool analysed) {
+  if (problem.motor_time_constants_s.empty()) return;
+  if (!analysed) {
+    c.not_covered.emplace_back(
+        "the plant's motor lag with integrated compensation: the motor-lag loops are for u = u_c - d̂; not "
+        "analysed");
+    return;
+  }
+  std::string values;
+  for (const double t : problem.motor_time_constants_s) values += (values.empty() ? "" : ", ") + fmt_g(t);
+  c.not_covered.emplace_back(fmt::format(
+      "the motor lag as one first-order torque lag of every rotor, at each T_m in {{{}}} s (linearised "
+      "about hover, frozen per vertex; the common P covers switching between them): a command that spins "
+      "some rotors up and others down mixes the lags, which is not modelled",
+      values));
 }
 
 }  // namespace
@@ -362,6 +388,17 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         evaluate_loop("true plant", design, true_parts, options, c.has_observer, rho_true, c.fuzzy);
     add_loop_claims(c, c.true_plant, c.has_observer);
   }
+  const bool lag_analysed =
+      !c.has_observer || mpc.observer->compensation == Compensation::paper;  // u = u_c - d̂
+  if (!problem.motor_time_constants_s.empty() && lag_analysed) {
+    c.has_motor_lag = true;
+    const std::optional<Input> lambda =
+        c.has_observer ? std::optional<Input>(mpc.observer->lambda) : std::nullopt;
+    c.motor_lag = detail::motor_lag_loops(
+        problem, detail::LagLoopDesign{&model, &c.horizons, &design.gains, c.previous_input_state, lambda},
+        options);
+    add_loop_claims(c, c.motor_lag, c.has_observer);
+  }
   if (c.has_observer) add_observer_law_claim(c, mpc.observer->law);
   if (mpc.actuator_time_constant_s > 0.0)
     c.claims.push_back({"the prediction model has no motor lag", false,
@@ -396,6 +433,7 @@ StabilityCertificate certify(const CertificateProblem& problem, const Certificat
         "boundedness but is vacuous as a precision statement here",
         fmt_g(worst), fmt_g(std::max(range, 0.5))));
   add_multi_rate_notes(c);
+  add_motor_lag_notes(c, problem, lag_analysed);
   if (c.has_true_plant)
     c.not_covered.emplace_back(
         "true plant (exact ZOH of the plant's parameters): the model mismatch terms (A_true - A) x + (B_true "

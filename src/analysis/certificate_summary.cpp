@@ -16,7 +16,7 @@ std::string fmt_g(double v) { return fmt::format("{:.4g}", v); }
 
 double StabilityCertificate::ultimate_bound() const {
   double worst = 0.0;
-  for (const LoopCertificate* loop : {&nominal, &true_plant})
+  for (const LoopCertificate* loop : {&nominal, &true_plant, &motor_lag})
     for (const VertexCertificate& v : loop->vertices)
       if (v.certified) worst = std::max(worst, v.ultimate_bound);
   return worst;

@@ -8,7 +8,10 @@
 #include <vector>
 
 #include "afmpc/analysis/certificate.hpp"
+#include "afmpc/fuzzy/actuator_lag.hpp"
+#include "afmpc/fuzzy/discrete_affine_model.hpp"
 #include "afmpc/fuzzy/fuzzy_model.hpp"
+#include "afmpc/model/dynamics.hpp"
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/mpc/condenser.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
@@ -144,6 +147,63 @@ TEST(CertificateMultiRate, WithoutMoveWeightAtTsTheCertificateIsTheSixStateOne) 
   EXPECT_NEAR(augmented.spectral_radius, six.spectral_radius, 1e-12);
   EXPECT_TRUE(augmented.certified);
   EXPECT_GE(augmented.ultimate_bound, 0.0);
+}
+
+// GIVEN the hover MPC on Tp = 5 ts with a move weight and an observer, and a plant whose torque
+// lags the command (T_m = 20 ms) under a constant disturbance WHEN the controller runs on the
+// linear lagged plant at ts THEN z_k = [x; tau + d; u_prev; d - d̂] is M^k z_0 for the
+// certificate's motor-lag loop (the constant d is cancelled exactly).
+TEST(CertificateMultiRate, TheMotorLagLoopIsTheControllerOnTheLaggedPlant) {
+  MpcConfig config = hover_config(5, 1.0);
+  config.observer = ObserverConfig{};
+  config.observer->lambda = Input::Constant(0.9);
+  const QuadrotorParams params = QuadrotorParams::paper();
+  constexpr double kTm = 0.02;
+  CertificateProblem problem;
+  problem.label = "hover";
+  problem.nominal = problem.plant = params;
+  problem.sample_time_s = kTs;
+  problem.mpc = config;
+  problem.motor_time_constants_s = {kTm};
+  const StabilityCertificate c = certify(problem, CertificateOptions{});
+  ASSERT_TRUE(c.has_motor_lag);
+  ASSERT_EQ(c.motor_lag.vertices.size(), 1u);
+  const Eigen::MatrixXd& loop = c.motor_lag.vertices[0].closed_loop;
+  ASSERT_EQ(loop.rows(), kStateDim + 3 * kInputDim);
+  EXPECT_LT(c.motor_lag.vertices[0].spectral_radius, 1.0);
+
+  const AffineModel continuous = linearise(params, State::Zero(), Input::Zero());
+  const DiscreteAffineModel plant = discretise(continuous, kTs, Discretisation::zoh);
+  const ActuatorLagTerms lag = discretise_actuator_lag(continuous, kTs, kTm);
+  const Input d(0.02, -0.01, 0.005);
+  MpcController controller(params, kTs, config);
+  std::mt19937 rng(5);
+  State x = random_state(rng, 2e-3);
+  Input tau = Input::Zero();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(loop.rows());
+  z << x, tau + d, Input::Zero(), d;  // d̂_0 = 0
+  Input previous = Input::Zero();
+  Input last_estimate = Input::Zero();
+  for (int step = 0; step < 10; ++step) {
+    const Command command = controller.step(x, ReferencePreview(zero_reference()));
+    ASSERT_TRUE(command.diagnostics.disturbance_estimate_valid);
+    ASSERT_FALSE(has_flag(command.diagnostics.flags, StepFlag::command_saturated));
+    const Input d_hat = command.diagnostics.disturbance_estimate;
+    last_estimate = d_hat;
+    EXPECT_LT((z.segment<kInputDim>(kStateDim + 2 * kInputDim) - (d - d_hat)).cwiseAbs().maxCoeff(), 1e-9)
+        << "step " << step;
+    EXPECT_LT((z.segment<kInputDim>(kStateDim + kInputDim) - previous).cwiseAbs().maxCoeff(), 1e-9)
+        << "step " << step;
+    controller.observe_applied(command.torque);
+    previous = command.diagnostics.optimiser_command;
+    const Input u = command.torque;
+    x = plant.a * x + lag.b_torque * tau + (plant.b - lag.b_torque) * u + plant.b * d;
+    tau = lag.pole.asDiagonal() * tau + (Input::Ones() - lag.pole).asDiagonal() * u;
+    z = loop * z;
+    EXPECT_LT((z.head<kStateDim>() - x).cwiseAbs().maxCoeff(), 1e-12) << "step " << step;
+    EXPECT_LT((z.segment<kInputDim>(kStateDim) - (tau + d)).cwiseAbs().maxCoeff(), 1e-9) << "step " << step;
+  }
+  EXPECT_GT(last_estimate.norm(), 1e-3);  // the observer did move: e is not compared at d - 0 only
 }
 
 TEST(CertificateMultiRate, MismatchedLoopShapesAreRefused) {

@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "afmpc/analysis/common_lyapunov.hpp"
+#include "afmpc/fuzzy/actuator_lag.hpp"
 #include "afmpc/fuzzy/fuzzy_model.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/mpc/unconstrained_feedback.hpp"
+#include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/sim/signal.hpp"
 
 namespace afmpc {
@@ -24,6 +26,10 @@ struct CertificateProblem {
   QuadrotorParams plant;       ///< the "true" plant; robustness loops are built when it differs
   double sample_time_s = 0.2;  ///< ts [s]
   MpcConfig mpc;
+  /// The true plant's motor lags T_m [s] (a flight vehicle's rotor spin-up / spin-down time
+  /// constants, each > 0): each gives loops of `plant` with the torque lag tau' = (u - tau) / T_m
+  /// ("Multi-rate and move weights", motor lag). Empty: torques act at once (paper §1 plant).
+  std::vector<double> motor_time_constants_s = {};
 };
 
 struct CertificateOptions {
@@ -84,6 +90,9 @@ struct LoopCertificate {
   CommonLyapunovResult pairwise;      ///< Tanaka-Ikeda-Wang relaxed condition, every Np
   bool has_blend = false;
   BlendCheck blend;
+  /// The motor-lag loops: the observer error is a state of z and the bound is for the disturbance
+  /// increment ||d_{k+1} - d_k|| <= d_rate (with an observer) or ||d|| (without one).
+  bool motor_lag = false;
 };
 
 /// One statement of the report and whether it holds.
@@ -112,6 +121,9 @@ struct StabilityCertificate {
   /// parameters differ from the nominal ones or the controller's model is not ZOH (Euler variant).
   bool has_true_plant = false;
   LoopCertificate true_plant;
+  /// The loops of the true plant with its motor lag (CertificateProblem::motor_time_constants_s).
+  bool has_motor_lag = false;
+  LoopCertificate motor_lag;
   std::vector<Claim> claims;
   std::vector<std::string> not_covered;
   [[nodiscard]] bool certified() const;  ///< every claim holds
@@ -155,6 +167,29 @@ VertexCertificate certify_loop_vertex(const Eigen::MatrixXd& m, const Eigen::Mat
 /// `previous_input_state` is false, else [A + B K_x, B K_u; K_x, K_u].
 Eigen::MatrixXd certificate_loop_matrix(const StateMatrix& a, const InputMatrix& b, const MoveFeedback& k,
                                         bool previous_input_state);
+
+/// The observer in a motor-lag loop: its lambda, gain K = (I - Lambda) G^+ and model (A_n, B_n) at ts.
+struct LagLoopObserver {
+  Input lambda = Input::Zero();
+  ObserverGain gain = ObserverGain::Zero();
+  StateMatrix a = StateMatrix::Zero();
+  InputMatrix b = InputMatrix::Zero();
+};
+
+/// One motor-lag loop z+ = M z + E w at ts (docs/stability.md "Motor lag of the true plant").
+struct LagLoop {
+  Eigen::MatrixXd m;  ///< n x n
+  Eigen::MatrixXd e;  ///< n x 3
+};
+
+/// The loop of the true plant x+ = A x + B_tau tau + (B - B_tau) u + B d, tau+ = a tau + (1 - a) u
+/// (`lag` over ts) under u = u_c + K_d d̂, K_d = -I, u_c = K_x x + K_u u_prev, u_prev = u_c. With the
+/// observer (increment form, d̂+ = Lambda d̂ + K (x+ - A_n x - B_n u)) the state is
+/// z = [x; tau + d; u_prev; d - d̂] and w = d_{k+1} - d_k enters through E = [0; I; 0; I]: a constant
+/// d is exactly cancelled. Without it z = [x; tau; u_prev], u = u_c, w = d, E = [B; 0; 0]. u_prev is
+/// left out (K_u = 0) unless `previous_input_state`.
+LagLoop motor_lag_loop(const StateMatrix& a, const InputMatrix& b, const ActuatorLagTerms& lag,
+                       const MoveFeedback& k, bool previous_input_state, const LagLoopObserver* observer);
 
 /// Evaluates the certificate (design-time; allocates; SDPA solves).
 /// Throws ParameterError for an invalid problem, std::invalid_argument for invalid options.
