@@ -94,22 +94,31 @@ TEST_F(CertifyCli, ASpectralRadiusNearOnePrintsItsDigits) {
   EXPECT_NE(slow.output.find("max spectral radius 0.9999122"), std::string::npos) << slow.output;
 }
 
+TEST_F(CertifyCli, AMultiRatePredictionWithAMoveWeightIsCertifiedOnTheFlightModel) {
+  // do-afmpc-flight: Tp = 10 ts, move weight 1, and the vehicle's rotors lag (12.5 / 25 ms).
+  const std::filesystem::path json = std::filesystem::temp_directory_path() / "afmpc_certify_flight.json";
+  const Result r = run_cli("certify " + scenario("flight/f2_tracking.yaml") +
+                           " --controller do-afmpc-flight --json " + json.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("do-afmpc-flight: CERTIFIED: asymptotically stable (unconstrained regulation loops; "
+                          "the disturbance is constant or zero, d_rate = 0)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("Tp = 10 ts, z = [x; u_prev]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("198/198 vertices"), std::string::npos) << r.output;  // 2 lags x 11 Np x 9 rules
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& c = j.at("certificates")[0];
+  EXPECT_EQ(c.at("prediction_step_samples").get<int>(), 10);
+  EXPECT_EQ(c.at("nominal").at("vertices")[0].at("k_previous").size(), 3u);
+  EXPECT_EQ(c.at("motor_lag").at("vertices").size(), 198u);
+  std::filesystem::remove(json);
+}
+
 TEST_F(CertifyCli, BadInputExitsTwoWithAPlainMessage) {
   Result r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller pid");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("certify applies to the MPC family"), std::string::npos) << r.output;
-  // A multi-rate prediction is refused when named, and skipped with a note when not.
-  r = run_cli("certify " + scenario("e2_tracking.yaml") +
-              " --controller do-afmpc --set mpc.prediction_step_samples=2");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(
-      r.output.find("afmpc: --controller: 'do-afmpc' predicts on Tp = 2 ts (a prediction step of 2 samples); "
-                    "certify covers single-rate MPC (Tp = ts) only"),
-      std::string::npos)
-      << r.output;
-  r = run_cli("certify " + scenario("e2_tracking.yaml") + " --set mpc.prediction_step_samples=2");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("no MPC controller to certify"), std::string::npos) << r.output;
   r = run_cli("certify " + scenario("e2_tracking.yaml") + " --controller nope");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("pid, mpc, afmpc, do-afmpc"), std::string::npos) << r.output;
