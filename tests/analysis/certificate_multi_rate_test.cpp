@@ -44,6 +44,16 @@ MoveFeedback hover_gains(const MpcConfig& config) {
   return unconstrained_move_feedback(condenser, on_tp.local_model(0), kNp, config.prediction_step_samples);
 }
 
+/// The certificate's problem of `config` on the paper's parameters at ts (plant = nominal).
+CertificateProblem hover_problem(const MpcConfig& config) {
+  CertificateProblem problem;
+  problem.label = "hover";
+  problem.nominal = problem.plant = QuadrotorParams::paper();
+  problem.sample_time_s = kTs;
+  problem.mpc = config;
+  return problem;
+}
+
 State random_state(std::mt19937& rng, double scale) {
   std::uniform_real_distribution<double> u(-scale, scale);
   State x;
@@ -83,11 +93,7 @@ TEST(CertificateMultiRate, TheGainsAreTheControllersFirstMove) {
 // the linear model at ts, x+ = A x + B u THEN z_k = [x_k; u_{k-1}] is M^k z_0 (z_0 = [x_0; 0]).
 TEST(CertificateMultiRate, TheNineStateLoopIsTheControllerOnTheSampleModel) {
   const MpcConfig config = hover_config(5, 1.0);
-  CertificateProblem problem;
-  problem.label = "hover";
-  problem.nominal = problem.plant = QuadrotorParams::paper();
-  problem.sample_time_s = kTs;
-  problem.mpc = config;
+  const CertificateProblem problem = hover_problem(config);
   const StabilityCertificate c = certify(problem, CertificateOptions{});
   ASSERT_EQ(c.nominal.vertices.size(), 1u);
   EXPECT_TRUE(c.previous_input_state);
@@ -116,11 +122,7 @@ TEST(CertificateMultiRate, TheNineStateLoopIsTheControllerOnTheSampleModel) {
 // (bit for bit), and the 9-state loop [A + B K, 0; K, 0] has the same spectral radius.
 TEST(CertificateMultiRate, WithoutMoveWeightAtTsTheCertificateIsTheSixStateOne) {
   const MpcConfig config = hover_config(1, 0.0);
-  CertificateProblem problem;
-  problem.label = "hover";
-  problem.nominal = problem.plant = QuadrotorParams::paper();
-  problem.sample_time_s = kTs;
-  problem.mpc = config;
+  const CertificateProblem problem = hover_problem(config);
   CertificateOptions options;
   options.disturbance_bound = 0.1;
   const StabilityCertificate c = certify(problem, options);
@@ -159,11 +161,7 @@ TEST(CertificateMultiRate, TheMotorLagLoopIsTheControllerOnTheLaggedPlant) {
   config.observer->lambda = Input::Constant(0.9);
   const QuadrotorParams params = QuadrotorParams::paper();
   constexpr double kTm = 0.02;
-  CertificateProblem problem;
-  problem.label = "hover";
-  problem.nominal = problem.plant = params;
-  problem.sample_time_s = kTs;
-  problem.mpc = config;
+  CertificateProblem problem = hover_problem(config);
   problem.motor_time_constants_s = {kTm};
   const StabilityCertificate c = certify(problem, CertificateOptions{});
   ASSERT_TRUE(c.has_motor_lag);
