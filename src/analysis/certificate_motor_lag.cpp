@@ -1,12 +1,11 @@
 // The true plant's motor lag in the certificate's loops (docs/stability.md "Motor lag of the
 // true plant"): the torque lag of each motor time constant, the observer's error as a state.
-#include "certificate_motor_lag.hpp"
-
 #include <cstddef>
 
 #include "afmpc/analysis/lyapunov.hpp"
 #include "afmpc/fuzzy/discrete_affine_model.hpp"
 #include "afmpc/model/dynamics.hpp"
+#include "certificate_parts.hpp"
 
 namespace afmpc {
 

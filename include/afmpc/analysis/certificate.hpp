@@ -53,7 +53,7 @@ struct VertexCertificate {
   int prediction_horizon = 0;
   FeedbackGain k = FeedbackGain::Zero();                     ///< K_x
   PreviousInputGain k_previous = PreviousInputGain::Zero();  ///< K_u (0 without a move weight)
-  Eigen::MatrixXd closed_loop;                               ///< M (6 x 6 or 9 x 9)
+  Eigen::MatrixXd closed_loop;                               ///< M: 6 x 6, 9 x 9, 9 .. 15 (motor lag)
   double spectral_radius = 0.0;                              ///< rho(M), < 1 required
   bool lyapunov_solved = false;                              ///< P exists, P > 0 and residual < 1e-10
   Eigen::MatrixXd p;                                         ///< P of M'PM - P = -Q (empty when not solved)
