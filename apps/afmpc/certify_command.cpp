@@ -154,6 +154,21 @@ std::vector<double> motor_time_constants(const Scenario& scenario) {
   return out;
 }
 
+/// What a flight scenario has that the certificate's loops do not (they feed back the exact state
+/// at once, and d̄ is sampled from the disturbance signal only).
+void add_flight_notes(StabilityCertificate& c, const Scenario& scenario) {
+  const SensorConfig& sensors = scenario.flight.sensors;
+  if (!sensors.ideal())
+    c.not_covered.emplace_back(fmt::format(
+        "the sensor chain (noise, gyro bias, latency {} samples{}): the loops feed back the exact state "
+        "at once",
+        sensors.latency_samples(scenario.sample_time_s),
+        sensors.computation_delay ? ", computation delay" : ""));
+  if (scenario.flight.turbulence)
+    c.not_covered.emplace_back(
+        "the turbulence torque: random, not in d_rate / ||d|| (sampled from the disturbance signal only)");
+}
+
 int certify_scenario(const CertifyOptions& options) {
   std::vector<io::Override> overrides;
   for (const std::string& s : options.sets) overrides.push_back(io::parse_override(s));
@@ -188,7 +203,8 @@ int certify_scenario(const CertifyOptions& options) {
                                      scenario.sample_time_s,
                                      mpc,
                                      motor_time_constants(scenario)};
-    const StabilityCertificate c = certify(problem, copt);
+    StabilityCertificate c = certify(problem, copt);
+    add_flight_notes(c, scenario);
     print_certificate(c);
     std::cout << "\n";
     out["certificates"].push_back(certificate_json(c));
