@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "afmpc/analysis/common_lyapunov.hpp"
+#include "afmpc/fuzzy/actuator_lag.hpp"
 #include "afmpc/fuzzy/fuzzy_model.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
 #include "afmpc/mpc/unconstrained_feedback.hpp"
+#include "afmpc/observer/disturbance_observer.hpp"
 #include "afmpc/sim/signal.hpp"
 
 namespace afmpc {
@@ -24,6 +26,10 @@ struct CertificateProblem {
   QuadrotorParams plant;       ///< the "true" plant; robustness loops are built when it differs
   double sample_time_s = 0.2;  ///< ts [s]
   MpcConfig mpc;
+  /// The true plant's motor lags T_m [s] (a flight vehicle's rotor spin-up / spin-down time
+  /// constants, each > 0): each gives loops of `plant` with the torque lag tau' = (u - tau) / T_m
+  /// ("Multi-rate and move weights", motor lag). Empty: torques act at once (paper §1 plant).
+  std::vector<double> motor_time_constants_s = {};
 };
 
 struct CertificateOptions {
@@ -36,17 +42,21 @@ struct CertificateOptions {
   void validate() const;
 };
 
-/// Paper §4 for one frozen closed loop M = A_i + B_i K (rule i, horizon Np), with the estimation
-/// error entering as x_{k+1} = M x_k + E e_k (matched reading E = B, see docs/stability.md).
+/// Paper §4 for one frozen closed loop (rule i, horizon Np) z_{k+1} = M z_k + E e_k, with the
+/// estimation error entering through B (matched reading, see docs/stability.md). Without a move
+/// weight z = x, M = A_i + B_i K_x, E = B_i (6 states); with one ("Multi-rate and move weights")
+/// z = [x; u_prev], M = [A_i + B_i K_x, B_i K_u; K_x, K_u], E = [B_i; 0] (9 states). A_i, B_i are
+/// the rule's model at ts; K_x, K_u the first move of the MPC condensed on the model at Tp.
 struct VertexCertificate {
   int rule = 0;
   OperatingPoint point;
   int prediction_horizon = 0;
-  FeedbackGain k = FeedbackGain::Zero();
-  StateMatrix closed_loop = StateMatrix::Zero();
-  double spectral_radius = 0.0;  ///< rho(M), < 1 required
-  bool lyapunov_solved = false;  ///< P exists, P > 0 and residual < 1e-10
-  StateMatrix p = StateMatrix::Zero();
+  FeedbackGain k = FeedbackGain::Zero();                     ///< K_x
+  PreviousInputGain k_previous = PreviousInputGain::Zero();  ///< K_u (0 without a move weight)
+  Eigen::MatrixXd closed_loop;                               ///< M: 6 x 6, 9 x 9, 9 .. 15 (motor lag)
+  double spectral_radius = 0.0;                              ///< rho(M), < 1 required
+  bool lyapunov_solved = false;                              ///< P exists, P > 0 and residual < 1e-10
+  Eigen::MatrixXd p;                                         ///< P of M'PM - P = -Q (empty when not solved)
   double p_min_eigenvalue = 0.0, p_max_eigenvalue = 0.0;
   double lyapunov_residual = 0.0;
   double eta = 0.0;                      ///< Young's parameter, eta = 2 / lambda_min(Q)
@@ -55,7 +65,8 @@ struct VertexCertificate {
   double gamma_min = 0.0;                ///< (eta ||M'PE||^2 + ||E'PE||) / (1 - rho_obs^2) (observer case)
   double gamma = 0.0;                    ///< the gamma used (> gamma_min, chosen for the smallest bound)
   double gamma_min_paper_literal = 0.0;  ///< the same with E = B K, as printed in the paper
-  double ultimate_bound = 0.0;  ///< bound on lim sup ||x_k|| [rad, rad/s] for the configured d̄ / d_max
+  /// bound on lim sup ||z_k|| >= lim sup ||x_k|| [rad, rad/s (, N m)] for the configured d̄ / d_max
+  double ultimate_bound = 0.0;
   bool certified = false;
 };
 
@@ -79,6 +90,9 @@ struct LoopCertificate {
   CommonLyapunovResult pairwise;      ///< Tanaka-Ikeda-Wang relaxed condition, every Np
   bool has_blend = false;
   BlendCheck blend;
+  /// The motor-lag loops: the observer error is a state of z and the bound is for the disturbance
+  /// increment ||d_{k+1} - d_k|| <= d_rate (with an observer) or ||d|| (without one).
+  bool motor_lag = false;
 };
 
 /// One statement of the report and whether it holds.
@@ -92,7 +106,9 @@ struct StabilityCertificate {
   std::string label;
   bool fuzzy = false;
   bool has_observer = false;
-  std::vector<int> horizons;  ///< the Np values covered
+  std::vector<int> horizons;          ///< the Np values covered (in prediction steps Tp)
+  int prediction_step_samples = 1;    ///< m of Tp = m ts
+  bool previous_input_state = false;  ///< z = [x; u_prev]: a move weight makes u_prev a state
   double q_weight = 1.0;
   double disturbance_rate = 0.0;
   double disturbance_bound = 0.0;
@@ -105,6 +121,9 @@ struct StabilityCertificate {
   /// parameters differ from the nominal ones or the controller's model is not ZOH (Euler variant).
   bool has_true_plant = false;
   LoopCertificate true_plant;
+  /// The loops of the true plant with its motor lag (CertificateProblem::motor_time_constants_s).
+  bool has_motor_lag = false;
+  LoopCertificate motor_lag;
   std::vector<Claim> claims;
   std::vector<std::string> not_covered;
   [[nodiscard]] bool certified() const;  ///< every claim holds
@@ -136,6 +155,41 @@ std::string format_near_one(double v);
 /// bounded by options.disturbance_bound). rule, point and prediction_horizon are left 0.
 VertexCertificate certify_vertex(const StateMatrix& a, const InputMatrix& b, const FeedbackGain& k,
                                  const CertificateOptions& options, std::optional<double> observer_rho);
+
+/// The same for any loop z+ = M z + E e (M n x n, E n x 3): `e_literal` (n x 3) is the paper's
+/// literal error input (B K for z = x), used for gamma_min_paper_literal only. k and k_previous
+/// are left 0. Throws std::invalid_argument when the shapes disagree.
+VertexCertificate certify_loop_vertex(const Eigen::MatrixXd& m, const Eigen::MatrixXd& e,
+                                      const Eigen::MatrixXd& e_literal, const CertificateOptions& options,
+                                      std::optional<double> observer_rho);
+
+/// The loop matrix of one rule and gain at ts (see VertexCertificate): A + B K_x when
+/// `previous_input_state` is false, else [A + B K_x, B K_u; K_x, K_u].
+Eigen::MatrixXd certificate_loop_matrix(const StateMatrix& a, const InputMatrix& b, const MoveFeedback& k,
+                                        bool previous_input_state);
+
+/// The observer in a motor-lag loop: its lambda, gain K = (I - Lambda) G^+ and model (A_n, B_n) at ts.
+struct LagLoopObserver {
+  Input lambda = Input::Zero();
+  ObserverGain gain = ObserverGain::Zero();
+  StateMatrix a = StateMatrix::Zero();
+  InputMatrix b = InputMatrix::Zero();
+};
+
+/// One motor-lag loop z+ = M z + E w at ts (docs/stability.md "Motor lag of the true plant").
+struct LagLoop {
+  Eigen::MatrixXd m;  ///< n x n
+  Eigen::MatrixXd e;  ///< n x 3
+};
+
+/// The loop of the true plant x+ = A x + B_tau tau + (B - B_tau) u + B d, tau+ = a tau + (1 - a) u
+/// (`lag` over ts) under u = u_c + K_d d̂, K_d = -I, u_c = K_x x + K_u u_prev, u_prev = u_c. With the
+/// observer (increment form, d̂+ = Lambda d̂ + K (x+ - A_n x - B_n u)) the state is
+/// z = [x; tau + d; u_prev; d - d̂] and w = d_{k+1} - d_k enters through E = [0; I; 0; I]: a constant
+/// d is exactly cancelled. Without it z = [x; tau; u_prev], u = u_c, w = d, E = [B; 0; 0]. u_prev is
+/// left out (K_u = 0) unless `previous_input_state`.
+LagLoop motor_lag_loop(const StateMatrix& a, const InputMatrix& b, const ActuatorLagTerms& lag,
+                       const MoveFeedback& k, bool previous_input_state, const LagLoopObserver* observer);
 
 /// Evaluates the certificate (design-time; allocates; SDPA solves).
 /// Throws ParameterError for an invalid problem, std::invalid_argument for invalid options.
