@@ -95,23 +95,27 @@ TEST_F(CertifyCli, ASpectralRadiusNearOnePrintsItsDigits) {
 }
 
 TEST_F(CertifyCli, AMultiRatePredictionWithAMoveWeightIsCertifiedOnTheFlightModel) {
-  // do-afmpc-flight: Tp = 10 ts, move weight 1, and the vehicle's rotors lag (12.5 / 25 ms).
+  // do-afmpc-flight: Tp = 10 ts, move weight 1, and the vehicle's rotors lag (12.5 / 25 ms); its
+  // horizon pinned to Np = 20 so that the test solves 18 lag loops, not the preset's 198 (55 s;
+  // docs/stability.md "Multi-rate and move weights" has the whole preset's figures).
   const std::filesystem::path json = std::filesystem::temp_directory_path() / "afmpc_certify_flight.json";
   const Result r = run_cli("certify " + scenario("flight/f2_tracking.yaml") +
-                           " --controller do-afmpc-flight --json " + json.string());
+                           " --controller do-afmpc-flight --set 'controllers[5].mpc.timing.horizon_min_s=0.8'"
+                           " --json " + json.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("do-afmpc-flight: CERTIFIED: asymptotically stable (unconstrained regulation loops; "
                           "the disturbance is constant or zero, d_rate = 0)"),
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("Tp = 10 ts, z = [x; u_prev]"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("198/198 vertices"), std::string::npos) << r.output;  // 2 lags x 11 Np x 9 rules
+  EXPECT_NE(r.output.find("(Np 20..20)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("18/18 vertices"), std::string::npos) << r.output;  // 2 lags x 1 Np x 9 rules
   std::ifstream in(json);
   const nlohmann::json j = nlohmann::json::parse(in);
   const nlohmann::json& c = j.at("certificates")[0];
   EXPECT_EQ(c.at("prediction_step_samples").get<int>(), 10);
   EXPECT_EQ(c.at("nominal").at("vertices")[0].at("k_previous").size(), 3u);
-  EXPECT_EQ(c.at("motor_lag").at("vertices").size(), 198u);
+  EXPECT_EQ(c.at("motor_lag").at("vertices").size(), 18u);
   std::filesystem::remove(json);
 }
 
