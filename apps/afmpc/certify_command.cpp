@@ -143,32 +143,6 @@ void print_certificate(const StabilityCertificate& c) {
   for (const std::string& s : c.not_covered) std::cout << "    - " << s << "\n";
 }
 
-/// The flight vehicle's motor time constants (spin-up, and spin-down when it differs); none for
-/// the paper's plant, whose torques act at once.
-std::vector<double> motor_time_constants(const Scenario& scenario) {
-  if (!scenario.flight.vehicle) return {};
-  const MotorConfig& motor = scenario.flight.vehicle->motor;
-  std::vector<double> out{motor.spin_up_time_constant_s};
-  if (motor.spin_down_time_constant_s != motor.spin_up_time_constant_s)
-    out.push_back(motor.spin_down_time_constant_s);
-  return out;
-}
-
-/// What a flight scenario has that the certificate's loops do not (they feed back the exact state
-/// at once, and d̄ is sampled from the disturbance signal only).
-void add_flight_notes(StabilityCertificate& c, const Scenario& scenario) {
-  const SensorConfig& sensors = scenario.flight.sensors;
-  if (!sensors.ideal())
-    c.not_covered.emplace_back(fmt::format(
-        "the sensor chain (noise, gyro bias, latency {} samples{}): the loops feed back the exact state "
-        "at once",
-        sensors.latency_samples(scenario.sample_time_s),
-        sensors.computation_delay ? ", computation delay" : ""));
-  if (scenario.flight.turbulence)
-    c.not_covered.emplace_back(
-        "the turbulence torque: random, not in d_rate / ||d|| (sampled from the disturbance signal only)");
-}
-
 int certify_scenario(const CertifyOptions& options) {
   std::vector<io::Override> overrides;
   for (const std::string& s : options.sets) overrides.push_back(io::parse_override(s));
@@ -197,14 +171,8 @@ int certify_scenario(const CertifyOptions& options) {
   bool all = true;
   std::vector<std::string> vacuous;
   for (const auto& [spec, mpc] : specs) {
-    const CertificateProblem problem{spec->label,
-                                     scenario.nominal,
-                                     scenario.plant,
-                                     scenario.sample_time_s,
-                                     mpc,
-                                     motor_time_constants(scenario)};
-    StabilityCertificate c = certify(problem, copt);
-    add_flight_notes(c, scenario);
+    StabilityCertificate c = certify(scenario_certificate_problem(scenario, *spec, mpc), copt);
+    add_scenario_notes(c, scenario);
     print_certificate(c);
     std::cout << "\n";
     out["certificates"].push_back(certificate_json(c));

@@ -41,14 +41,14 @@ py::dict certify_controller(const Scenario& scenario, const std::string& label, 
   const ControllerSpec* spec = scenario.select_controllers({label}).front();
   const MpcConfig mpc = certifiable_mpc(*spec, scenario.sample_time_s);
   const CertificateOptions options = scenario_certificate_options(scenario, q_weight, disturbance_rate);
-  const CertificateProblem problem{spec->label, scenario.nominal, scenario.plant, scenario.sample_time_s,
-                                   mpc};
+  const CertificateProblem problem = scenario_certificate_problem(scenario, *spec, mpc);
   StabilityCertificate c;
   {
     // SDPA's solves are serialised by common_lyapunov (src/analysis/common_lyapunov.cpp).
     const py::gil_scoped_release release;
     c = certify(problem, options);
   }
+  add_scenario_notes(c, scenario);
   return certificate_dict(c);
 }
 

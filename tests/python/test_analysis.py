@@ -50,6 +50,19 @@ def test_certify_equals_the_cli_and_is_thread_safe(cli):
     assert all(r == ours for r in results)
 
 
+def test_certify_of_a_flight_scenario_equals_the_cli_with_its_motor_lag_and_sensor_notes(cli):
+    path = scenario_path("flight/f2_tracking.yaml")
+    pin = "controllers[5].mpc.timing.horizon_min_s"  # Np = 20 only: 18 lag loops, not 198
+    cli("certify", path, "--controller", "do-afmpc-flight", "--set", f"{pin}=0.8", "--json", "c.json")
+    theirs = json.loads((cli.folder / "c.json").read_text())["certificates"][0]
+    ours = afmpc.certify(afmpc.load_scenario(path, overrides={pin: 0.8}), "do-afmpc-flight")
+    for key in ("certified", "headline", "prediction_horizons", "not_covered"):
+        assert ours[key] == theirs[key], key
+    assert [(c["claim"], c["holds"]) for c in ours["claims"]] == [(c["claim"], c["holds"]) for c in theirs["claims"]]
+    assert any("motor lag" in c["claim"] for c in ours["claims"])
+    assert any(s.startswith("the sensor chain") for s in ours["not_covered"])
+
+
 def spins_during(call):
     """How often this thread ran Python while another thread was inside call()."""
     inside = []

@@ -18,6 +18,17 @@ void require_certifiable(const ControllerSpec& spec);
 /// "Multi-rate and move weights").
 MpcConfig certifiable_mpc(const ControllerSpec& spec, double sample_time_s);
 
+/// The problem of one controller of a scenario: its label and `mpc` (certifiable_mpc's), the
+/// scenario's nominal and true plant at its ts, and a flight vehicle's motor time constants
+/// (spin-up, and spin-down when it differs; none for the paper's plant, whose torques act at once).
+CertificateProblem scenario_certificate_problem(const Scenario& scenario, const ControllerSpec& spec,
+                                                const MpcConfig& mpc);
+
+/// Adds to c.not_covered what a flight scenario has that the loops do not: its sensor chain
+/// (noise, bias, latency, computation delay: the loops feed back the exact state at once) and
+/// turbulence (d̄ is sampled from the disturbance signal only).
+void add_scenario_notes(StabilityCertificate& c, const Scenario& scenario);
+
 /// Q = q_weight I; d̄ = disturbance_rate, or when not given disturbance_rate_bound of the
 /// scenario's disturbance; the disturbance bound its disturbance_magnitude_bound. Throws
 /// io::ConfigError with CertificateOptions::validate's message when an option is invalid.
