@@ -2,7 +2,8 @@
 // AFMPC_QP_MAX_CONSTRAINTS, AFMPC_QP_BLOCK_SPLIT; docs/embedded.md "The QP in the firmware"): the
 // MPC's largest control horizon follows the capacity, and a build without the split refuses
 // to be asked for it. The default build runs this with 48 / 192 and the split; the float build
-// (tests/scripts/float_core_test.sh) with the firmware's 9 / 9 and no split.
+// (tests/scripts/float_core_test.sh) with the firmware's 9 / 9 and no split, without exceptions
+// (so the refusal is checked there, by the fault handler).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -39,19 +40,6 @@ TEST(QpCapacity, AControlHorizonBeyondTheCapacityIsRefusedWithTheRange) {
     EXPECT_EQ(std::string(e.what()), "control_horizon: got " + std::to_string(kMaxControlHorizon + 1) +
                                          " (allowed: 1 .. " + std::to_string(kMaxControlHorizon) +
                                          " (QP solver capacity))");
-  }
-}
-
-TEST(QpCapacity, ABuildWithoutTheSplitRefusesToBeAskedForIt) {
-  if constexpr (qp::kHasBlockSplit) GTEST_SKIP() << "this build has the block split";
-  qp::Settings settings;
-  settings.decompose = true;
-  try {
-    qp::Solver solver(3, 3, settings);
-    FAIL() << "constructed";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "qp::Settings::decompose: this build has no block split (AFMPC_QP_BLOCK_SPLIT=OFF)");
   }
 }
 
