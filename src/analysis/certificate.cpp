@@ -56,15 +56,17 @@ State operating_state(const OperatingPoint& p) {
   return x;
 }
 
-/// The error input E = [B; 0] and the paper's literal one [B K_x; K_x] of the loop z = [x; u_prev].
+/// The error input of the loop z = [x; u_prev]: E = [B; 0] (9 x 3), or the paper's literal one
+/// [B K_x; K_x] (9 x 6, the error entering as a state error through the gain).
 Eigen::MatrixXd augmented_error(const InputMatrix& b, const FeedbackGain* k) {
-  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(kStateDim + kInputDim, kInputDim);
   if (k == nullptr) {
+    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(kStateDim + kInputDim, kInputDim);
     e.topRows<kStateDim>() = b;
-  } else {
-    e.topRows<kStateDim>() = b * *k;
-    e.bottomRows<kInputDim>() = *k;
+    return e;
   }
+  Eigen::MatrixXd e(kStateDim + kInputDim, kStateDim);
+  e.topRows<kStateDim>() = b * *k;
+  e.bottomRows<kInputDim>() = *k;
   return e;
 }
 

@@ -116,8 +116,8 @@ VertexCertificate certify_loop_vertex(const Eigen::MatrixXd& m, const Eigen::Mat
                                       const Eigen::MatrixXd& e_literal, const CertificateOptions& o,
                                       std::optional<double> observer_rho) {
   if (m.rows() != m.cols() || m.rows() == 0 || e.rows() != m.rows() || e_literal.rows() != m.rows() ||
-      e.cols() != e_literal.cols())
-    throw std::invalid_argument("certify_loop_vertex: M must be n x n and E, E_literal n x k");
+      e.cols() == 0 || e_literal.cols() == 0)
+    throw std::invalid_argument("certify_loop_vertex: M must be n x n, E n x k and E_literal n x k'");
   return evaluate(m, e, e_literal, o, observer_rho);
 }
 

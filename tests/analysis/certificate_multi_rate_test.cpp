@@ -209,6 +209,12 @@ TEST(CertificateMultiRate, MismatchedLoopShapesAreRefused) {
   EXPECT_THROW((void)certify_loop_vertex(m, Eigen::MatrixXd::Zero(6, 3), Eigen::MatrixXd::Zero(6, 3),
                                          CertificateOptions{}, std::nullopt),
                std::invalid_argument);
+  EXPECT_THROW((void)certify_loop_vertex(m, Eigen::MatrixXd::Zero(9, 3), Eigen::MatrixXd::Zero(6, 6),
+                                         CertificateOptions{}, std::nullopt),
+               std::invalid_argument);
+  // E and the literal E may differ in width: [B; 0] is 9 x 3, [B K_x; K_x] 9 x 6.
+  EXPECT_NO_THROW((void)certify_loop_vertex(m, Eigen::MatrixXd::Zero(9, 3), Eigen::MatrixXd::Zero(9, 6),
+                                            CertificateOptions{}, std::nullopt));
 }
 
 }  // namespace

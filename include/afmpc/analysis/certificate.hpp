@@ -156,9 +156,10 @@ std::string format_near_one(double v);
 VertexCertificate certify_vertex(const StateMatrix& a, const InputMatrix& b, const FeedbackGain& k,
                                  const CertificateOptions& options, std::optional<double> observer_rho);
 
-/// The same for any loop z+ = M z + E e (M n x n, E n x 3): `e_literal` (n x 3) is the paper's
-/// literal error input (B K for z = x), used for gamma_min_paper_literal only. k and k_previous
-/// are left 0. Throws std::invalid_argument when the shapes disagree.
+/// The same for any loop z+ = M z + E e (M n x n, E n x k): `e_literal` (n x k') is the paper's
+/// literal error input (B K, n x 6, for z = x; [B K_x; K_x] for z = [x; u_prev]), used for
+/// gamma_min_paper_literal only. k and k_previous are left 0. Throws std::invalid_argument when
+/// the shapes disagree.
 VertexCertificate certify_loop_vertex(const Eigen::MatrixXd& m, const Eigen::MatrixXd& e,
                                       const Eigen::MatrixXd& e_literal, const CertificateOptions& options,
                                       std::optional<double> observer_rho);
