@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <utility>
 
 #include "afmpc/observer/observer_registry.hpp"
 #include "certificate_parts.hpp"
@@ -46,6 +48,13 @@ void add_motor_lag_notes(StabilityCertificate& c, const CertificateProblem& prob
       values));
 }
 
+/// The claim that an LMI holds: its status, margin and largest decrease eigenvalue.
+Claim lmi_claim(std::string name, const CommonLyapunovResult& lmi, const char* eigenvalue_label) {
+  return {std::move(name), lmi.feasible(),
+          fmt::format("{}, margin {}, {} {}", to_string(lmi.status), fmt_g(lmi.margin), eigenvalue_label,
+                      fmt_g(lmi.max_decrease_eigenvalue))};
+}
+
 }  // namespace
 
 void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool observer) {
@@ -85,17 +94,13 @@ void add_loop_claims(StabilityCertificate& c, const LoopCertificate& loop, bool 
       {"paper §4 bound (P > 0, gamma, Delta V < 0 outside a bounded set) per frozen vertex" + on,
        certified == n, bound_detail});
   if (n > 1)
-    c.claims.push_back(
-        {"common quadratic Lyapunov function over all vertices (arbitrary switching of Np and rule)" + on,
-         loop.common.feasible(),
-         fmt::format("{}, margin {}, max eig(M'PM - P) {}", to_string(loop.common.status),
-                     fmt_g(loop.common.margin), fmt_g(loop.common.max_decrease_eigenvalue))});
+    c.claims.push_back(lmi_claim(
+        "common quadratic Lyapunov function over all vertices (arbitrary switching of Np and rule)" + on,
+        loop.common, "max eig(M'PM - P)"));
   if (loop.has_pairwise)
     c.claims.push_back(
-        {"T-S pairwise condition (Tanaka-Ikeda-Wang 1998) for the PDC blend, every Np" + on,
-         loop.pairwise.feasible(),
-         fmt::format("{}, margin {}, max eig {}", to_string(loop.pairwise.status),
-                     fmt_g(loop.pairwise.margin), fmt_g(loop.pairwise.max_decrease_eigenvalue))});
+        lmi_claim("T-S pairwise condition (Tanaka-Ikeda-Wang 1998) for the PDC blend, every Np" + on,
+                  loop.pairwise, "max eig"));
   if (loop.has_blend)
     c.claims.push_back(
         {"sampled blended MPC law K(mu) decreases the LMI's V (evidence, not proof)" + on, loop.blend.holds,

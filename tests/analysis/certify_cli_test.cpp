@@ -101,11 +101,13 @@ TEST_F(CertifyCli, AMultiRatePredictionWithAMoveWeightIsCertifiedOnTheFlightMode
   const std::filesystem::path json = std::filesystem::temp_directory_path() / "afmpc_certify_flight.json";
   const Result r = run_cli("certify " + scenario("flight/f2_tracking.yaml") +
                            " --controller do-afmpc-flight --set 'controllers[5].mpc.timing.horizon_min_s=0.8'"
-                           " --json " + json.string());
+                           " --json " +
+                           json.string());
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("do-afmpc-flight: CERTIFIED: asymptotically stable (unconstrained regulation loops; "
-                          "the disturbance is constant or zero, d_rate = 0)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("do-afmpc-flight: CERTIFIED: asymptotically stable (unconstrained regulation loops; "
+                    "the disturbance is constant or zero, d_rate = 0)"),
+      std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("Tp = 10 ts, z = [x; u_prev]"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(Np 20..20)"), std::string::npos) << r.output;
