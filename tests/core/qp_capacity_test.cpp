@@ -7,25 +7,31 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
+#include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/qp/solver.hpp"
 
 namespace afmpc {
 namespace {
 
-TEST(QpCapacity, TheLargestControlHorizonIsWhatTheCapacityHolds) {
-  // The MPC's QP has 3 Nc variables and 3 Nc rate rows.
-  EXPECT_EQ(kMaxControlHorizon, std::min(qp::kMaxVariables, qp::kMaxConstraints) / kInputDim);
-  EXPECT_LE(kInputDim * kMaxControlHorizon, qp::kMaxVariables);
-  EXPECT_LE(kInputDim * kMaxControlHorizon, qp::kMaxConstraints);
-  // and a solver of the largest MPC problem can be built
-  const qp::Solver solver(kInputDim * kMaxControlHorizon, kInputDim * kMaxControlHorizon);
-  EXPECT_EQ(solver.settings().decompose, qp::kHasBlockSplit);
+TEST(QpCapacity, AControllerAtTheLargestControlHorizonSolvesItsQpWithinTheCapacity) {
+  // GIVEN DO-AFMPC with Nc = kMaxControlHorizon (16 by default, 3 in the firmware's 9 x 9)
   MpcConfig config;
   config.control_horizon = kMaxControlHorizon;
-  config.validate();
+  config.horizon.initial = config.horizon.minimum = config.horizon.maximum = 20;  // Np >= Nc: Nu = Nc
+  MpcController controller(QuadrotorParams::paper(), 0.2, config, "do-afmpc");
+  // WHEN it steps towards a 0.1 rad roll reference
+  const std::vector<Output> reference(static_cast<std::size_t>(controller.preview_length()),
+                                      Output(0.1, 0.0, 0.0));
+  const Command command = controller.step(State::Zero(), ReferencePreview(reference));
+  // THEN its QP of 3 Nc variables and rows was solved, with the split as the build has it
+  EXPECT_EQ(command.diagnostics.control_horizon, kMaxControlHorizon);
+  EXPECT_EQ(command.diagnostics.solve_status, SolveStatus::optimal);
+  EXPECT_GT(command.torque(0), 0.0);
+  EXPECT_EQ(qp::Settings{}.decompose, qp::kHasBlockSplit);
 }
 
 #if AFMPC_TEST_CORE_HAS_EXCEPTIONS
