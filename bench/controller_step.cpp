@@ -20,6 +20,7 @@
 #include <numbers>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "afmpc/fuzzy/fuzzy_model.hpp"
@@ -30,7 +31,7 @@
 #include "afmpc/pid/pid_controller.hpp"
 #include "afmpc/qp/solver.hpp"
 #include "afmpc/sim/closed_loop.hpp"
-#include "afmpc/sim/scenario.hpp"
+#include "afmpc/sim/controller_registry.hpp"
 #include "per_call_counters.hpp"
 
 namespace {
@@ -41,9 +42,8 @@ using Clock = std::chrono::steady_clock;
 constexpr double kTs = 0.2;
 constexpr int kPreview = 21;  // 1 + largest Np
 
-using Kind = ControllerKind;
-
-const char* kind_name(Kind k) { return controller_kind_name(k); }
+/// A controller type's registered name (include/afmpc/sim/controller_registry.hpp).
+using Kind = const char*;
 
 /// np > 0: that horizon for ever; np = 0: the docs/experiments.md preset horizon.
 MpcConfig config_of(Kind kind, int np) {
@@ -58,8 +58,8 @@ MpcConfig config_of(Kind kind, int np) {
 
 std::unique_ptr<Controller> make(Kind kind, int np) {
   const QuadrotorParams params;
-  if (kind == Kind::pid) return std::make_unique<PidController>(params, kTs);
-  return std::make_unique<MpcController>(params, kTs, config_of(kind, np), kind_name(kind));
+  if (std::string_view(kind) == "pid") return std::make_unique<PidController>(params, kTs);
+  return std::make_unique<MpcController>(params, kTs, config_of(kind, np), kind);
 }
 
 ClosedLoopSetup e2_setup() {
@@ -132,7 +132,7 @@ void bench_step(benchmark::State& state, Kind kind, int np) {
 
 /// The inputs of each step of a DO-AFMPC run at Np = 20, for the split benchmarks.
 struct SplitData {
-  MpcConfig config = config_of(Kind::do_afmpc, 20);
+  MpcConfig config = config_of("do-afmpc", 20);
   QuadrotorParams params;
   FuzzyModel model{params, kTs, config.fuzzy};
   Sequence seq;
@@ -230,18 +230,18 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RegisterBenchmark("Step/pid", [](benchmark::State& s) {
-    bench_step(s, Kind::pid, 0);
+    bench_step(s, "pid", 0);
   })->Unit(benchmark::kMicrosecond);
-  for (const Kind kind : {Kind::mpc, Kind::fuzzy_mpc, Kind::afmpc, Kind::do_afmpc}) {
+  for (const Kind kind : {"mpc", "fuzzy-mpc", "afmpc", "do-afmpc"}) {
     for (const int np : {3, 6, 10, 20}) {
-      const std::string name = std::string("Step/") + kind_name(kind) + "/Np:" + std::to_string(np);
+      const std::string name = std::string("Step/") + kind + "/Np:" + std::to_string(np);
       benchmark::RegisterBenchmark(name.c_str(), [kind, np](benchmark::State& s) {
         bench_step(s, kind, np);
       })->Unit(benchmark::kMicrosecond);
     }
   }
-  for (const Kind kind : {Kind::afmpc, Kind::do_afmpc}) {
-    const std::string name = std::string("Step/") + kind_name(kind) + "/preset";
+  for (const Kind kind : {"afmpc", "do-afmpc"}) {
+    const std::string name = std::string("Step/") + kind + "/preset";
     benchmark::RegisterBenchmark(name.c_str(), [kind](benchmark::State& s) {
       bench_step(s, kind, 0);
     })->Unit(benchmark::kMicrosecond);

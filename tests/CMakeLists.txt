@@ -133,6 +133,11 @@ add_executable(afmpc_example_custom_horizon_policy ${PROJECT_SOURCE_DIR}/example
 target_link_libraries(afmpc_example_custom_horizon_policy PRIVATE afmpc afmpc_warnings)
 add_test(NAME examples.custom_horizon_policy COMMAND afmpc_example_custom_horizon_policy)
 set_tests_properties(examples.custom_horizon_policy PROPERTIES LABELS examples)
+# examples/custom_controller.cpp: a controller type added in one file, built and run.
+add_executable(afmpc_example_custom_controller ${PROJECT_SOURCE_DIR}/examples/custom_controller.cpp)
+target_link_libraries(afmpc_example_custom_controller PRIVATE afmpc afmpc_warnings)
+add_test(NAME examples.custom_controller COMMAND afmpc_example_custom_controller)
+set_tests_properties(examples.custom_controller PROPERTIES LABELS examples)
 # examples/custom_observer.cpp: an observer law added in one file, built and run.
 add_executable(afmpc_example_custom_observer ${PROJECT_SOURCE_DIR}/examples/custom_observer.cpp)
 target_link_libraries(afmpc_example_custom_observer PRIVATE afmpc afmpc_warnings)

@@ -150,7 +150,7 @@ int certify_scenario(const CertifyOptions& options) {
   std::vector<std::pair<const ControllerSpec*, MpcConfig>> specs;
   if (options.controllers.empty()) {
     for (const ControllerSpec& s : scenario.controllers)
-      if (is_mpc_kind(s.kind)) specs.emplace_back(&s, certifiable_mpc(s, scenario.sample_time_s));
+      if (s.uses_mpc()) specs.emplace_back(&s, certifiable_mpc(s, scenario.sample_time_s));
     if (specs.empty())
       throw io::ConfigError(options.scenario +
                             ": no MPC controller to certify (certify applies to the MPC family)");

@@ -110,9 +110,9 @@ int run(const RunOptions& options) {
       // reject it after QpFileSink had opened the file, leaving an empty dump behind).
       (void)run_scenario(scenario, options.controllers, nullptr);
     }
-    if (spec != nullptr && !is_mpc_kind(spec->kind)) {
+    if (spec != nullptr && !spec->uses_mpc()) {
       throw io::ConfigError("--dump-qp: controller '" + spec->label + "' is a " +
-                            (spec->kind == ControllerKind::pid ? "PID" : controller_kind_name(spec->kind)) +
+                            (spec->block() == SettingsBlock::pid ? "PID" : spec->type) +
                             " controller and solves no QP");
     }
     try {

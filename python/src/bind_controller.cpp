@@ -147,7 +147,7 @@ void bind_controller(py::module_& m) {
           "name", [](const PyController& c) { return std::string(c.controller->name()); },
           "The C++ controller's name() (the scenario's controllers carry their label).")
       .def_property_readonly(
-          "type", [](const PyController& c) { return std::string(controller_kind_name(c.spec.kind)); },
+          "type", [](const PyController& c) { return c.spec.type; },
           "'pid', 'mpc', 'fuzzy-mpc', 'afmpc', 'do-afmpc' or 'px4-cascade'.")
       .def_property_readonly(
           "label", [](const PyController& c) { return c.spec.label; }, "The entry's label.")

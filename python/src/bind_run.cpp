@@ -86,7 +86,7 @@ py::dict run_dict(const io::RunRecord& run) {
   const std::vector<Row>& s = run.trajectory.samples;
   py::dict d;
   d["label"] = run.spec->label;
-  d["controller"] = controller_kind_name(run.spec->kind);
+  d["controller"] = run.spec->type;
   d["t"] = column<double>(s, [](const Row& r) { return r.t_s; });
   d["x"] = stack(s, 6, [](const Row& r) { return r.x; });
   d["reference"] = stack(s, 3, [](const Row& r) { return r.reference; });

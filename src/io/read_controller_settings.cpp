@@ -171,7 +171,7 @@ void read_px4(const Field& f, Px4CascadeConfig& px4) {
     px4.integrator_attenuation_rate_rad_s = read_number_or_off(c);
 }
 
-void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered) {
+void read_mpc(const Field& f, MpcConfig& m, bool is_entry_layered) {
   f.expect_map({"output_weight", "input_weight", "move_weight", "control_horizon", "prediction_step_samples",
                 "measurement_latency_samples", "rate_limit_fraction", "model", "fuzzy", "horizon", "observer",
                 "max_qp_iterations", "fault_hold_s", "timing", "actuator_time_constant_s",
@@ -194,10 +194,10 @@ void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_l
   const bool rule_from_entry = !horizon.child("rule").defined() || written_in_entry(horizon.child("rule"));
   read_horizon(horizon, m.horizon, is_entry_layered && rule_from_entry);
   const Field observer = f.child("observer");
-  if (kind == ControllerKind::do_afmpc) {
+  if (m.observer) {
     read_observer(observer, *m.observer);
   } else if (observer.defined() && written_in_entry(observer)) {
-    observer.fail("observer settings apply only to controllers of type do-afmpc");
+    observer.fail("observer settings apply only to controllers whose type has an observer (do-afmpc)");
   }
 }
 

@@ -16,12 +16,13 @@ void read_pid(const Field& f, PidConfig& pid);
 /// `integrator_attenuation_rate_rad_s` also `off`, infinity): only the keys set change `px4`.
 void read_px4(const Field& f, Px4CascadeConfig& px4);
 
-/// An MPC block `f` (the shared one, or an entry's) for a controller of type `kind`: only the
-/// keys set change `m`. The horizon `rule` is accepted only in an entry (`is_entry_layered`);
-/// `observer` in an entry only for do-afmpc (the other types ignore the shared block's).
+/// An MPC block `f` (the shared one, or an entry's) over `m`, the preset of the entry's type: only
+/// the keys set change `m`. The horizon `rule` is accepted only in an entry (`is_entry_layered`);
+/// `observer` only when the preset has an observer (do-afmpc; the other types ignore the shared
+/// block's and refuse the entry's).
 /// `horizon` takes the shared keys and the own keys of every registered rule
 /// (horizon_parameter_keys()); their ranges are the rule's, checked when the controller is built.
-void read_mpc(const Field& f, MpcConfig& m, ControllerKind kind, bool is_entry_layered);
+void read_mpc(const Field& f, MpcConfig& m, bool is_entry_layered);
 
 /// Once an entry's rule is known: drops the own settings of other rules that came from the shared
 /// block (they configure the entries whose rule has them). A setting of another rule in the

@@ -129,7 +129,7 @@ nlohmann::json run_json(const RunRecord& run) {
   const RunMetrics& m = run.metrics;
   nlohmann::json j;
   j["label"] = run.spec->label;
-  j["type"] = controller_kind_name(run.spec->kind);
+  j["type"] = run.spec->type;
   j["rmse_rad"] = {{"phi", m.rmse(0)}, {"theta", m.rmse(1)}, {"psi", m.rmse(2)}};
   // What the after-transient RMSE and the settling time measure, beside them.
   j["transient_s"] = m.config.transient_s;

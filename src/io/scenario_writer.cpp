@@ -218,6 +218,33 @@ void emit_px4(YAML::Emitter& out, const Px4CascadeConfig& c) {
   out << YAML::EndMap;
 }
 
+/// An entry's settings: the block its type reads (an own-settings type writes what the entry gave).
+void emit_controller_settings(YAML::Emitter& out, const ControllerSpec& c) {
+  switch (c.block()) {
+    case SettingsBlock::pid:
+      out << YAML::Key << "pid" << YAML::Value << YAML::BeginMap << YAML::Key << "closed_loop_pole";
+      emit_number(out, c.pid.closed_loop_pole);
+      out << YAML::Key << "anti_windup" << YAML::Value << (c.pid.anti_windup ? "true" : "false")
+          << YAML::EndMap;
+      break;
+    case SettingsBlock::px4:
+      emit_px4(out, c.px4);
+      break;
+    case SettingsBlock::mpc:
+      emit_mpc(out, c.mpc);
+      break;
+    case SettingsBlock::own:
+      if (c.settings.empty()) break;
+      out << YAML::Key << "settings" << YAML::Value << YAML::BeginMap;
+      for (const NamedValue& v : c.settings) {
+        out << YAML::Key << v.key;
+        emit_number(out, v.value);
+      }
+      out << YAML::EndMap;
+      break;
+  }
+}
+
 void emit_range(YAML::Emitter& out, const char* key, const std::optional<UniformRange>& r) {
   if (!r) return;
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min";
@@ -365,18 +392,9 @@ std::string scenario_to_yaml(const Scenario& s) {
   out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
   for (const ControllerSpec& c : s.controllers) {
     out << YAML::BeginMap;
-    out << YAML::Key << "type" << YAML::Value << controller_kind_name(c.kind);
+    out << YAML::Key << "type" << YAML::Value << c.type;
     out << YAML::Key << "label" << YAML::Value << YAML::DoubleQuoted << c.label;
-    if (c.kind == ControllerKind::pid) {
-      out << YAML::Key << "pid" << YAML::Value << YAML::BeginMap << YAML::Key << "closed_loop_pole";
-      emit_number(out, c.pid.closed_loop_pole);
-      out << YAML::Key << "anti_windup" << YAML::Value << (c.pid.anti_windup ? "true" : "false")
-          << YAML::EndMap;
-    } else if (c.kind == ControllerKind::px4_cascade) {
-      emit_px4(out, c.px4);
-    } else {
-      emit_mpc(out, c.mpc);
-    }
+    emit_controller_settings(out, c);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;

@@ -9,13 +9,6 @@
 
 namespace afmpc::io::detail {
 
-inline constexpr NamedValue<ControllerKind> kControllerKindNames[] = {
-    {"pid", ControllerKind::pid},
-    {"mpc", ControllerKind::mpc},
-    {"fuzzy-mpc", ControllerKind::fuzzy_mpc},
-    {"afmpc", ControllerKind::afmpc},
-    {"do-afmpc", ControllerKind::do_afmpc},
-    {"px4-cascade", ControllerKind::px4_cascade}};
 inline constexpr NamedValue<PredictionModel> kPredictionModelNames[] = {{"hover", PredictionModel::hover},
                                                                         {"fuzzy", PredictionModel::fuzzy}};
 inline constexpr NamedValue<Discretisation> kDiscretisationNames[] = {{"zoh", Discretisation::zoh},

@@ -45,7 +45,7 @@ std::string e3_reduction_claims(const ExperimentResult& e) {
 std::string e1_settling_claim(const ExperimentResult& e) {
   std::vector<std::pair<int, double>> fixed;
   for (const io::RunRecord& r : e.runs) {
-    if (is_mpc_kind(r.spec->kind) && r.spec->mpc.horizon.rule == "fixed" && r.metrics.settling.settled) {
+    if (r.spec->uses_mpc() && r.spec->mpc.horizon.rule == "fixed" && r.metrics.settling.settled) {
       fixed.emplace_back(r.spec->mpc.horizon.initial, r.metrics.settling.time_s);
     }
   }

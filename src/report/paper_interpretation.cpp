@@ -84,7 +84,7 @@ std::string e1_reading(const ExperimentResult& e) {
   const MpcConfig* weights = nullptr;
   for (const io::RunRecord& r : e.runs) {
     saturation.add(r.metrics.saturation.any);
-    if (!is_mpc_kind(r.spec->kind) || r.spec->mpc.horizon.rule != "fixed") continue;
+    if (!r.spec->uses_mpc() || r.spec->mpc.horizon.rule != "fixed") continue;
     if (!r.metrics.settling.settled || r.spec->mpc.fuzzy.discretisation != Discretisation::zoh) continue;
     for (const PaperSettlingRow& row : kPaperE1) {
       if (row.horizon != r.spec->mpc.horizon.initial) continue;
@@ -190,7 +190,7 @@ std::string variant_sentence(const ExperimentResult& e) {
   const io::RunRecord* adaptive = find_run(e, "afmpc");
   const io::RunRecord* hover = find_run(e, "mpc");
   // By label: a user's scenario may give these labels to controllers that are not MPCs.
-  if (!fixed || !adaptive || !is_mpc_kind(fixed->spec->kind) || !is_mpc_kind(adaptive->spec->kind)) return "";
+  if (!fixed || !adaptive || !fixed->spec->uses_mpc() || !adaptive->spec->uses_mpc()) return "";
   const MpcConfig& fm = fixed->spec->mpc;
   const MpcConfig& am = adaptive->spec->mpc;
   const bool one_change = fm.model == am.model && fm.fuzzy.discretisation == am.fuzzy.discretisation &&
@@ -198,7 +198,7 @@ std::string variant_sentence(const ExperimentResult& e) {
                           !am.observer;
   if (!one_change) return "";
   if (hover != nullptr &&
-      (!is_mpc_kind(hover->spec->kind) || hover->spec->mpc.model != PredictionModel::hover ||
+      (!hover->spec->uses_mpc() || hover->spec->mpc.model != PredictionModel::hover ||
        hover->spec->mpc.horizon.rule != "fixed" || hover->spec->mpc.horizon.initial != fm.horizon.initial))
     hover = nullptr;
   const double f = fixed->metrics.rmse(0), a = adaptive->metrics.rmse(0);
@@ -221,7 +221,7 @@ std::string observer_gain_sentence(const ExperimentResult& e) {
   std::vector<std::pair<double, double>> lambdas;  // (Lambda, roll RMSE), paper compensation, increment form
   for (const io::RunRecord& r : e.runs) {
     const auto& o = r.spec->mpc.observer;
-    if (r.spec->kind == ControllerKind::do_afmpc && o && o->compensation == Compensation::paper &&
+    if (r.spec->type == "do-afmpc" && o && o->compensation == Compensation::paper &&
         o->form == ObserverForm::increment && o->lambda.isConstant(o->lambda(0)))
       lambdas.emplace_back(o->lambda(0), r.metrics.rmse(0));
   }
@@ -242,9 +242,10 @@ std::string observer_gain_sentence(const ExperimentResult& e) {
 
 /// How a controller that is not an MPC without observer removes E3's disturbance, for the reading.
 std::string how_it_removes(const ControllerSpec& spec) {
-  if (spec.kind == ControllerKind::pid) return "PID, with its integral action,";
-  if (spec.kind == ControllerKind::px4_cascade) return spec.label + ", with its rate integrator,";
-  return spec.label + ", which estimates and cancels the matched torque,";
+  if (spec.block() == SettingsBlock::pid) return "PID, with its integral action,";
+  if (spec.block() == SettingsBlock::px4) return spec.label + ", with its rate integrator,";
+  if (spec.uses_mpc()) return spec.label + ", which estimates and cancels the matched torque,";
+  return spec.label + ",";
 }
 
 /// E3: what removes the disturbance decides the table.
@@ -256,7 +257,7 @@ std::string e3_reading(const ExperimentResult& e) {
     const auto paper = paper_rmse("E3", label);
     if (r == nullptr || !paper) continue;
     const double ratio = r->metrics.rmse(0) / paper->rmse[0];
-    if (is_mpc_kind(r->spec->kind) && !r->spec->mpc.observer) {
+    if (r->spec->uses_mpc() && !r->spec->mpc.observer) {
       none_rmse.add(r->metrics.rmse(0));
       none_ratio.add(ratio);
       continue;

@@ -149,7 +149,7 @@ PlotScript torques(const FigureSet& f) {
 }
 
 bool has_adaptive_horizon(const io::RunRecord& run) {
-  return is_mpc_kind(run.spec->kind) && run.spec->mpc.horizon.rule != "fixed";
+  return run.spec->uses_mpc() && run.spec->mpc.horizon.rule != "fixed";
 }
 
 bool has_disturbance_estimate(const io::RunRecord& run) {

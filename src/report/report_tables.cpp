@@ -48,7 +48,7 @@ std::string paper_settling_table(const ExperimentResult& e) {
       "|---|---|---|---|---|---|\n",
       e.scenario.metrics.settling.describe());
   for (const io::RunRecord& run : e.runs) {
-    const bool mpc = is_mpc_kind(run.spec->kind);  // pid and px4-cascade have no horizon
+    const bool mpc = run.spec->uses_mpc();  // pid and px4-cascade have no horizon
     const bool fixed = mpc && run.spec->mpc.horizon.rule == "fixed";
     const int np = run.spec->mpc.horizon.initial;
     std::string paper = "–", ratio = "–";

@@ -9,9 +9,9 @@
 namespace afmpc {
 
 void require_certifiable(const ControllerSpec& spec) {
-  if (is_mpc_kind(spec.kind)) return;
+  if (spec.uses_mpc()) return;
   throw io::ConfigError("--controller: '" + spec.label + "' is a " +
-                        (spec.kind == ControllerKind::pid ? "PID" : controller_kind_name(spec.kind)) +
+                        (spec.block() == SettingsBlock::pid ? "PID" : spec.type) +
                         " controller; certify applies to the MPC family");
 }
 

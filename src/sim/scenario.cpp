@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <string>
 #include <utility>
 
+#include "../model/named_registry.hpp"
+#include "afmpc/mpc/mpc_timing.hpp"
+#include "afmpc/sim/controller_registry.hpp"
 #include "afmpc/sim/ranges.hpp"
 #include "scenario_flight_checks.hpp"
 
@@ -52,33 +56,29 @@ void validate_timing(const Scenario& s) {
   }
 }
 
-/// The reference samples a controller reads per step: r(t_k) .. r(t_k + (n - 1) ts) (an MPC reads
-/// up to Np_max prediction steps of m samples; its settings validated).
-int preview_samples(const ControllerSpec& c, double sample_time_s) {
-  if (is_mpc_kind(c.kind)) {
-    const MpcConfig resolved = resolve_timing(c.mpc, sample_time_s);
-    return resolved.horizon.capacity(HorizonTiming{sample_time_s, resolved.prediction_step_samples}) *
-           resolved.prediction_step_samples;
-  }
-  if (c.kind == ControllerKind::px4_cascade && c.px4.yaw_rate_feedforward) return 2;
-  return 1;
+/// The reference samples a controller reads per step: r(t_k) .. r(t_k + (n - 1) ts), as its type
+/// declares (an MPC reads up to Np_max prediction steps of m samples; its settings validated).
+int preview_samples(const ControllerSpec& c, const Scenario& s) {
+  const std::shared_ptr<const ControllerTypeDefinition> type = require_controller_type(c.type);
+  if (!type->preview_samples) return 1;
+  return type->preview_samples(ControllerBuildArgs(c, s, type->parameters));
 }
 
-/// The settings block of a controller's kind, as a scenario file names it.
-const char* settings_block_name(ControllerKind kind) {
-  if (kind == ControllerKind::pid) return "pid";
-  if (kind == ControllerKind::px4_cascade) return "px4";
-  return "mpc";
-}
-
-void validate_settings(const ControllerSpec& c, double sample_time_s) {
-  if (c.kind == ControllerKind::pid) {
-    c.pid.validate();
-  } else if (c.kind == ControllerKind::px4_cascade) {
-    c.px4.validate();
-  } else {
-    c.mpc.validate();
-    (void)resolve_timing(c.mpc, sample_time_s);  // the physical-unit settings at this ts
+void validate_settings(const ControllerSpec& c, const ControllerTypeDefinition& type, double sample_time_s) {
+  switch (type.block) {
+    case SettingsBlock::pid:
+      c.pid.validate();
+      break;
+    case SettingsBlock::px4:
+      c.px4.validate();
+      break;
+    case SettingsBlock::mpc:
+      c.mpc.validate();
+      (void)resolve_timing(c.mpc, sample_time_s);  // the physical-unit settings at this ts
+      break;
+    case SettingsBlock::own:
+      detail::check_given(c.settings, type.parameters, "controller type '" + type.name + "'");
+      break;
   }
 }
 
@@ -89,7 +89,7 @@ void validate_signals(const Scenario& s) {
   static const char* const torque_names[3] = {"u1", "u2", "u3"};
   int longest_preview = 1;
   for (const ControllerSpec& c : s.controllers) {
-    longest_preview = std::max(longest_preview, preview_samples(c, s.sample_time_s));
+    longest_preview = std::max(longest_preview, preview_samples(c, s));
   }
   const double seen_until = s.duration_s + longest_preview * s.sample_time_s;
   for (int c = 0; c < 3; ++c) {
@@ -156,46 +156,21 @@ void validate_monte_carlo_effects(const Scenario& s) {
 
 }  // namespace
 
-const char* controller_kind_name(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::pid:
+const char* settings_block_name(SettingsBlock block) {
+  switch (block) {
+    case SettingsBlock::pid:
       return "pid";
-    case ControllerKind::mpc:
+    case SettingsBlock::mpc:
       return "mpc";
-    case ControllerKind::fuzzy_mpc:
-      return "fuzzy-mpc";
-    case ControllerKind::afmpc:
-      return "afmpc";
-    case ControllerKind::do_afmpc:
-      return "do-afmpc";
-    case ControllerKind::px4_cascade:
-      return "px4-cascade";
+    case SettingsBlock::px4:
+      return "px4";
+    case SettingsBlock::own:
+      break;
   }
-  return "?";
+  return "settings";
 }
 
-bool is_mpc_kind(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::mpc:
-    case ControllerKind::fuzzy_mpc:
-    case ControllerKind::afmpc:
-    case ControllerKind::do_afmpc:
-      return true;
-    case ControllerKind::pid:
-    case ControllerKind::px4_cascade:
-      return false;
-  }
-  return false;
-}
-
-MpcConfig mpc_preset(ControllerKind kind) {
-  MpcConfig m;
-  m.model = kind == ControllerKind::mpc ? PredictionModel::hover : PredictionModel::fuzzy;
-  const bool adaptive = kind == ControllerKind::afmpc || kind == ControllerKind::do_afmpc;
-  m.horizon.rule = adaptive ? "adaptive" : "fixed";
-  if (kind == ControllerKind::do_afmpc) m.observer = ObserverConfig{};
-  return m;
-}
+SettingsBlock ControllerSpec::block() const { return require_controller_type(type)->block; }
 
 void Scenario::validate() const {
   validate_timing(*this);
@@ -230,10 +205,16 @@ void Scenario::validate() const {
     if (!labels.insert(c.label).second) {
       throw ParameterError(prefix + ".label", "unique labels", "'" + c.label + "' appears twice");
     }
+    std::shared_ptr<const ControllerTypeDefinition> type;
     try {
-      validate_settings(c, sample_time_s);
+      type = require_controller_type(c.type);
     } catch (const ParameterError& e) {
-      throw e.nested_in(prefix + "." + settings_block_name(c.kind));
+      throw e.nested_in(prefix);
+    }
+    try {
+      validate_settings(c, *type, sample_time_s);
+    } catch (const ParameterError& e) {
+      throw e.nested_in(prefix + "." + settings_block_name(type->block));
     }
   }
   validate_signals(*this);

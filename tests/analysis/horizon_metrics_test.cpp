@@ -87,7 +87,7 @@ TEST(HorizonStats, MetricsJsonCarriesTheStatisticsOfTheNpColumn) {
   }
   ControllerSpec spec;
   spec.label = "hand";
-  spec.kind = ControllerKind::afmpc;
+  spec.type = "afmpc";
   io::RunRecord run{&spec, t, compute_metrics(t, input_bounds(QuadrotorParams{}))};
   const nlohmann::json j = nlohmann::json::parse(io::run_metrics_json(run));
   EXPECT_EQ(j["horizon"]["reversals"], 3);

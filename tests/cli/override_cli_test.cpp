@@ -40,7 +40,7 @@ TEST_F(OverrideCli, MismatchedPathsExitTwoNamingThePath) {
   EXPECT_EQ(
       o.err,
       "afmpc: --set controllers[0].mpc.horizon.initial: controllers[0].mpc: mpc settings do not apply to a "
-      "pid controller\n");
+      "controller of type pid (it reads pid)\n");
   o = run("run " + kE2 + " --set 'controllers[x]=pid' --out o");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(o.err.rfind("afmpc: --set controllers[x]: malformed key path: ", 0), 0u) << o.err;

@@ -14,7 +14,7 @@
 #include "afmpc/model/parameter_error.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/pid/pid_controller.hpp"
-#include "afmpc/sim/scenario.hpp"
+#include "afmpc/sim/controller_registry.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace afmpc {
@@ -124,8 +124,8 @@ TEST(FlightStackAdapter, GivesTheControllersOwnCommandForTheSameEulerState) {
     EXPECT_LT(largest_gap_through_adapter(pid_a, pid_b, box, euler_form), 1e-12);
     Px4CascadeController px4_a(Px4CascadeConfig{}, params, 0.004), px4_b(Px4CascadeConfig{}, params, 0.004);
     EXPECT_LT(largest_gap_through_adapter(px4_a, px4_b, box, euler_form), 1e-12);
-    MpcController mpc_a(params, 0.2, mpc_preset(ControllerKind::do_afmpc), "do-afmpc");
-    MpcController mpc_b(params, 0.2, mpc_preset(ControllerKind::do_afmpc), "do-afmpc");
+    MpcController mpc_a(params, 0.2, mpc_preset("do-afmpc"), "do-afmpc");
+    MpcController mpc_b(params, 0.2, mpc_preset("do-afmpc"), "do-afmpc");
     EXPECT_LT(largest_gap_through_adapter(mpc_a, mpc_b, box, euler_form), 1e-12);
   }
 }
@@ -242,7 +242,7 @@ TEST(FlightStackAdapter, ForwardsTheAchievedTorqueInNewtonMetres) {
 TEST(FlightStackAdapter, StepAllocatesNothing) {
   const QuadrotorParams params = QuadrotorParams::paper();
   Px4CascadeController px4(Px4CascadeConfig{}, params, 0.004);
-  MpcController mpc(params, 0.2, mpc_preset(ControllerKind::do_afmpc), "do-afmpc");
+  MpcController mpc(params, 0.2, mpc_preset("do-afmpc"), "do-afmpc");
   for (Controller* c : {static_cast<Controller*>(&px4), static_cast<Controller*>(&mpc)}) {
     FlightStackAdapter adapter(*c, input_bounds(params).upper);
     std::mt19937_64 rng(5);

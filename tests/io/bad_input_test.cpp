@@ -172,7 +172,8 @@ const std::vector<BadInput>& table() {
        "bad.yaml:2:13: duration_s: got 1.1 (allowed: a multiple of sample_time_s "
        "(0.2))"},
       {"mpc settings on a pid", "name: t\nduration_s: 1\ncontrollers: [{type: pid, mpc: {}}]\n",
-       "bad.yaml:3:32: controllers[0].mpc: mpc settings do not apply to a pid controller"},
+       "bad.yaml:3:32: controllers[0].mpc: mpc settings do not apply to a controller of type pid (it reads "
+       "pid)"},
       // ---- absurdly large values
       {"duration 1e300", "name: t\nduration_s: 1e300\ncontrollers: [pid]\n",
        "bad.yaml:2:13: duration_s: got 5e+300 samples (allowed: <= 1e7 samples)"},

@@ -43,7 +43,7 @@ std::string error_of(const std::vector<std::string>& sets) {
 TEST(Override, KeyIntoAScalarControllerEntryMakesItAMapOfItsType) {
   const Scenario s = with({"controllers[1].label=mine"});
   ASSERT_EQ(s.controllers.size(), 3u);
-  EXPECT_EQ(s.controllers[1].kind, ControllerKind::afmpc);
+  EXPECT_EQ(s.controllers[1].type, "afmpc");
   EXPECT_EQ(s.controllers[1].label, "mine");
   EXPECT_EQ(s.controllers[0].label, "pid");  // the neighbours are untouched
   EXPECT_EQ(s.controllers[2].label, "m");
@@ -58,15 +58,14 @@ TEST(Override, KeyIntoAScalarControllerEntryMakesItAMapOfItsType) {
   EXPECT_DOUBLE_EQ(both.controllers[0].pid.closed_loop_pole, 0.5);
 
   const Scenario retyped = with({"controllers[0].type=mpc"});
-  EXPECT_EQ(retyped.controllers[0].kind, ControllerKind::mpc);
+  EXPECT_EQ(retyped.controllers[0].type, "mpc");
 }
 
 TEST(Override, ErrorsInAMapMadeByTheOverrideNameTheOverride) {
   // The made map has no line in the file: its errors name the --set.
-  EXPECT_EQ(
-      error_of({"controllers[0].mpc.control_horizon=4"}),
-      "--set controllers[0].mpc.control_horizon: controllers[0].mpc: mpc settings do not apply to a pid "
-      "controller");
+  EXPECT_EQ(error_of({"controllers[0].mpc.control_horizon=4"}),
+            "--set controllers[0].mpc.control_horizon: controllers[0].mpc: mpc settings do not apply to a "
+            "controller of type pid (it reads pid)");
 }
 
 TEST(Override, TheTypeOfAnExpandedEntryKeepsItsLineInTheFile) {
@@ -95,7 +94,7 @@ TEST(Override, MapsAndListsOnThePathWork) {
           .pid.closed_loop_pole,
       0.5);
   const Scenario replaced = with({"controllers[1]={type: do-afmpc, label: d}"});  // a whole element
-  EXPECT_EQ(replaced.controllers[1].kind, ControllerKind::do_afmpc);
+  EXPECT_EQ(replaced.controllers[1].type, "do-afmpc");
   EXPECT_EQ(replaced.controllers[1].label, "d");
   EXPECT_EQ(with({"controllers=[pid]"}).controllers.size(), 1u);  // a whole list
   EXPECT_EQ(with({"mpc.output_weight=[1, 2, 3]"}).controllers[1].mpc.output_weight(2), 3.0);

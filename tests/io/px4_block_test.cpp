@@ -42,7 +42,7 @@ auto fields(const Px4CascadeConfig& c) {
 TEST(Px4Block, ABareEntryHasPx4sDefaults) {
   const Scenario s = parse_scenario(kHead + "controllers: [px4-cascade]\n", "test.yaml");
   ASSERT_EQ(s.controllers.size(), 1u);
-  EXPECT_EQ(s.controllers[0].kind, ControllerKind::px4_cascade);
+  EXPECT_EQ(s.controllers[0].type, "px4-cascade");
   EXPECT_EQ(s.controllers[0].label, "px4-cascade");
   EXPECT_EQ(fields(s.controllers[0].px4), fields(Px4CascadeConfig{}));
 }
@@ -120,13 +120,17 @@ TEST(Px4Block, EveryBadSettingIsReportedAtItsKey) {
        "test.yaml:3:49: controllers[0].px4.roll_p: expected a number, got the quoted string '5'"},
       // settings of another family
       {"px4 on a pid entry", kHead + "controllers: [{type: pid, px4: {roll_p: 1}}]\n",
-       "test.yaml:3:32: controllers[0].px4: px4 settings do not apply to a pid controller"},
+       "test.yaml:3:32: controllers[0].px4: px4 settings do not apply to a controller of type pid (it reads "
+       "pid)"},
       {"px4 on an MPC entry", kHead + "controllers: [{type: afmpc, px4: {roll_p: 1}}]\n",
-       "test.yaml:3:34: controllers[0].px4: px4 settings do not apply to an MPC controller"},
+       "test.yaml:3:34: controllers[0].px4: px4 settings do not apply to a controller of type afmpc (it "
+       "reads mpc)"},
       {"mpc on a px4 entry", kHead + "controllers: [{type: px4-cascade, mpc: {control_horizon: 2}}]\n",
-       "test.yaml:3:40: controllers[0].mpc: mpc settings do not apply to a px4-cascade controller"},
+       "test.yaml:3:40: controllers[0].mpc: mpc settings do not apply to a controller of type px4-cascade "
+       "(it reads px4)"},
       {"pid on a px4 entry", kHead + "controllers: [{type: px4-cascade, pid: {anti_windup: false}}]\n",
-       "test.yaml:3:40: controllers[0].pid: pid settings do not apply to a px4-cascade controller"},
+       "test.yaml:3:40: controllers[0].pid: pid settings do not apply to a controller of type px4-cascade "
+       "(it reads px4)"},
       // the shared block is checked even when no controller uses it
       {"unused shared block is read", kHead + "px4: {roll_rate: {p: x}}\ncontrollers: [pid]\n",
        "test.yaml:3:22: px4.roll_rate.p: expected a number, got 'x'"},
@@ -150,8 +154,8 @@ TEST(Px4Block, SetChangesASettingOfAnEntryOrTheSharedBlock) {
   EXPECT_NE(error_of(yaml, {"px4.roll_rate.d_term_cutoff_hz=1"}).find("unknown key 'd_term_cutoff_hz'"),
             std::string::npos);
   EXPECT_EQ(error_of(yaml, {"controllers[0].px4.roll_p=5"}),
-            "--set controllers[0].px4.roll_p: controllers[0].px4: px4 settings do not apply to a pid "
-            "controller");
+            "--set controllers[0].px4.roll_p: controllers[0].px4: px4 settings do not apply to a "
+            "controller of type pid (it reads pid)");
 }
 
 TEST(Px4Block, ResolvedYamlReadsBackToTheSameSettings) {
@@ -175,7 +179,7 @@ TEST(Px4Block, ResolvedYamlReadsBackToTheSameSettings) {
   EXPECT_EQ(scenario_to_yaml(again), yaml);
   ASSERT_EQ(again.controllers.size(), s.controllers.size());
   for (std::size_t i = 0; i < s.controllers.size(); ++i) {
-    EXPECT_EQ(again.controllers[i].kind, s.controllers[i].kind);
+    EXPECT_EQ(again.controllers[i].type, s.controllers[i].type);
     EXPECT_EQ(again.controllers[i].label, s.controllers[i].label);
     EXPECT_EQ(fields(again.controllers[i].px4), fields(s.controllers[i].px4));
   }

@@ -31,7 +31,7 @@ TEST(ScenarioFile, E2FileMatchesScenariosMd) {
     EXPECT_NEAR(r(2), 0.3 * std::sin(0.1 * std::numbers::pi * t), 1e-15);
   }
   ASSERT_GE(s.controllers.size(), 4u);  // the four comparators first, then the variants
-  EXPECT_EQ(s.controllers[0].kind, ControllerKind::pid);
+  EXPECT_EQ(s.controllers[0].type, "pid");
   EXPECT_EQ(s.controllers[1].mpc.model, PredictionModel::hover);
   EXPECT_EQ(s.controllers[1].mpc.horizon.rule, "fixed");
   EXPECT_EQ(s.controllers[2].mpc.horizon.rule, "adaptive");

@@ -6,7 +6,7 @@
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
 #include "afmpc/sim/plant.hpp"
-#include "afmpc/sim/scenario.hpp"
+#include "afmpc/sim/controller_registry.hpp"
 
 namespace afmpc {
 namespace {
@@ -21,7 +21,7 @@ constexpr double kDisturbance = 0.03;  // constant torque on every axis [N m]
 /// deliver only 80 % of every command. Returns the last d̂.
 Input final_estimate(Feedback feedback) {
   const QuadrotorParams params;
-  MpcController c(params, kTs, mpc_preset(ControllerKind::do_afmpc), "do-afmpc");
+  MpcController c(params, kTs, mpc_preset("do-afmpc"), "do-afmpc");
   VectorSignal disturbance;
   for (auto& ch : disturbance.channels) ch.terms = {SignalTerm::constant_term(kDisturbance)};
   const Plant plant(params, PlantConfig{}, disturbance);

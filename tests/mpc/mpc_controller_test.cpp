@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -16,7 +17,7 @@
 #include "afmpc/model/input_bounds.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/sim/closed_loop.hpp"
-#include "afmpc/sim/scenario.hpp"
+#include "afmpc/sim/controller_registry.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace afmpc {
@@ -25,10 +26,14 @@ namespace {
 constexpr double kTs = 0.2;           // paper §5 sample time [s]
 constexpr double kLimitSlack = 1e-9;  // bound / rate-limit tolerance [N m]
 
-using Preset = ControllerKind;
-constexpr Preset kPresets[] = {Preset::mpc, Preset::fuzzy_mpc, Preset::afmpc, Preset::do_afmpc};
+/// A built-in MPC type, by its name (include/afmpc/sim/controller_registry.hpp).
+using Preset = const char*;
+namespace Presets {
+constexpr Preset mpc = "mpc", fuzzy_mpc = "fuzzy-mpc", afmpc = "afmpc", do_afmpc = "do-afmpc";
+}
+constexpr Preset kPresets[] = {Presets::mpc, Presets::fuzzy_mpc, Presets::afmpc, Presets::do_afmpc};
 
-const char* preset_name(Preset p) { return controller_kind_name(p); }
+const char* preset_name(Preset p) { return p; }
 
 /// docs/experiments.md "Controllers": the preset of each MPC kind on the shared settings.
 MpcConfig preset(Preset p, Compensation compensation = Compensation::paper) {
@@ -107,7 +112,7 @@ TEST(MpcControllerClosedLoop, EveryPresetRespectsBoundsAndRateLimitsOnE2AndStep)
   const InputBounds bounds = input_bounds(params);
   for (const Preset p : kPresets) {
     for (const Compensation comp : {Compensation::paper, Compensation::integrated}) {
-      if (p != Preset::do_afmpc && comp == Compensation::integrated) continue;
+      if (std::string_view(p) != Presets::do_afmpc && comp == Compensation::integrated) continue;
       MpcController c(params, kTs, preset(p, comp), preset_name(p));
       ASSERT_TRUE(c.bounds().upper.isApprox(bounds.upper, 1e-15));
       ASSERT_TRUE(c.rate_limit().isApprox(0.5 * bounds.upper, 1e-15));
@@ -141,7 +146,7 @@ Output final_error(const Trajectory& run) {
 /// THEN DO-AFMPC removes the offset (< 1e-4 rad at t = 30 s) while AFMPC keeps one (> 1e-3 rad).
 TEST(MpcControllerObserver, RemovesConstantDisturbanceOffsetInBothCompensationModes) {
   const QuadrotorParams params;
-  MpcController afmpc_c(params, kTs, preset(Preset::afmpc), "afmpc");
+  MpcController afmpc_c(params, kTs, preset(Presets::afmpc), "afmpc");
   const Output plain_error = final_error(run_closed_loop(disturbance_setup(), afmpc_c));
   for (int i = 0; i < kOutputDim; ++i) EXPECT_GT(std::abs(plain_error(i)), 1e-3) << "afmpc axis " << i;
 
@@ -160,13 +165,13 @@ TEST(MpcControllerObserver, RemovesConstantDisturbanceOffsetInBothCompensationMo
                 std::abs(error(0)), std::abs(error(1)), std::abs(error(2)), std::abs(plain_error(0)),
                 std::abs(plain_error(1)), std::abs(plain_error(2)));
   };
-  check(preset(Preset::do_afmpc, Compensation::paper), 1e-4, "paper");
+  check(preset(Presets::do_afmpc, Compensation::paper), 1e-4, "paper");
   // Integrated: the QP's U is the total torque and the paper's U'WU penalises it, so holding
   // u = -d costs W d^2 and the optimum keeps a small offset proportional to W d (measured
   // ~1.5e-4 .. 2.8e-4 rad with W = 0.1 I). It is still > 100x below AFMPC's offset ...
-  check(preset(Preset::do_afmpc, Compensation::integrated), 4e-4, "integrated (W = 0.1 on total u)");
+  check(preset(Presets::do_afmpc, Compensation::integrated), 4e-4, "integrated (W = 0.1 on total u)");
   // ... and it vanishes (< 1e-4) when the weight is on the moves only (W = 0, W_d = 0.1).
-  MpcConfig moves_only = preset(Preset::do_afmpc, Compensation::integrated);
+  MpcConfig moves_only = preset(Presets::do_afmpc, Compensation::integrated);
   moves_only.input_weight = Input::Zero();
   moves_only.move_weight = Input::Constant(0.1);
   check(moves_only, 1e-4, "integrated (W = 0, W_d = 0.1)");
@@ -183,7 +188,7 @@ TEST(MpcControllerObserver, CompensationGainIsMinusIdentityForTheMatchedDisturba
 
 TEST(MpcControllerHorizon, FirstStepFromRestWithLargeErrorUsesNpNine) {
   const QuadrotorParams params;
-  MpcController c(params, kTs, preset(Preset::afmpc), "afmpc");
+  MpcController c(params, kTs, preset(Presets::afmpc), "afmpc");
   const Trajectory run = run_closed_loop(step_setup(), c);
   ASSERT_GT(run.size(), 1u);
   EXPECT_EQ(run[0].diagnostics.horizon, 9);
@@ -193,7 +198,7 @@ TEST(MpcControllerHorizon, FirstStepFromRestWithLargeErrorUsesNpNine) {
 
 TEST(MpcControllerHorizon, NpFollowsTheRuleWithinBoundsAndIsInTheCsvEveryStep) {
   const QuadrotorParams params;
-  MpcController c(params, kTs, preset(Preset::afmpc), "afmpc");
+  MpcController c(params, kTs, preset(Presets::afmpc), "afmpc");
   for (const ClosedLoopSetup& setup : {step_setup(20.0), e2_setup()}) {
     const Trajectory run = run_closed_loop(setup, c);
     // The rule of paper §3.2 with [Nc, 20], replayed from the recorded e(k).
@@ -244,7 +249,7 @@ TEST(MpcControllerHorizon, NpFollowsTheRuleWithinBoundsAndIsInTheCsvEveryStep) {
 
 TEST(MpcControllerHorizon, LiteralUnboundedRuleReportsTheAllocationCap) {
   const QuadrotorParams params;
-  MpcConfig config = preset(Preset::afmpc);
+  MpcConfig config = preset(Presets::afmpc);
   config.horizon.rule = "adaptive_unbounded";
   config.horizon.allocation_cap = 25;
   MpcController c(params, kTs, config, "afmpc-literal");
@@ -274,7 +279,7 @@ struct Replay {
 
 Replay e2_replay(int preview_length) {
   const QuadrotorParams params;
-  MpcController driver(params, kTs, preset(Preset::afmpc), "afmpc");
+  MpcController driver(params, kTs, preset(Presets::afmpc), "afmpc");
   const ClosedLoopSetup setup = e2_setup();
   const Trajectory run = run_closed_loop(setup, driver);
   Replay r;
@@ -295,7 +300,7 @@ TEST(MpcControllerRealTime, StepIsNoexceptAndAllocationFree) {
   const Replay replay = e2_replay(21);
   for (const Preset p : kPresets) {
     for (const Compensation comp : {Compensation::paper, Compensation::integrated}) {
-      if (p != Preset::do_afmpc && comp == Compensation::integrated) continue;
+      if (std::string_view(p) != Presets::do_afmpc && comp == Compensation::integrated) continue;
       MpcController c(params, kTs, preset(p, comp), preset_name(p));
       const auto step_k = [&](std::size_t k) {
         const std::vector<Output>& pv = replay.previews[k % replay.previews.size()];
@@ -376,7 +381,7 @@ TEST(MpcControllerFaults, NanStateHoldsThenRampsToZeroAndRecoversLikeAFreshContr
 
 TEST(MpcControllerFaults, NanInTheReferencePreviewIsAFaultToo) {
   const QuadrotorParams params;
-  MpcController c(params, kTs, preset(Preset::afmpc), "afmpc");
+  MpcController c(params, kTs, preset(Presets::afmpc), "afmpc");
   std::vector<Output> preview(static_cast<std::size_t>(c.preview_length()), Output::Constant(0.1));
   preview[5](1) = std::numeric_limits<double>::infinity();
   const Command cmd = c.step(State::Zero(), ReferencePreview(std::span<const Output>(preview)));
@@ -407,7 +412,7 @@ TEST(MpcControllerFaults, QpIterationCapGivesBoundedRateLimitedFallback) {
 
 TEST(MpcControllerPrediction, QpPredictionMatchesStepByStepSimulationOfTheBlendedModel) {
   const QuadrotorParams params;
-  MpcConfig config = preset(Preset::fuzzy_mpc);  // fixed Np = 10, T-S model
+  MpcConfig config = preset(Presets::fuzzy_mpc);  // fixed Np = 10, T-S model
   MpcController c(params, kTs, config, "fuzzy-mpc");
   // A controller state away from hover so the blend mixes several rules, and a moving reference.
   State x;

@@ -12,11 +12,12 @@ namespace afmpc {
 /// The closed-loop set-up of a scenario: true plant, timing, initial state and signals.
 ClosedLoopSetup closed_loop_setup(const Scenario& scenario);
 
-/// The controller of `spec`, designed on the scenario's nominal parameters and ts.
+/// The controller of `spec`, built by its registered type (controller_registry.hpp) on the
+/// scenario's nominal parameters and ts.
 /// Throws ParameterError for settings the controller rejects (its struct's field names), and
-/// ParameterError("mpc" or "pid", <what the design depends on>, "the controller design failed: ...")
-/// when the design fails numerically on settings each within range: a singular matrix, a failed
-/// factorisation, a non-finite gain, model or bound.
+/// ParameterError(<the type's block: "pid", "mpc", "px4" or "settings">, <what the design depends on>, "the
+/// controller design failed: ...") when the design fails numerically on settings each within range: a
+/// singular matrix, a failed factorisation, a non-finite gain, model or bound.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Scenario& scenario);
 
 /// Builds the closed-loop set-up, the plant and every controller of a validated scenario once, as

@@ -6,6 +6,7 @@
 
 #include "afmpc/analysis/metrics_config.hpp"
 #include "afmpc/cascade/px4_cascade_config.hpp"
+#include "afmpc/model/named_parameters.hpp"
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/model/types.hpp"
 #include "afmpc/mpc/mpc_config.hpp"
@@ -17,31 +18,35 @@
 
 namespace afmpc {
 
-/// The controllers of the paper's comparison, and PX4's cascade as a flight-stack baseline
-/// (docs/px4-cascade.md). Each MPC kind is a preset of MpcConfig: mpc = hover model + fixed Np;
-/// fuzzy-mpc = T-S model + fixed Np; afmpc = T-S + adaptive Np; do-afmpc = afmpc + disturbance
-/// observer.
-enum class ControllerKind { pid, mpc, fuzzy_mpc, afmpc, do_afmpc, px4_cascade };
+/// The settings block of a scenario entry a controller type reads (docs/scenario-format.md
+/// "controllers"): one of the built-in blocks, or the type's own declared settings.
+enum class SettingsBlock {
+  pid,  ///< ControllerSpec::pid, the `pid` block
+  mpc,  ///< ControllerSpec::mpc, the `mpc` block: an MPC that solves QPs and `afmpc certify` applies to
+  px4,  ///< ControllerSpec::px4, the `px4` block
+  own,  ///< ControllerSpec::settings, the entry's `settings` block (keys the type declares)
+};
 
-/// "pid", "mpc", "fuzzy-mpc", "afmpc", "do-afmpc", "px4-cascade".
-const char* controller_kind_name(ControllerKind kind);
+/// The `settings` block's name for each SettingsBlock ("pid", "mpc", "px4", "settings").
+const char* settings_block_name(SettingsBlock block);
 
-/// Whether `kind` is one of the MPC family (mpc, fuzzy-mpc, afmpc, do-afmpc): a controller whose
-/// ControllerSpec::mpc is used, that solves QPs and that `afmpc certify` applies to.
-bool is_mpc_kind(ControllerKind kind);
-
-/// The MPC configuration a kind stands for (docs/experiments.md "Controllers"), on default shared settings:
-/// mpc = hover model + fixed Np; fuzzy-mpc = T-S + fixed; afmpc = T-S + adaptive; do-afmpc = afmpc +
-/// observer. For pid and px4-cascade it is the afmpc preset (unused).
-MpcConfig mpc_preset(ControllerKind kind);
-
-/// One controller of a scenario, fully resolved (preset + shared block + entry overrides).
+/// One controller of a scenario, fully resolved (preset + shared block + entry overrides). Its
+/// type is a registered controller type (include/afmpc/sim/controller_registry.hpp: pid, mpc,
+/// fuzzy-mpc, afmpc, do-afmpc, px4-cascade and a program's own); the type says which of the
+/// settings below it reads.
 struct ControllerSpec {
-  std::string label;  ///< unique within the scenario; the preset name unless the entry gives one
-  ControllerKind kind = ControllerKind::pid;
-  PidConfig pid;         ///< used when kind == pid
-  MpcConfig mpc;         ///< used by the MPC kinds (is_mpc_kind)
-  Px4CascadeConfig px4;  ///< used when kind == px4_cascade
+  std::string label;         ///< unique within the scenario; the type's name unless the entry gives one
+  std::string type = "pid";  ///< the entry's `type`
+  PidConfig pid;             ///< read by a type of SettingsBlock::pid
+  MpcConfig mpc;             ///< read by a type of SettingsBlock::mpc
+  Px4CascadeConfig px4;      ///< read by a type of SettingsBlock::px4
+  std::vector<NamedValue> settings;  ///< read by a type of SettingsBlock::own: its declared keys
+
+  /// The block the type reads. Throws ParameterError("type", "one of <registered types>", ...) for
+  /// a type that is not registered.
+  [[nodiscard]] SettingsBlock block() const;
+  /// Whether the type is of the MPC family (SettingsBlock::mpc).
+  [[nodiscard]] bool uses_mpc() const { return block() == SettingsBlock::mpc; }
 };
 
 /// Everything a closed-loop run needs. Units SI, angles in rad.
