@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "afmpc/model/error_policy.hpp"
@@ -97,6 +98,39 @@ int ScheduledHorizon::update(double tracking_error_rad) noexcept {
   return current_;
 }
 
+PredictedCostHorizon::PredictedCostHorizon(int initial, int minimum, int maximum, int candidate_count,
+                                           double compute_penalty)
+    : initial_(initial),
+      minimum_(minimum),
+      maximum_(maximum),
+      compute_penalty_(compute_penalty),
+      current_(initial) {
+  require_bounds(initial, minimum, maximum);
+  require_int("candidate_count", candidate_count, 2, kMaxCandidates);
+  require_positive("compute_penalty", compute_penalty, true);
+  const double spacing = static_cast<double>(maximum - minimum) / (candidate_count - 1);
+  for (int i = 0; i < candidate_count; ++i) {
+    const int c = minimum + static_cast<int>(std::lround(i * spacing));
+    if (count_ == 0 || candidates_[count_ - 1] != c) candidates_[count_++] = c;  // rising: repeats adjacent
+  }
+}
+
+int PredictedCostHorizon::update(double /*tracking_error_rad*/) noexcept { return current_; }
+
+int PredictedCostHorizon::update(double tracking_error_rad, HorizonCostProbe& probe) noexcept {
+  if (!std::isfinite(tracking_error_rad)) return current_;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (const int c : candidates()) {
+    const double cost = probe.optimal_cost(c);
+    const double score = cost / c + compute_penalty_ * c;
+    if (score < best_score) {  // strict: a tie keeps the shorter candidate
+      best_score = score;
+      current_ = c;
+    }
+  }
+  return current_;  // unchanged when no candidate's QP was solved (every score infinite)
+}
+
 std::vector<HorizonRuleDefinition> improved_horizon_rules() {
   std::vector<HorizonRuleDefinition> rules;
   rules.push_back({"hysteresis",
@@ -133,6 +167,19 @@ std::vector<HorizonRuleDefinition> improved_horizon_rules() {
          s.max_step = as_int(a.parameter("max_step"));
          s.sample_time_s = a.timing().sample_time_s;
          return std::make_unique<ScheduledHorizon>(s);
+       }});
+  rules.push_back(
+      {"predicted_cost",
+       "Np = the candidate in [minimum, maximum] of least predicted cost per prediction step plus "
+       "compute_penalty Np (solves candidate_count QPs per step)",
+       {{"candidate_count", 3, 2, PredictedCostHorizon::kMaxCandidates, true,
+         "K candidates evenly spread over [minimum, maximum]"},
+        {"compute_penalty", 0.0, 0.0, 1e6, false, "lambda: cost charged per prediction step of Np"}},
+       [](const HorizonRuleArgs& a) {
+         const HorizonConfig& c = a.config();
+         return std::make_unique<PredictedCostHorizon>(c.initial, c.minimum, c.maximum,
+                                                       as_int(a.parameter("candidate_count")),
+                                                       a.parameter("compute_penalty"));
        }});
   return rules;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace afmpc {
 namespace {
@@ -36,6 +37,37 @@ bool finite_preview(const ReferencePreview& reference, int needed, int stride) {
   }
   return true;
 }
+
+/// The cost probe of one step (HorizonCostProbe): condenses and solves, cold, the step's QP at a
+/// candidate Np with the controller's condenser and solver; the step's own QP is condensed and
+/// solved after the choice.
+class StepCostProbe final : public HorizonCostProbe {
+ public:
+  StepCostProbe(Condenser& condenser, qp::Solver& solver, const DiscreteAffineModel& model,
+                const ActuatorLagTerms* lag, const StepInputs& inputs, const ReferencePreview& reference)
+      : condenser_(condenser),
+        solver_(solver),
+        model_(model),
+        lag_(lag),
+        inputs_(inputs),
+        reference_(reference) {}
+
+  Real optimal_cost(int prediction_horizon) noexcept override {
+    condenser_.prepare(model_, prediction_horizon, lag_);
+    const qp::Problem& problem = condenser_.update(inputs_, reference_);
+    if (solver_.solve(problem, qp::Start::cold, qp::Hessian::changed) != qp::Status::optimal)
+      return std::numeric_limits<Real>::infinity();
+    return condenser_.cost(solver_.result().x.head(problem.num_variables()));
+  }
+
+ private:
+  Condenser& condenser_;
+  qp::Solver& solver_;
+  const DiscreteAffineModel& model_;
+  const ActuatorLagTerms* lag_;
+  const StepInputs& inputs_;
+  const ReferencePreview& reference_;
+};
 
 }  // namespace
 
@@ -193,14 +225,8 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   }
   const DiscreteAffineModel& predict_model = prediction_model_ ? blended_prediction_ : blended_;
 
-  // 3. Horizon from the tracking error of the present state.
-  d.tracking_error = (output_of(present) - reference.current()).norm();
-  const int np = horizon_->update(d.tracking_error);
-  if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
-
+  // 3. What the QP depends on besides Np.
   const bool integrated = observer_ && compensation_ == Compensation::integrated;
-
-  // 4. Condensed QP.
   StepInputs inputs;
   inputs.state = present;
   inputs.previous_input = previous_rate_reference_;
@@ -215,15 +241,31 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
                                  ? Input(lag_state_.torque() - compensation_gain_ * d_hat)
                                  : lag_state_.torque();
   }
+
+  // 4. Horizon from the tracking error of the present state (a policy that compares horizons
+  // solves this step's QP at its candidates first).
+  d.tracking_error = (output_of(present) - reference.current()).norm();
+  const bool probes = horizon_->compares_costs();
+  int np = 0;
+  if (probes) {
+    StepCostProbe probe(condenser_, solver_, predict_model, lag, inputs, reference);
+    np = horizon_->update(d.tracking_error, probe);
+  } else {
+    np = horizon_->update(d.tracking_error);
+  }
+  if (horizon_->cap_reached()) flags |= StepFlag::horizon_cap_reached;
+
+  // 5. Condensed QP.
   condenser_.prepare(predict_model, np, lag);
   const qp::Problem& problem = condenser_.update(inputs, reference);
   if (qp_sink_ != nullptr) qp_sink_->on_qp(problem);
 
-  // 5. Solve, warm-started while the size is unchanged; H is unchanged for the hover model at the same Np.
+  // 6. Solve, warm-started while the size is unchanged; H is unchanged for the hover model at the
+  // same Np (not after probes, whose QPs the solver factorised last).
   const int size = problem.num_variables();
   const qp::Start start = size == last_problem_size_ ? qp::Start::warm : qp::Start::cold;
   const qp::Hessian hessian =
-      (config_.model == PredictionModel::hover && np == last_horizon_ && start == qp::Start::warm)
+      (config_.model == PredictionModel::hover && np == last_horizon_ && start == qp::Start::warm && !probes)
           ? qp::Hessian::unchanged
           : qp::Hessian::changed;
   const qp::Status status = solver_.solve(problem, start, hessian);
@@ -250,7 +292,7 @@ Command MpcController::step(const State& x, const ReferencePreview& reference) n
   command.torque = bounds_.saturate(total);
   if (!bounds_.contains(total)) flags |= StepFlag::command_saturated;
 
-  // 6. The observer and the latency history record the torque actually applied (observe_applied or
+  // 7. The observer and the latency history record the torque actually applied (observe_applied or
   // the next step).
   applied_unrecorded_ = observer_ != nullptr || late || lag_model_.has_value();
   previous_rate_reference_ = integrated || !observer_ ? command.torque : first_move;

@@ -72,7 +72,7 @@ const std::vector<BadInput>& table() {
        "bad.yaml:4:17: mpc.horizon.maximun: unknown key 'maximun' (allowed: rule, initial, minimum, maximum, "
        "threshold_rad, alpha, allocation_cap, grow_below_rad, shrink_above_rad, calm_horizon, "
        "transient_horizon, "
-       "full_error_rad, rate_weight_s, max_step); did you mean 'maximum'?"},
+       "full_error_rad, rate_weight_s, max_step, candidate_count, compute_penalty); did you mean 'maximum'?"},
       {"unknown controller type", "name: t\nduration_s: 1\ncontrollers: [pdi]\n",
        "bad.yaml:3:15: controllers[0]: unknown value 'pdi' (allowed: pid, mpc, fuzzy-mpc, afmpc, do-afmpc, "
        "px4-cascade); did you mean 'pid'?"},

@@ -85,7 +85,8 @@ TEST(ScenarioFile, SetOverridesAValueAndIsNamedInErrors) {
       error_of(kMinimal, {parse_override("mpc.horizon.intial=3")}),
       "--set mpc.horizon.intial: mpc.horizon.intial: unknown key 'intial' (allowed: rule, initial, minimum, "
       "maximum, threshold_rad, alpha, allocation_cap, grow_below_rad, shrink_above_rad, calm_horizon, "
-      "transient_horizon, full_error_rad, rate_weight_s, max_step); did you mean 'initial'?");
+      "transient_horizon, full_error_rad, rate_weight_s, max_step, candidate_count, compute_penalty); did "
+      "you mean 'initial'?");
 }
 
 TEST(ScenarioFile, UnknownKeyNamesLineAndSuggestion) {

@@ -106,7 +106,7 @@ TEST(SweepRun, ExactPlanErrors) {
       "sweep.yaml:7:16: sweep.grid[0].values[0]: with mpc.horizon.initail = 5: mpc.horizon.initail: unknown "
       "key 'initail' (allowed: rule, initial, minimum, maximum, threshold_rad, alpha, allocation_cap, "
       "grow_below_rad, shrink_above_rad, calm_horizon, transient_horizon, full_error_rad, rate_weight_s, "
-      "max_step); did you mean 'initial'?");
+      "max_step, candidate_count, compute_penalty); did you mean 'initial'?");
   const std::string shadowed =
       "name: t\nduration_s: 1\ncontrollers: [{type: mpc, mpc: {horizon: {initial: 8}}}]\n"
       "sweep: {grid: [{key: mpc.horizon.initial, values: [5, 10]}]}\n";

@@ -4,7 +4,23 @@
 /// A program adds its own rule by deriving from HorizonPolicy and, to name it in a scenario,
 /// registering it (horizon_registry.hpp; examples/custom_horizon_policy.cpp).
 
+#include "afmpc/scalar.hpp"
+
 namespace afmpc {
+
+/// What a policy that compares horizons by their predicted cost can ask of the controller during
+/// update() (PredictedCostHorizon): the optimal cost of this step's MPC problem at a candidate Np.
+class HorizonCostProbe {
+ public:
+  /// J*(Np) = min_U J(U) subject to the step's bounds and rate limits, J the cost of paper §3.1
+  /// (include/afmpc/mpc/condenser.hpp: tracking error over Np prediction steps plus the input and
+  /// move weights), for the measured state, reference and model of this step; +infinity when that
+  /// QP is not solved to optimality. Np is clamped to the policy's [minimum(), capacity()].
+  virtual Real optimal_cost(int prediction_horizon) noexcept = 0;
+
+ protected:
+  ~HorizonCostProbe() = default;
+};
 
 /// Chooses the prediction horizon Np of each step from the tracking error
 /// e(k) = ||y_k - r(t_k)||_2 [rad] (paper §3.2). Timing (docs/experiments.md): update() is called first
@@ -17,6 +33,13 @@ class HorizonPolicy {
   /// Applies the rule to e(k) and returns the new Np (in [1, capacity()]). A non-finite e(k)
   /// carries no information: Np is left unchanged (and cap_reached() becomes false).
   virtual int update(double tracking_error_rad) noexcept = 0;
+  /// Whether the controller is to call the update() with a probe instead (default: no).
+  [[nodiscard]] virtual bool compares_costs() const noexcept { return false; }
+  /// update() for a policy that compares_costs(): `probe` evaluates candidate horizons of this step
+  /// (each evaluation condenses and solves one QP). The default ignores the probe.
+  virtual int update(double tracking_error_rad, HorizonCostProbe& /*probe*/) noexcept {
+    return update(tracking_error_rad);
+  }
   /// Back to the initial Np.
   virtual void reset() noexcept = 0;
   /// The Np of the last update() (the initial Np before any).

@@ -1,6 +1,9 @@
 #pragma once
 /// Horizon rules beyond the paper's (docs/horizon-policies.md), registered as built-ins. Each is a
 /// small value class (noexcept, allocation-free update()) and a definition naming its settings.
+#include <array>
+#include <cstddef>
+#include <span>
 #include <vector>
 
 #include "afmpc/mpc/horizon_registry.hpp"
@@ -73,7 +76,45 @@ class ScheduledHorizon final : public HorizonPolicy {
   bool have_previous_ = false;
 };
 
-/// The definitions of the improved built-in rules (hysteresis, scheduled), in registration order.
+/// Np chosen among a few candidates by the predicted cost of this step plus a compute penalty:
+///   Np(k) = argmin_{c in C} J*_k(c) / c + lambda c,   C = {round(Np_min + i (Np_max - Np_min) / (K - 1))},
+/// i = 0 .. K-1, with J*_k(c) the optimal cost of step k's constrained QP at Np = c
+/// (HorizonCostProbe), K = candidate_count and lambda = compute_penalty [cost per prediction step
+/// of Np]; ties go to the shorter horizon, and Np holds when no candidate's QP is solved or e(k) is
+/// not finite. Why J*/c: J*(c) is a sum of c stage costs and cannot fall when c grows (a longer sum
+/// of non-negative terms over the same decision), so the raw sum would always choose the shortest
+/// candidate; J*/c is the mean predicted stage cost, which a longer horizon lowers when it sees the
+/// error decay (a transient) and raises when the held input cannot follow the reference (a sine).
+/// lambda c charges each candidate for the condensing its QP needs. Each step condenses and solves
+/// K QPs before the step's own, so a step costs about K + 1 times a fixed horizon's.
+class PredictedCostHorizon final : public HorizonPolicy {
+ public:
+  static constexpr int kMaxCandidates = 16;
+  /// Throws ParameterError naming the field unless the bounds hold as for HysteresisHorizon,
+  /// 2 <= candidate_count <= 16 and compute_penalty >= 0, finite.
+  PredictedCostHorizon(int initial, int minimum, int maximum, int candidate_count, double compute_penalty);
+  int update(double tracking_error_rad) noexcept override;  ///< no probe: Np holds
+  [[nodiscard]] bool compares_costs() const noexcept override { return true; }
+  int update(double tracking_error_rad, HorizonCostProbe& probe) noexcept override;
+  void reset() noexcept override { current_ = initial_; }
+  [[nodiscard]] int current() const noexcept override { return current_; }
+  [[nodiscard]] int capacity() const noexcept override { return maximum_; }
+  [[nodiscard]] int minimum() const noexcept override { return minimum_; }
+  /// The candidates C, shortest first, each once.
+  [[nodiscard]] std::span<const int> candidates() const noexcept {
+    return {candidates_.data(), static_cast<std::size_t>(count_)};
+  }
+
+ private:
+  int initial_, minimum_, maximum_;
+  double compute_penalty_;
+  std::array<int, kMaxCandidates> candidates_{};
+  int count_ = 0;
+  int current_;
+};
+
+/// The definitions of the improved built-in rules (hysteresis, scheduled, predicted_cost), in registration
+/// order.
 std::vector<HorizonRuleDefinition> improved_horizon_rules();
 
 }  // namespace afmpc
