@@ -51,4 +51,13 @@ std::string paper_claims(const ExperimentResult& e);
 /// decides them, generated from the numbers so they stay true ("" when no experiment is the paper's).
 std::string ratio_interpretation(const std::vector<ExperimentResult>& experiments);
 
+// ---- the improved preset (improved_preset.cpp) ----------------------------------------------
+
+/// Where the row labelled do-afmpc-plus stands against its targets in each experiment that has it:
+/// lowest RMSE of all rows per channel in the paper's experiments (the Monte Carlo mean in a
+/// campaign), E1's roll settling against the earliest fixed horizon, and no higher than
+/// do-afmpc-flight in a flight scenario; which experiment was the tuning set ("" when no
+/// experiment has the row).
+std::string improved_preset_section(const std::vector<ExperimentResult>& experiments);
+
 }  // namespace afmpc::report_detail

@@ -139,7 +139,8 @@ std::vector<ExperimentResult> run_experiments(const ReproductionOptions& options
 
 std::string reproduction_report(const std::vector<ExperimentResult>& experiments,
                                 const ReportFigures& figures) {
-  std::string out = report_intro(experiments) + report_detail::ratio_interpretation(experiments);
+  std::string out = report_intro(experiments) + report_detail::ratio_interpretation(experiments) +
+                    report_detail::improved_preset_section(experiments);
   for (const ExperimentResult& e : experiments) {
     const QuadrotorParams& n = e.scenario.nominal;
     const QuadrotorParams& p = e.scenario.plant;

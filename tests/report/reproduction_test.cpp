@@ -155,6 +155,53 @@ TEST(Reproduction, TheReadingOfTheRatiosIsGeneratedFromTheNumbers) {
             std::string::npos);
 }
 
+TEST(Reproduction, TheReadingOfTheImprovedPresetFollowsItsNumbers) {
+  std::vector<ExperimentResult> experiments = paper_experiments();
+  std::string report = reproduction_report(experiments);
+  const std::size_t section = report.find("## The improved preset (do-afmpc-plus)");
+  ASSERT_NE(section, std::string::npos);
+  const std::string table = report.substr(section, report.find("## E1 ") - section);
+  EXPECT_NE(table.find("| E2 | tuning | lowest of all rows |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| E3 | test | lowest of all rows |"), std::string::npos) << table;
+  // E3's roll against the lowest other row, with the gap, from the runs.
+  const ExperimentResult& e3 = experiments[2];
+  const io::RunRecord* lowest = nullptr;
+  for (const io::RunRecord& r : e3.runs) {
+    if (r.spec->label != "do-afmpc-plus" &&
+        (lowest == nullptr || r.metrics.rmse(0) < lowest->metrics.rmse(0)))
+      lowest = &r;
+  }
+  ASSERT_NE(lowest, nullptr);
+  const double plus = run_of(e3, "do-afmpc-plus").metrics.rmse(0);
+  char text[200];
+  if (plus > lowest->metrics.rmse(0)) {
+    std::snprintf(text, sizeof text, "%.5f (**no**: %s %.5f, +%.1f %%)", plus, lowest->spec->label.c_str(),
+                  lowest->metrics.rmse(0), 100.0 * (plus / lowest->metrics.rmse(0) - 1.0));
+  } else {
+    std::snprintf(text, sizeof text, "%.5f (lowest)", plus);
+  }
+  EXPECT_NE(table.find(text), std::string::npos) << text << "\n" << table;
+  // E1's target is the roll settling time against the earliest fixed horizon.
+  double earliest = 1e9;
+  for (const io::RunRecord& r : experiments[0].runs) {
+    if (r.spec->uses_mpc() && r.spec->mpc.horizon.rule == "fixed" && r.metrics.settling.settled)
+      earliest = std::min(earliest, r.metrics.settling.time_s);
+  }
+  std::snprintf(text, sizeof text,
+                "In E1 the preset's roll settles in %.1f s against %.1f s for the earliest",
+                run_of(experiments[0], "do-afmpc-plus").metrics.settling.time_s, earliest);
+  EXPECT_NE(table.find(text), std::string::npos) << text << "\n" << table;
+  // Change the numbers: the verdicts follow them.
+  for (io::RunRecord& r : experiments[2].runs) {
+    if (r.spec->label == "do-afmpc-plus") r.metrics.rmse = Output::Constant(1e-6);
+  }
+  report = reproduction_report(experiments);
+  EXPECT_NE(
+      report.find(
+          "| E3 | test | lowest of all rows | 0.00000 (lowest) | 0.00000 (lowest) | 0.00000 (lowest) |"),
+      std::string::npos);
+}
+
 TEST(Reproduction, WritesReportSummaryCsvAndSaysWhetherPlotsWereDrawn) {
   const auto out = std::filesystem::temp_directory_path() / "afmpc_reproduction_test";
   std::filesystem::remove_all(out);
