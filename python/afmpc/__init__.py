@@ -26,8 +26,11 @@ from ._afmpc import (
     _run_controller,
     _run_labels,
     certify,
+    controller_types,
+    horizon_rules,
     load_scenario,
     montecarlo,
+    observer_laws,
 )
 
 for _cls in (ConfigError, ParameterError):
@@ -35,7 +38,8 @@ for _cls in (ConfigError, ParameterError):
 
 __all__ = [
     "ConfigError", "Controller", "ParameterError", "Plant", "Run", "Scenario", "StepDiagnostics",
-    "__version__", "certify", "load_scenario", "make_controller", "montecarlo", "qp", "run",
+    "__version__", "certify", "controller_types", "horizon_rules", "load_scenario", "make_controller",
+    "montecarlo", "observer_laws", "qp", "run",
 ]
 
 

@@ -74,5 +74,6 @@ void bind_run(py::module_& m);
 void bind_qp(py::module_& m);
 void bind_montecarlo(py::module_& m);
 void bind_certify(py::module_& m);
+void bind_registries(py::module_& m);
 
 }  // namespace afmpc::python

@@ -50,4 +50,5 @@ PYBIND11_MODULE(_afmpc, m) {
   bind_qp(m);
   bind_montecarlo(m);
   bind_certify(m);
+  bind_registries(m);
 }
