@@ -63,28 +63,42 @@ def test_certify_of_a_flight_scenario_equals_the_cli_with_its_motor_lag_and_sens
     assert any(s.startswith("the sensor chain") for s in ours["not_covered"])
 
 
-def spins_during(call):
-    """How often this thread ran Python while another thread was inside call()."""
-    inside = []
+def longest_stall(call, attempts=3):
+    """The longest time this thread ran no Python while another thread was inside call(), as a
+    share of the call (the least of `attempts` tries). A call that holds the GIL stops this thread
+    for all of it (about 1); a call that releases it leaves only the scheduler's pauses (on a
+    loaded machine a pause can be long once, hence the tries)."""
+    least = 1.0
+    for _ in range(attempts):
+        inside = []
 
-    def work():
-        start = time.perf_counter()
-        call()
-        inside.extend([start, time.perf_counter()])
+        def work():
+            start = time.perf_counter()
+            call()
+            inside.extend([start, time.perf_counter()])
 
-    t = threading.Thread(target=work)
-    stamps = []
-    t.start()
-    while t.is_alive():
-        stamps.append(time.perf_counter())
-    t.join()
-    return int(np.searchsorted(stamps, inside[1]) - np.searchsorted(stamps, inside[0]))
+        t = threading.Thread(target=work)
+        stamps = []
+        t.start()
+        while t.is_alive():
+            stamps.append(time.perf_counter())
+        t.join()
+        start, end = inside
+        within = [start] + [s for s in stamps if start < s < end] + [end]
+        least = min(least, float(np.max(np.diff(within))) / (end - start))
+        if least < 0.5:
+            break
+    return least
 
 
 def test_long_calls_release_the_gil():
-    # Were the GIL held for the whole call, this thread could not run while the other is inside it.
     scenario = afmpc.load_scenario(MC, overrides=SETS)
     e2 = afmpc.load_scenario(scenario_path("e2_tracking.yaml"))
-    assert spins_during(lambda: afmpc.montecarlo(scenario, draws=10, jobs=1)) > 100
-    assert spins_during(lambda: afmpc.run(scenario)) > 100
-    assert spins_during(lambda: afmpc.certify(e2, "fuzzy-mpc-Np10")) > 100
+    assert longest_stall(lambda: afmpc.montecarlo(scenario, draws=40, jobs=1)) < 0.5
+    assert longest_stall(lambda: afmpc.run(e2)) < 0.5  # every controller of E2, 40 s each
+    assert longest_stall(lambda: afmpc.certify(e2, "fuzzy-mpc-Np10"), attempts=1) < 0.5
+
+
+def test_the_stall_measure_sees_a_call_that_holds_the_gil():
+    # sum() over a range runs in C without releasing the GIL: this thread stops for the whole call.
+    assert longest_stall(lambda: sum(range(3 * 10**7)), attempts=1) > 0.75
