@@ -174,10 +174,9 @@ TEST(ControllerRegistry, AnOwnTypesBadSettingsAndFailedDesignAreReportedAtTheirK
       "t.yaml:5:37: controllers[0].settings: the controller design failed: type 'test-constant' built no "
       "controller (allowed: settings the controller can be built from; it depends on this settings "
       "block, nominal and sample_time_s) (controller 'test-constant')");
-  EXPECT_EQ(
-      config_error(kHead + "  - {type: pid, settings: {level: 0}}\n"),
-      "t.yaml:5:27: controllers[0].settings: own settings do not apply to a controller of type pid "
-      "(it reads pid)");
+  EXPECT_EQ(config_error(kHead + "  - {type: pid, settings: {level: 0}}\n"),
+            "t.yaml:5:27: controllers[0].settings: own settings do not apply to a controller of type pid "
+            "(it reads pid)");
 }
 
 TEST(ControllerRegistry, AnUnregisteredTypeInASpecIsRefusedAtItsEntry) {

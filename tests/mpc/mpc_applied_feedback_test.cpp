@@ -5,8 +5,8 @@
 
 #include "afmpc/model/quadrotor_params.hpp"
 #include "afmpc/mpc/mpc_controller.hpp"
-#include "afmpc/sim/plant.hpp"
 #include "afmpc/sim/controller_registry.hpp"
+#include "afmpc/sim/plant.hpp"
 
 namespace afmpc {
 namespace {
