@@ -23,26 +23,31 @@ py::list settings_of(const std::vector<ParameterSpec>& declared) {
   return out;
 }
 
-/// name, summary and settings of each definition a registry lists, in its order.
+/// name, summary and settings of a definition.
+template <class Definition>
+py::dict definition_dict(const Definition& definition) {
+  py::dict d;
+  d["name"] = definition.name;
+  d["summary"] = definition.summary;
+  d["settings"] = settings_of(definition.parameters);
+  return d;
+}
+
+/// The dicts of each definition a registry lists, in its order.
 template <class Find>
 py::list listing(const std::vector<std::string>& names, Find find) {
   py::list out;
-  for (const std::string& name : names) {
-    const auto definition = find(name);
-    py::dict d;
-    d["name"] = definition->name;
-    d["summary"] = definition->summary;
-    d["settings"] = settings_of(definition->parameters);
-    out.append(d);
-  }
+  for (const std::string& name : names) out.append(definition_dict(*find(name)));
   return out;
 }
 
 py::list controller_types() {
-  py::list out = listing(controller_type_names(), find_controller_type);
-  for (py::handle entry : out) {
-    const auto type = find_controller_type(entry["name"].cast<std::string>());
-    entry["block"] = std::string(settings_block_name(type->block));
+  py::list out;
+  for (const std::string& name : controller_type_names()) {
+    const auto type = find_controller_type(name);
+    py::dict d = definition_dict(*type);
+    d["block"] = std::string(settings_block_name(type->block));
+    out.append(d);
   }
   return out;
 }

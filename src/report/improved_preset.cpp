@@ -3,9 +3,7 @@
 // E2; every other experiment is a test set for it.
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <array>
-#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>

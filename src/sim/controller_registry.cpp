@@ -60,8 +60,8 @@ MpcConfig mpc_preset(std::string_view type) {
   const std::shared_ptr<const ControllerTypeDefinition> d = find_controller_type(type);
   if (d && d->block == SettingsBlock::mpc) return d->mpc_preset();
   std::vector<std::string> mpc_types;
-  for (const std::string& name : controller_type_names()) {
-    if (find_controller_type(name)->block == SettingsBlock::mpc) mpc_types.push_back(name);
+  for (const auto& definition : registry().all()) {
+    if (definition->block == SettingsBlock::mpc) mpc_types.push_back(definition->name);
   }
   const std::string text(type);
   throw ParameterError("type", "one of " + detail::joined(mpc_types), "'" + text + "' is not an MPC type");
