@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "afmpc/io/qp_format.hpp"
 #include "afmpc/qp/solver.hpp"
+#include "code_evictor.hpp"
 
 namespace afmpc::cli {
 
@@ -23,6 +25,7 @@ struct BenchOptions {
   int reps = 1;
   bool whole = false;
   int evict_kib = 0;
+  int evict_code_kib = 0;
   std::string solutions;
 };
 
@@ -75,12 +78,22 @@ void run_bench(const BenchOptions& o) {
   samples_us.reserve(problems.size() * static_cast<std::size_t>(o.reps));
   std::vector<qp::Result> first_rep(problems.size());
   std::vector<unsigned char> evict_buffer(static_cast<std::size_t>(o.evict_kib) * 1024);
+  std::unique_ptr<CodeEvictor> code_evictor;
+  if (o.evict_code_kib > 0) {
+    try {
+      code_evictor = std::make_unique<CodeEvictor>(o.evict_code_kib);
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "afmpc qp bench: %s\n", e.what());
+      throw CLI::RuntimeError(2);
+    }
+  }
   for (int rep = 0; rep < o.reps; ++rep) {
     solver.reset_warm_start();
     for (std::size_t k = 0; k < problems.size(); ++k) {
       const qp::Start start = warm && k > 0 ? qp::Start::warm : qp::Start::cold;
       const qp::Hessian hessian = warm && same_h[k] ? qp::Hessian::unchanged : qp::Hessian::changed;
       if (o.evict_kib > 0) evict_caches(evict_buffer);
+      if (code_evictor) code_evictor->run();
       const auto t0 = std::chrono::steady_clock::now();
       solver.solve(problems[k], start, hessian);
       const auto t1 = std::chrono::steady_clock::now();
@@ -110,6 +123,7 @@ void run_bench(const BenchOptions& o) {
   std::printf("mode: %s%s, reps: %d, samples: %zu", warm ? "warm" : "cold (incl. factorisation)",
               o.whole ? ", whole (not split into blocks)" : "", o.reps, samples_us.size());
   if (o.evict_kib > 0) std::printf(", %d KiB written before each solve", o.evict_kib);
+  if (o.evict_code_kib > 0) std::printf(", %d KiB of other code run before each solve", o.evict_code_kib);
   std::printf("\n");
   std::printf("time per solve [us]: median %.3f  p99 %.3f  max %.3f\n", percentile(samples_us, 0.5),
               percentile(samples_us, 0.99), percentile(samples_us, 1.0));
@@ -174,6 +188,10 @@ void add_qp_commands(CLI::App& app) {
       ->add_option("--evict", options->evict_kib,
                    "write this many KiB of other memory before each solve (cold caches), 0: none")
       ->check(CLI::Range(0, 1 << 20));
+  bench
+      ->add_option("--evict-code", options->evict_code_kib,
+                   "run this many KiB of other code before each solve (cold instruction caches), 0: none")
+      ->check(CLI::Range(0, 1 << 16));
   bench->add_option("--solutions", options->solutions, "write status, iterations and x of each QP here");
   bench->callback([options]() { run_bench(*options); });
 }

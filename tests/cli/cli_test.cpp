@@ -110,6 +110,8 @@ TEST_F(Cli, BadFlagsExitWithCodeTwo) {
       {"qp bench --reps 0 x.qp", "--reps: Value 0 not in range 1 to 1000000"},
       {"qp bench --cold --warm x.qp", "--cold excludes --warm"},
       {"qp bench --evict -1 x.qp", "--evict: Value -1 not in range 0 to 1048576"},
+      {"qp bench --evict-code -1 x.qp", "--evict-code: Value -1 not in range 0 to 65536"},
+      {"qp bench --evict-code 65537 x.qp", "--evict-code: Value 65537 not in range 0 to 65536"},
       {"reproduce --scenarios /nonexistent/afmpc",
        "--scenarios: Directory does not exist: /nonexistent/afmpc"},
   };
@@ -119,6 +121,25 @@ TEST_F(Cli, BadFlagsExitWithCodeTwo) {
     EXPECT_EQ(o.err.substr(0, o.err.find('\n')), row.expected_stderr) << row.args;
     EXPECT_FALSE(fs::exists(dir_ / "results")) << row.args;
   }
+}
+
+// GIVEN an instance file WHEN it is benchmarked with hot caches and with other memory written and
+// other code run before each solve THEN the harness says so and the solutions are the same bytes
+// (the eviction touches nothing of the solver's).
+TEST_F(Cli, QpBenchEvictionChangesNoSolution) {
+  const std::string file = std::string(AFMPC_SOURCE_DIR) + "/tests/data/qp/cl_Np10.qps";
+  const Outcome hot = run("qp bench '" + file + "' --reps 2 --solutions hot.txt");
+  ASSERT_EQ(hot.exit_code, 0) << hot.err;
+  const Outcome cold =
+      run("qp bench '" + file + "' --reps 2 --evict 64 --evict-code 64 --solutions cold.txt");
+  ASSERT_EQ(cold.exit_code, 0) << cold.err;
+  EXPECT_NE(cold.out.find(", 64 KiB written before each solve, 64 KiB of other code run before each solve\n"),
+            std::string::npos)
+      << cold.out;
+  EXPECT_EQ(hot.out.find("other code"), std::string::npos) << hot.out;
+  const std::string solutions = read_text(dir_ / "hot.txt");
+  EXPECT_EQ(std::count(solutions.begin(), solutions.end(), '\n'), 200);
+  EXPECT_EQ(read_text(dir_ / "cold.txt"), solutions);
 }
 
 TEST_F(Cli, SameScenarioTwiceGivesByteIdenticalFiles) {
