@@ -91,6 +91,12 @@ add_test(NAME scripts.check_standalone_cases
 add_test(NAME scripts.repository_stands_alone COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-standalone.sh)
 set_tests_properties(scripts.check_standalone_cases scripts.repository_stands_alone PROPERTIES LABELS scripts)
 
+# The code-footprint tool of docs/qp-solver.md ("Cold caches") on a hand-written callgrind file.
+add_test(NAME scripts.qp_code_footprint
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/qp_code_footprint_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/qp-code-footprint.py)
+set_tests_properties(scripts.qp_code_footprint PROPERTIES LABELS scripts)
+
 # E1-E4 give bit for bit the recorded results (tests/data/paper_world/README.md).
 if(TARGET afmpc_cli)
   add_test(NAME scripts.paper_world_unchanged
