@@ -111,8 +111,7 @@ int run(const RunOptions& options) {
       (void)run_scenario(scenario, options.controllers, nullptr);
     }
     if (spec != nullptr && !spec->uses_mpc()) {
-      throw io::ConfigError("--dump-qp: controller '" + spec->label + "' is a " +
-                            (spec->block() == SettingsBlock::pid ? "PID" : spec->type) +
+      throw io::ConfigError("--dump-qp: controller '" + spec->label + "' is a " + spec->kind_name() +
                             " controller and solves no QP");
     }
     try {

@@ -10,8 +10,7 @@ namespace afmpc {
 
 void require_certifiable(const ControllerSpec& spec) {
   if (spec.uses_mpc()) return;
-  throw io::ConfigError("--controller: '" + spec.label + "' is a " +
-                        (spec.block() == SettingsBlock::pid ? "PID" : spec.type) +
+  throw io::ConfigError("--controller: '" + spec.label + "' is a " + spec.kind_name() +
                         " controller; certify applies to the MPC family");
 }
 

@@ -172,6 +172,8 @@ const char* settings_block_name(SettingsBlock block) {
 
 SettingsBlock ControllerSpec::block() const { return require_controller_type(type)->block; }
 
+std::string ControllerSpec::kind_name() const { return block() == SettingsBlock::pid ? "PID" : type; }
+
 void Scenario::validate() const {
   validate_timing(*this);
   try {

@@ -47,6 +47,8 @@ struct ControllerSpec {
   [[nodiscard]] SettingsBlock block() const;
   /// Whether the type is of the MPC family (SettingsBlock::mpc).
   [[nodiscard]] bool uses_mpc() const { return block() == SettingsBlock::mpc; }
+  /// The kind of controller as messages name it: "PID" for a type of the pid block, else the type.
+  [[nodiscard]] std::string kind_name() const;
 };
 
 /// Everything a closed-loop run needs. Units SI, angles in rad.
